@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(ancat VERSION 0.1.0 DESCRIPTION "Pantograph-catenary dynamic interaction simulator" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ANCAT_WERROR "Treat compiler warnings as errors" OFF)
+option(ANCAT_SANITIZE "Instrument with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ANCAT_BUILD_BENCH "Build the benchmarks" ON)
+option(ANCAT_BUILD_APPS "Build the ancat command-line program" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(LAPACK REQUIRED)
+find_package(spectra REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+
+# Warning and sanitizer flags shared by every ancat target.
+add_library(ancat_build_flags INTERFACE)
+target_compile_options(ancat_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                   -Wno-sign-conversion
+                                                   # GCC 12 false positives in std::string (GCC bug 105329)
+                                                   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+if(ANCAT_WERROR)
+  target_compile_options(ancat_build_flags INTERFACE -Werror)
+endif()
+if(ANCAT_SANITIZE)
+  target_compile_options(ancat_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                     -fno-sanitize-recover=undefined)
+  target_link_options(ancat_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+enable_testing()
+include(GoogleTest)
+include(cmake/AncatModule.cmake)
+
+configure_file(src/ancat/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/ancat/core/version.hpp @ONLY)
+
+add_subdirectory(src/ancat)
+if(ANCAT_BUILD_APPS)
+  add_subdirectory(apps/ancat)
+endif()
+add_subdirectory(tests)
+if(ANCAT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,42 @@
+# ancat — the user's entry points. Each target installs missing Debian packages first
+# (scripts/install-deps, idempotent), then configures and builds with the CMake presets.
+#   make run    build Release and run the main job on the built-in example
+#   make test   build and run every test (Release), then the unit and verification tests under ASan+UBSan
+#   make bench  build Release and run the benchmarks (one core)
+
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+ANCAT := build/release/apps/ancat/ancat
+SKIP_ASAN ?= 0
+
+.PHONY: run test bench deps release asan test-release test-asan clean
+
+deps:
+	@scripts/install-deps
+
+release: deps
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release -j $(JOBS)
+
+asan: deps
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset asan -j $(JOBS)
+
+run: release
+	$(ANCAT) static examples/tensioned-wire.toml
+
+test-release: release
+	ctest --preset release -j $(JOBS)
+
+test-asan: asan
+	ctest --preset asan -j $(JOBS)
+
+test: test-release
+ifeq ($(SKIP_ASAN),0)
+	@$(MAKE) --no-print-directory test-asan
+endif
+
+bench: release
+	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 taskset -c 0 build/release/bench/ancat_bench --benchmark_counters_tabular=true
+
+clean:
+	rm -rf build results

@@ -1,0 +1,116 @@
+// Figures of merit: assembly time and factorisation/solve time of the Newmark iteration matrix
+// A = K + M/(β·Δt²) (β = 1/4, Δt = 1e-4 s) of a 1 km two-wire line with 0.1 m elements
+// (≈ 120k DOF), one core; banded (LAPACK) against general sparse (Eigen) factorisations.
+
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "ancat/linalg/banded_solvers.hpp"
+#include "ancat/linalg/linear_solver.hpp"
+#include "two_wire_line.hpp"
+
+namespace {
+
+using namespace ancat;
+
+struct LineFixture {
+  LineFixture(bool along_track)
+      : system(bench::two_wire_line(1000.0, 0.1),
+               along_track ? mesh::number_dofs_along_track(bench::two_wire_line(1000.0, 0.1))
+                           : mesh::number_dofs_in_node_order(bench::two_wire_line(1000.0, 0.1))) {
+    q = system.initial_coordinates();
+    system.combined_matrix(q, 1.0, 1.0 / (0.25 * 1e-4 * 1e-4), matrix);
+  }
+  assembly::System system;
+  VectorX q;
+  linalg::SparseMatrix matrix;
+};
+
+LineFixture& line() {
+  static LineFixture fixture(true);
+  return fixture;
+}
+
+void BM_LineAssembleIterationMatrix(benchmark::State& state) {
+  LineFixture& f = line();
+  linalg::SparseMatrix matrix = f.system.pattern();
+  for (auto _ : state) {
+    f.system.combined_matrix(f.q, 1.0, 4e8, matrix);
+    benchmark::DoNotOptimize(matrix.valuePtr());
+  }
+  state.counters["dof"] = static_cast<double>(f.system.dof_count());
+  state.counters["nnz"] = static_cast<double>(matrix.nonZeros());
+  state.counters["half_bandwidth"] = static_cast<double>(linalg::bandwidth_of(matrix).lower);
+}
+BENCHMARK(BM_LineAssembleIterationMatrix)->Unit(benchmark::kMillisecond);
+
+void BM_LineResidual(benchmark::State& state) {
+  LineFixture& f = line();
+  VectorX residual;
+  for (auto _ : state) {
+    f.system.residual(f.q, 1.0, residual);
+    benchmark::DoNotOptimize(residual.data());
+  }
+}
+BENCHMARK(BM_LineResidual)->Unit(benchmark::kMillisecond);
+
+linalg::MatrixSymmetry symmetry_of(linalg::SolverKind kind) {
+  return (kind == linalg::SolverKind::banded_cholesky || kind == linalg::SolverKind::sparse_ldlt)
+             ? linalg::MatrixSymmetry::symmetric_positive_definite
+             : linalg::MatrixSymmetry::general;
+}
+
+void BM_LineFactorize(benchmark::State& state) {
+  const auto kind = static_cast<linalg::SolverKind>(state.range(0));
+  LineFixture& f = line();
+  auto solver = linalg::make_linear_solver(kind, symmetry_of(kind));
+  solver->analyze(f.matrix);
+  for (auto _ : state) {
+    if (solver->factorize(f.matrix) != linalg::SolverStatus::success) state.SkipWithError("factorisation failed");
+  }
+  state.SetLabel(solver->name());
+}
+BENCHMARK(BM_LineFactorize)
+    ->Arg(static_cast<int>(linalg::SolverKind::banded_cholesky))
+    ->Arg(static_cast<int>(linalg::SolverKind::banded_lu))
+    ->Arg(static_cast<int>(linalg::SolverKind::sparse_ldlt))
+    ->Arg(static_cast<int>(linalg::SolverKind::sparse_lu))
+    ->Unit(benchmark::kMillisecond);
+
+void BM_LineSolve(benchmark::State& state) {
+  const auto kind = static_cast<linalg::SolverKind>(state.range(0));
+  LineFixture& f = line();
+  auto solver = linalg::make_linear_solver(kind, symmetry_of(kind));
+  solver->analyze(f.matrix);
+  solver->factorize(f.matrix);
+  const VectorX rhs = VectorX::Ones(f.system.dof_count());
+  VectorX x;
+  for (auto _ : state) {
+    solver->solve(rhs, x);
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.SetLabel(solver->name());
+}
+BENCHMARK(BM_LineSolve)
+    ->Arg(static_cast<int>(linalg::SolverKind::banded_cholesky))
+    ->Arg(static_cast<int>(linalg::SolverKind::banded_lu))
+    ->Arg(static_cast<int>(linalg::SolverKind::sparse_ldlt))
+    ->Arg(static_cast<int>(linalg::SolverKind::sparse_lu))
+    ->Unit(benchmark::kMillisecond);
+
+void BM_LineAnalyze(benchmark::State& state) {
+  const auto kind = static_cast<linalg::SolverKind>(state.range(0));
+  LineFixture& f = line();
+  for (auto _ : state) {
+    auto solver = linalg::make_linear_solver(kind, symmetry_of(kind));
+    solver->analyze(f.matrix);
+  }
+}
+BENCHMARK(BM_LineAnalyze)
+    ->Arg(static_cast<int>(linalg::SolverKind::banded_cholesky))
+    ->Arg(static_cast<int>(linalg::SolverKind::sparse_ldlt))
+    ->Arg(static_cast<int>(linalg::SolverKind::sparse_lu))
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,22 @@
+# Modules in dependency order (docs/adr/0002-module-order.md).
+ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp DEPENDS Eigen3::Eigen)
+ancat_module(linalg
+  SOURCES linalg/sparse_matrix.cpp linalg/linear_solver.cpp linalg/banded_solvers.cpp linalg/sparse_solvers.cpp
+  DEPENDS ancat::core ${LAPACK_LIBRARIES})
+ancat_module(model SOURCES model/wire_spec.cpp DEPENDS ancat::core)
+ancat_module(elements SOURCES elements/ancf_beam.cpp elements/axial_bar.cpp DEPENDS ancat::core)
+ancat_module(mesh SOURCES mesh/dof_map.cpp mesh/wire_mesh.cpp DEPENDS ancat::elements ancat::model)
+ancat_module(assembly SOURCES assembly/system.cpp DEPENDS ancat::mesh ancat::linalg)
+ancat_module(statics SOURCES statics/newton_solver.cpp statics/modal_analysis.cpp
+  DEPENDS ancat::assembly Spectra::Spectra)
+ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/json_output.cpp
+  DEPENDS ancat::statics tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+
+ancat_test(ancat_linalg_test SOURCES linalg/linear_solver_test.cpp DEPENDS ancat::linalg LABEL unit)
+ancat_test(ancat_elements_test
+  SOURCES elements/ancf_beam_test.cpp elements/axial_bar_test.cpp elements/point_elements_test.cpp
+  DEPENDS ancat::elements LABEL unit)
+ancat_test(ancat_mesh_test SOURCES mesh/dof_map_test.cpp DEPENDS ancat::mesh ancat::linalg LABEL unit)
+ancat_test(ancat_assembly_test SOURCES assembly/system_test.cpp DEPENDS ancat::assembly LABEL unit)
+ancat_test(ancat_statics_test SOURCES statics/newton_solver_test.cpp DEPENDS ancat::statics LABEL unit)
+ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp DEPENDS ancat::io LABEL unit)

@@ -1,0 +1,84 @@
+#pragma once
+/// \file
+/// The assembled structure: the only place that scatters element contributions. The sparsity
+/// pattern and an element-to-value scatter map are built once; residual, tangent, mass and the
+/// integrators' combination c_K·K + c_M·M then cost one pass over the elements (Chrono's
+/// K/R/M-with-factors idea). Fixed DOFs are eliminated in place: their rows and columns are
+/// dropped from the pattern, their diagonal is 1 in stiffness-type matrices and their residual is 0.
+
+#include <vector>
+
+#include "ancat/core/types.hpp"
+#include "ancat/linalg/sparse_matrix.hpp"
+#include "ancat/mesh/dof_map.hpp"
+#include "ancat/mesh/mesh.hpp"
+
+namespace ancat::assembly {
+
+/// Global residual, tangent and mass of a mesh under a DOF numbering.
+class System {
+ public:
+  /// Builds DOF lists, the pattern and the scatter maps. Keeps a copy of the mesh.
+  System(mesh::Mesh mesh, mesh::DofMap dofs);
+
+  /// Number of global DOFs (fixed ones included).
+  Index dof_count() const { return dofs_.dof_count(); }
+  /// The mesh and numbering this system was built from.
+  const mesh::Mesh& mesh() const { return mesh_; }
+  /// The DOF numbering.
+  const mesh::DofMap& dofs() const { return dofs_; }
+  /// Initial DOF vector (node reference coordinates).
+  VectorX initial_coordinates() const { return mesh::initial_coordinates(mesh_, dofs_); }
+
+  /// 1 for fixed DOFs, 0 for free ones.
+  const std::vector<char>& fixed_mask() const { return fixed_; }
+  /// Indices of the free DOFs, ascending.
+  std::vector<Index> free_dofs() const;
+
+  /// External loads that act in full (tensioning forces), N.
+  const VectorX& constant_load() const { return constant_load_; }
+  /// External loads scaled by the load factor (gravity, ramped nodal loads), N.
+  const VectorX& ramped_load() const { return ramped_load_; }
+
+  /// Internal (elastic and spring) force f_int(q) (N); zero on fixed DOFs.
+  void internal_force(const VectorX& q, VectorX& force) const;
+  /// Residual R = f_int(q) − f_constant − λ·f_ramped (N); zero on fixed DOFs.
+  void residual(const VectorX& q, double load_factor, VectorX& residual) const;
+  /// Residual and tangent K = ∂f_int/∂q in one pass; `tangent` takes pattern() and is overwritten.
+  void residual_and_tangent(const VectorX& q, double load_factor, VectorX& residual,
+                            linalg::SparseMatrix& tangent) const;
+  /// c_K·K(q) + c_M·M into `matrix` (overwritten, pattern()); fixed diagonal = 1.
+  void combined_matrix(const VectorX& q, double stiffness_factor, double mass_factor,
+                       linalg::SparseMatrix& matrix) const;
+  /// Mass matrix M (kg) into `matrix`; fixed rows/columns are zero, including the diagonal.
+  void mass_matrix(linalg::SparseMatrix& matrix) const;
+
+  /// The sparsity pattern (values zero): all element couplings among free DOFs plus the diagonal.
+  const linalg::SparseMatrix& pattern() const { return pattern_; }
+
+ private:
+  void accumulate(const VectorX& q, VectorX* force, double stiffness_factor, double mass_factor,
+                  linalg::SparseMatrix* matrix) const;
+  void build_dof_lists();
+  void build_pattern();
+  void build_loads();
+  void build_mass();
+  void apply_fixed_diagonal(linalg::SparseMatrix& matrix, double value) const;
+
+  mesh::Mesh mesh_;
+  mesh::DofMap dofs_;
+  std::vector<char> fixed_;
+  // Global DOF lists, one contiguous block per element set.
+  std::vector<Index> beam_dofs_, cable_dofs_, truss_dofs_, mass_dofs_;
+  std::vector<Index> ground_spring_dofs_, coupled_spring_dofs_;
+  // Value-array positions, element by element, local (row, col) pairs column-major; −1 if fixed.
+  std::vector<int> beam_map_, cable_map_, truss_map_, mass_map_, ground_spring_map_,
+      coupled_spring_map_;
+  std::vector<int> diagonal_position_;
+  linalg::SparseMatrix pattern_;
+  std::vector<double> mass_values_;  // M on pattern_, fixed rows/columns zero
+  VectorX constant_load_;
+  VectorX ramped_load_;
+};
+
+}  // namespace ancat::assembly

@@ -1,0 +1,130 @@
+#include "ancat/assembly/system.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace ancat::assembly {
+namespace {
+
+using mesh::Component;
+using mesh::Mesh;
+using mesh::NodeKind;
+
+/// A small catenary-like structure with every element type: two 6-element wires, three droppers,
+/// a steady arm, a clamp mass, a support spring, a coupled spring and fixed ends.
+Mesh mixed_structure() {
+  Mesh mesh;
+  const double h = 1.0;
+  for (int wire = 0; wire < 2; ++wire)
+    for (int i = 0; i <= 6; ++i)
+      mesh.add_node({NodeKind::ancf, Vec3(h * i, 0.0, 1.1 * wire), Vec3(1.001, 0, 0), wire});
+  const Index arm_root = mesh.add_node({NodeKind::point, Vec3(3.0, 1.0, 0.1), Vec3::UnitX(), 2});
+  const elements::AncfBeamSection contact{1.5e7, 195.0, 1.35}, messenger{1.164e7, 131.7, 1.07};
+  for (int i = 0; i < 6; ++i) {
+    mesh.beams.push_back({elements::AncfBeam(contact, h / 1.001), {i, i + 1}});
+    mesh.beams.push_back({elements::AncfBeam(messenger, h / 1.001), {7 + i, 7 + i + 1}});
+  }
+  for (int i : {1, 3, 5}) mesh.cables.push_back({elements::TensionOnlyCable({1e5, 0.1}, 1.099), {i, 7 + i}});
+  mesh.trusses.push_back({elements::Truss({2e6, 1.0}, 1.0), {3, arm_root}});
+  mesh.masses.push_back({elements::LumpedMass{0.4}, {3}});
+  mesh.ground_springs.push_back({{10, Component::z}, {5e4, 1.1}});
+  mesh.coupled_springs.push_back({{2, Component::y}, {9, Component::y}, {1e3, 0.0}});
+  for (Index node : {Index{0}, Index{6}, Index{7}, Index{13}})
+    for (Component c : {Component::x, Component::y, Component::z}) mesh.fixed.push_back({node, c});
+  for (Component c : {Component::x, Component::y, Component::z}) mesh.fixed.push_back({arm_root, c});
+  mesh.loads.push_back({{4, Component::z}, 120.0, true});
+  return mesh;
+}
+
+VectorX perturbed(const System& system, unsigned seed) {
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  VectorX q = system.initial_coordinates();
+  for (Index i = 0; i < q.size(); ++i)
+    if (!system.fixed_mask()[static_cast<std::size_t>(i)]) q(i) += 0.01 * unit(generator);
+  return q;
+}
+
+TEST(System, TangentMatchesCentralDifferencesOfResidual) {
+  const Mesh mesh = mixed_structure();
+  const System system(mesh, mesh::number_dofs_along_track(mesh));
+  const VectorX q = perturbed(system, 4);
+  VectorX residual;
+  linalg::SparseMatrix tangent;
+  system.residual_and_tangent(q, 0.7, residual, tangent);
+  const Eigen::MatrixXd analytic(tangent);
+  Eigen::MatrixXd fd(system.dof_count(), system.dof_count());
+  for (Index j = 0; j < system.dof_count(); ++j) {
+    VectorX plus = q, minus = q, r_plus, r_minus;
+    const double step = 1e-7;
+    plus(j) += step;
+    minus(j) -= step;
+    system.residual(plus, 0.7, r_plus);
+    system.residual(minus, 0.7, r_minus);
+    fd.col(j) = (r_plus - r_minus) / (2 * step);
+    if (system.fixed_mask()[static_cast<std::size_t>(j)]) {  // eliminated DOF: unit column
+      fd.col(j).setZero();
+      fd(j, j) = 1.0;
+    }
+  }
+  EXPECT_LT((analytic - fd).cwiseAbs().maxCoeff() / analytic.cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(System, FixedDofsAreEliminated) {
+  const Mesh mesh = mixed_structure();
+  const System system(mesh, mesh::number_dofs_along_track(mesh));
+  VectorX residual;
+  linalg::SparseMatrix tangent;
+  system.residual_and_tangent(perturbed(system, 2), 1.0, residual, tangent);
+  const Index fixed = system.dofs().dof({0, Component::z});
+  EXPECT_EQ(residual(fixed), 0.0);
+  EXPECT_EQ(tangent.coeff(fixed, fixed), 1.0);
+  EXPECT_EQ(tangent.col(fixed).sum(), 1.0);
+}
+
+TEST(System, MassAndGravityGiveTotalWeight) {
+  const Mesh mesh = mixed_structure();
+  Mesh free_mesh = mesh;
+  free_mesh.fixed.clear();
+  const System system(free_mesh, mesh::number_dofs_along_track(free_mesh));
+  double expected = 0.0;
+  for (const auto& beam : mesh.beams) expected += beam.element.section().mass_per_length * beam.element.unstrained_length();
+  for (const auto& cable : mesh.cables) expected += cable.element.section().mass_per_length * cable.element.unstrained_length();
+  for (const auto& truss : mesh.trusses) expected += truss.element.section().mass_per_length * truss.element.unstrained_length();
+  expected += 0.4;
+  VectorX translation = VectorX::Zero(system.dof_count());
+  for (std::size_t n = 0; n < free_mesh.nodes.size(); ++n) translation(system.dofs().dof(static_cast<Index>(n), 2)) = 1.0;
+  linalg::SparseMatrix mass;
+  system.mass_matrix(mass);
+  EXPECT_NEAR(translation.dot(mass * translation), expected, 1e-12 * expected);
+  EXPECT_NEAR(translation.dot(system.ramped_load()) - 120.0, -standard_gravity * expected, 1e-9);
+}
+
+TEST(System, CombinedMatrixIsLinearInItsFactors) {
+  const Mesh mesh = mixed_structure();
+  const System system(mesh, mesh::number_dofs_along_track(mesh));
+  const VectorX q = perturbed(system, 9);
+  linalg::SparseMatrix k, m, combined;
+  system.combined_matrix(q, 1.0, 0.0, k);
+  system.mass_matrix(m);
+  system.combined_matrix(q, 0.25, 4e7, combined);
+  const Eigen::MatrixXd expected = 0.25 * Eigen::MatrixXd(k) + 4e7 * Eigen::MatrixXd(m);
+  Eigen::MatrixXd difference = Eigen::MatrixXd(combined) - expected;
+  for (Index i = 0; i < system.dof_count(); ++i)
+    if (system.fixed_mask()[static_cast<std::size_t>(i)]) difference(i, i) = 0.0;  // both set to 1
+  EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(System, AlongTrackNumberingIsBanded) {
+  const Mesh mesh = mixed_structure();
+  const System along(mesh, mesh::number_dofs_along_track(mesh));
+  const System in_order(mesh, mesh::number_dofs_in_node_order(mesh));
+  const auto band_along = linalg::bandwidth_of(along.pattern());
+  const auto band_order = linalg::bandwidth_of(in_order.pattern());
+  EXPECT_LE(band_along.lower, 30);
+  EXPECT_GT(band_order.lower, band_along.lower);
+}
+
+}  // namespace
+}  // namespace ancat::assembly

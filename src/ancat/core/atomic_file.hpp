@@ -1,0 +1,14 @@
+#pragma once
+/// \file
+/// Atomic file output: results are never left half-written (write to a temporary, then rename).
+
+#include <filesystem>
+#include <string_view>
+
+namespace ancat::core {
+
+/// Writes `content` to `path` atomically: a temporary file in the same folder is written, flushed
+/// and renamed over `path`. Creates missing parent folders. Throws IoError on failure.
+void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+}  // namespace ancat::core

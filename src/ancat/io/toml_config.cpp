@@ -1,0 +1,162 @@
+#include "ancat/io/toml_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "ancat/core/error.hpp"
+
+namespace ancat::io {
+
+namespace {
+
+std::vector<std::string> split_key(std::string_view key) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= key.size()) {
+    const std::size_t dot = key.find('.', start);
+    const std::size_t end = dot == std::string_view::npos ? key.size() : dot;
+    parts.emplace_back(key.substr(start, end - start));
+    if (dot == std::string_view::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+std::string trim(std::string_view text) {
+  const auto begin = text.find_first_not_of(" \t");
+  if (begin == std::string_view::npos) return {};
+  const auto end = text.find_last_not_of(" \t");
+  return std::string(text.substr(begin, end - begin + 1));
+}
+
+void collect_leaf_keys(const toml::table& table, const std::string& prefix,
+                       std::vector<std::pair<std::string, const toml::node*>>& out) {
+  for (const auto& [name, node] : table) {
+    const std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    if (const toml::table* child = node.as_table())
+      collect_leaf_keys(*child, key, out);
+    else
+      out.emplace_back(key, &node);
+  }
+}
+
+}  // namespace
+
+ConfigDocument ConfigDocument::load(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw core::ConfigError(file.string(), 0, "", "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), file.string(), overrides);
+}
+
+ConfigDocument ConfigDocument::parse(std::string_view text, std::string source_name,
+                                     const std::vector<std::string>& overrides) {
+  ConfigDocument document;
+  document.source_ = std::move(source_name);
+  try {
+    document.table_ = toml::parse(text, document.source_);
+  } catch (const toml::parse_error& error) {
+    throw core::ConfigError(document.source_, static_cast<int>(error.source().begin.line), "",
+                            std::string(error.description()));
+  }
+  for (const std::string& assignment : overrides) document.apply_override(assignment);
+  document.overrides_ = overrides;
+  return document;
+}
+
+void ConfigDocument::apply_override(const std::string& assignment) {
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw core::ConfigError("--set", 0, assignment, "expected key=value");
+  const std::string key = trim(std::string_view(assignment).substr(0, equals));
+  const std::string value_text = trim(std::string_view(assignment).substr(equals + 1));
+  const std::vector<std::string> parts = split_key(key);
+  for (const std::string& part : parts)
+    if (part.empty()) throw core::ConfigError("--set", 0, key, "empty component in key path");
+
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + value_text);
+  } catch (const toml::parse_error&) {
+    parsed.insert_or_assign("value", value_text);  // a bare word is a string
+  }
+  toml::table* table = &table_;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    toml::node* child = table->get(parts[i]);
+    if (!child) {
+      table->insert_or_assign(parts[i], toml::table{});
+      child = table->get(parts[i]);
+    }
+    table = child->as_table();
+    if (!table) throw core::ConfigError("--set", 0, key, "'" + parts[i] + "' is a value, not a table");
+  }
+  table->insert_or_assign(parts.back(), *parsed.get("value"));
+  overridden_keys_.insert(key);
+}
+
+const toml::node* ConfigDocument::find(std::string_view key) const {
+  return table_.at_path(key).node();
+}
+
+bool ConfigDocument::contains(std::string_view key) const { return find(key) != nullptr; }
+
+void ConfigDocument::fail(std::string_view key, std::string reason) const {
+  const std::string key_string(key);
+  if (overridden_keys_.count(key_string)) throw core::ConfigError("--set", 0, key_string, std::move(reason));
+  const toml::node* node = find(key);
+  const int line = node ? static_cast<int>(node->source().begin.line) : 0;
+  throw core::ConfigError(source_, line, key_string, std::move(reason));
+}
+
+double ConfigDocument::number(std::string_view key, double fallback) const {
+  const toml::node* node = find(key);
+  if (!node) return fallback;
+  if (const auto* value = node->as_floating_point()) {
+    if (!std::isfinite(value->get())) fail(key, "must be a finite number");
+    return value->get();
+  }
+  if (const auto* value = node->as_integer()) return static_cast<double>(value->get());
+  fail(key, "expected a number");
+}
+
+int ConfigDocument::integer(std::string_view key, int fallback) const {
+  const toml::node* node = find(key);
+  if (!node) return fallback;
+  const auto* value = node->as_integer();
+  if (!value) fail(key, "expected an integer");
+  if (value->get() < std::numeric_limits<int>::min() || value->get() > std::numeric_limits<int>::max())
+    fail(key, "integer out of range");
+  return static_cast<int>(value->get());
+}
+
+bool ConfigDocument::boolean(std::string_view key, bool fallback) const {
+  const toml::node* node = find(key);
+  if (!node) return fallback;
+  const auto* value = node->as_boolean();
+  if (!value) fail(key, "expected true or false");
+  return value->get();
+}
+
+std::string ConfigDocument::string(std::string_view key, std::string fallback) const {
+  const toml::node* node = find(key);
+  if (!node) return fallback;
+  const auto* value = node->as_string();
+  if (!value) fail(key, "expected a string");
+  return value->get();
+}
+
+void ConfigDocument::reject_unknown_keys(const std::set<std::string>& known) const {
+  std::vector<std::pair<std::string, const toml::node*>> leaves;
+  collect_leaf_keys(table_, "", leaves);
+  std::stable_sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
+    return a.second->source().begin.line < b.second->source().begin.line;
+  });
+  for (const auto& [key, node] : leaves)
+    if (!known.count(key)) fail(key, "unknown key");
+}
+
+}  // namespace ancat::io

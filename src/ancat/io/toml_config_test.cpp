@@ -1,0 +1,78 @@
+#include "ancat/io/toml_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ancat/core/error.hpp"
+#include "ancat/io/wire_config.hpp"
+
+namespace ancat::io {
+namespace {
+
+TEST(ConfigDocument, ReadsTypedValuesAndFallbacks) {
+  const ConfigDocument doc = ConfigDocument::parse("[wire]\ntension_N = 20000\nname = \"cw\"\n", "t.toml");
+  EXPECT_DOUBLE_EQ(doc.number("wire.tension_N", 0.0), 20000.0);
+  EXPECT_DOUBLE_EQ(doc.number("wire.missing", 3.5), 3.5);
+  EXPECT_EQ(doc.string("wire.name", ""), "cw");
+}
+
+TEST(ConfigDocument, OverridesReplaceAndCreateKeys) {
+  const ConfigDocument doc = ConfigDocument::parse("[wire]\ntension_N = 20000\n", "t.toml",
+                                                   {"wire.tension_N=15000", "mesh.element_count = 40", "solver.kind=banded_lu"});
+  EXPECT_DOUBLE_EQ(doc.number("wire.tension_N", 0.0), 15000.0);
+  EXPECT_EQ(doc.integer("mesh.element_count", 0), 40);
+  EXPECT_EQ(doc.string("solver.kind", ""), "banded_lu");
+}
+
+TEST(ConfigDocument, ErrorsNameFileLineAndKey) {
+  const ConfigDocument doc = ConfigDocument::parse("[wire]\n\ntension_N = \"high\"\n", "line.toml");
+  try {
+    doc.number("wire.tension_N", 0.0);
+    FAIL() << "expected ConfigError";
+  } catch (const core::ConfigError& error) {
+    EXPECT_EQ(error.file(), "line.toml");
+    EXPECT_EQ(error.line(), 3);
+    EXPECT_EQ(error.key(), "wire.tension_N");
+    EXPECT_STREQ(error.what(), "line.toml:3: wire.tension_N: expected a number");
+  }
+}
+
+TEST(ConfigDocument, SyntaxErrorsAndBadOverridesAreConfigErrors) {
+  EXPECT_THROW(ConfigDocument::parse("[wire\n", "bad.toml"), core::ConfigError);
+  EXPECT_THROW(ConfigDocument::parse("a = 1\n", "t.toml", {"novalue"}), core::ConfigError);
+  EXPECT_THROW(ConfigDocument::parse("a = 1\n", "t.toml", {"a.b=2"}), core::ConfigError);
+  EXPECT_THROW(ConfigDocument::load("/nonexistent/file.toml"), core::ConfigError);
+}
+
+TEST(ConfigDocument, UnknownKeysAreRejectedWithTheirLine) {
+  const ConfigDocument doc = ConfigDocument::parse("[wire]\ntension_N = 1\ntensoin_N = 2\n", "t.toml");
+  try {
+    doc.reject_unknown_keys({"wire.tension_N"});
+    FAIL() << "expected ConfigError";
+  } catch (const core::ConfigError& error) {
+    EXPECT_EQ(error.line(), 3);
+    EXPECT_EQ(error.key(), "wire.tensoin_N");
+  }
+}
+
+TEST(WireConfig, DefaultExampleIsValidAndRangeErrorsPointAtTheKey) {
+  const WireStaticCase c = read_wire_static_case(ConfigDocument::parse(default_wire_example(), "example"));
+  EXPECT_DOUBLE_EQ(c.spec.tension_N, 15000.0);
+  EXPECT_EQ(c.spec.element_count, 100);
+  try {
+    read_wire_static_case(ConfigDocument::parse(default_wire_example(), "example", {"mesh.element_count=7"}));
+    FAIL() << "expected ConfigError";
+  } catch (const core::ConfigError& error) {
+    EXPECT_EQ(error.file(), "--set");
+    EXPECT_EQ(error.key(), "mesh.element_count");
+  }
+  try {
+    read_wire_static_case(ConfigDocument::parse("[wire]\ntension_N = -5\n", "neg.toml"));
+    FAIL() << "expected ConfigError";
+  } catch (const core::ConfigError& error) {
+    EXPECT_EQ(error.line(), 2);
+    EXPECT_EQ(error.key(), "wire.tension_N");
+  }
+}
+
+}  // namespace
+}  // namespace ancat::io

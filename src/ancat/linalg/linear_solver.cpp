@@ -1,0 +1,48 @@
+#include "ancat/linalg/linear_solver.hpp"
+
+#include "ancat/core/error.hpp"
+#include "ancat/linalg/banded_solvers.hpp"
+#include "ancat/linalg/sparse_solvers.hpp"
+
+namespace ancat::linalg {
+
+std::string_view to_string(SolverStatus status) {
+  switch (status) {
+    case SolverStatus::success: return "success";
+    case SolverStatus::not_analyzed: return "not_analyzed";
+    case SolverStatus::pattern_mismatch: return "pattern_mismatch";
+    case SolverStatus::singular: return "singular";
+    case SolverStatus::not_positive_definite: return "not_positive_definite";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(SolverKind kind) {
+  switch (kind) {
+    case SolverKind::banded_cholesky: return "banded_cholesky";
+    case SolverKind::banded_lu: return "banded_lu";
+    case SolverKind::sparse_ldlt: return "sparse_ldlt";
+    case SolverKind::sparse_lu: return "sparse_lu";
+    case SolverKind::automatic: return "automatic";
+  }
+  return "unknown";
+}
+
+std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, MatrixSymmetry symmetry) {
+  const bool symmetric = symmetry == MatrixSymmetry::symmetric_positive_definite;
+  if (kind == SolverKind::automatic)
+    // Benchmark result (docs/adr/0003-linear-solvers.md): banded factorisation wins on
+    // along-track numbered catenary matrices for both symmetric and general matrices.
+    kind = symmetric ? SolverKind::banded_cholesky : SolverKind::banded_lu;
+  ANCAT_ASSERT(symmetric || kind == SolverKind::banded_lu || kind == SolverKind::sparse_lu);
+  switch (kind) {
+    case SolverKind::banded_cholesky: return std::make_unique<BandedCholeskySolver>();
+    case SolverKind::banded_lu: return std::make_unique<BandedLuSolver>();
+    case SolverKind::sparse_ldlt: return std::make_unique<SparseLdltSolver>();
+    case SolverKind::sparse_lu: return std::make_unique<SparseLuSolver>();
+    case SolverKind::automatic: break;
+  }
+  return std::make_unique<BandedLuSolver>();
+}
+
+}  // namespace ancat::linalg

@@ -1,0 +1,65 @@
+#pragma once
+/// \file
+/// Linear-solver interface with Eigen's life cycle: analyse the pattern once, factorise whenever
+/// the values change, solve many times; every phase reports a status instead of throwing.
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "ancat/core/types.hpp"
+#include "ancat/linalg/sparse_matrix.hpp"
+
+namespace ancat::linalg {
+
+/// Outcome of a solver phase.
+enum class SolverStatus {
+  success,            ///< phase completed
+  not_analyzed,       ///< factorize() before analyze(), or solve() before factorize()
+  pattern_mismatch,   ///< the matrix is not the size/shape analysed
+  singular,           ///< zero pivot (LU) or singular matrix
+  not_positive_definite,  ///< Cholesky/LDLᵀ met a non-positive pivot
+};
+
+/// Human-readable name of a status ("success", "singular", ...).
+std::string_view to_string(SolverStatus status);
+
+/// What the caller promises about the matrix. Symmetric solvers read only the lower triangle.
+enum class MatrixSymmetry {
+  symmetric_positive_definite,  ///< K, M, the Newmark iteration matrix with symmetric C
+  general,                      ///< non-symmetric (element-wise Rayleigh damping of the seed paper)
+};
+
+/// Available factorisations.
+enum class SolverKind {
+  banded_cholesky,  ///< LAPACK dpbtrf/dpbtrs on band storage (SPD only)
+  banded_lu,        ///< LAPACK dgbtrf/dgbtrs with partial pivoting (general)
+  sparse_ldlt,      ///< Eigen SimplicialLDLT with AMD ordering (symmetric)
+  sparse_lu,        ///< Eigen SparseLU with COLAMD ordering (general)
+  automatic,        ///< the benchmark winner for the given symmetry (docs/adr/0003)
+};
+
+/// Name of a solver kind as used in configuration files ("banded_cholesky", ...).
+std::string_view to_string(SolverKind kind);
+
+/// Square sparse linear solver A·x = b.
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  /// Analyses the sparsity pattern (ordering, band width, storage); call again if it changes.
+  virtual SolverStatus analyze(const SparseMatrix& matrix) = 0;
+  /// Factorises the values of a matrix with the analysed pattern.
+  virtual SolverStatus factorize(const SparseMatrix& matrix) = 0;
+  /// Solves with the current factors; `solution` may alias nothing else. Size of `rhs` = n.
+  virtual SolverStatus solve(const VectorX& rhs, VectorX& solution) const = 0;
+  /// Status of the last analyze/factorize call.
+  virtual SolverStatus status() const = 0;
+  /// Short name for reports, e.g. "banded_cholesky".
+  virtual std::string name() const = 0;
+};
+
+/// Creates a solver. `automatic` resolves to the fastest measured kind for `symmetry`;
+/// asking for a symmetric factorisation of a general matrix is a programming error.
+std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, MatrixSymmetry symmetry);
+
+}  // namespace ancat::linalg

@@ -1,0 +1,100 @@
+#include "ancat/linalg/linear_solver.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "ancat/linalg/banded_solvers.hpp"
+
+namespace ancat::linalg {
+namespace {
+
+/// Random banded matrix: SPD (diagonally dominant, symmetric) or general (non-symmetric).
+SparseMatrix random_banded(Index n, Index half_band, bool symmetric, unsigned seed) {
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Eigen::Triplet<double, int>> entries;
+  for (Index i = 0; i < n; ++i) {
+    entries.emplace_back(static_cast<int>(i), static_cast<int>(i), 4.0 * static_cast<double>(half_band) + 1.0);
+    for (Index j = std::max<Index>(0, i - half_band); j < i; ++j) {
+      const double value = unit(generator);
+      entries.emplace_back(static_cast<int>(i), static_cast<int>(j), value);
+      entries.emplace_back(static_cast<int>(j), static_cast<int>(i), symmetric ? value : unit(generator));
+    }
+  }
+  SparseMatrix matrix(n, n);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  matrix.makeCompressed();
+  return matrix;
+}
+
+struct Case {
+  SolverKind kind;
+  MatrixSymmetry symmetry;
+};
+
+class LinearSolverTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(LinearSolverTest, SolvesToRoundOffAndRefactorises) {
+  const Case c = GetParam();
+  const bool symmetric = c.symmetry == MatrixSymmetry::symmetric_positive_definite;
+  SparseMatrix matrix = random_banded(300, 7, symmetric, 3);
+  auto solver = make_linear_solver(c.kind, c.symmetry);
+  ASSERT_EQ(solver->analyze(matrix), SolverStatus::success);
+  for (int round = 0; round < 2; ++round) {
+    ASSERT_EQ(solver->factorize(matrix), SolverStatus::success) << solver->name();
+    const VectorX expected = VectorX::LinSpaced(matrix.rows(), -1.0, 2.0);
+    const VectorX rhs = matrix * expected;
+    VectorX solution;
+    ASSERT_EQ(solver->solve(rhs, solution), SolverStatus::success);
+    EXPECT_LT((solution - expected).cwiseAbs().maxCoeff(), 1e-12) << solver->name();
+    // New values on the same pattern: factorise again without a new analysis.
+    matrix *= 2.0;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Kinds, LinearSolverTest,
+    ::testing::Values(Case{SolverKind::banded_cholesky, MatrixSymmetry::symmetric_positive_definite},
+                      Case{SolverKind::sparse_ldlt, MatrixSymmetry::symmetric_positive_definite},
+                      Case{SolverKind::banded_lu, MatrixSymmetry::symmetric_positive_definite},
+                      Case{SolverKind::banded_lu, MatrixSymmetry::general},
+                      Case{SolverKind::sparse_lu, MatrixSymmetry::general},
+                      Case{SolverKind::automatic, MatrixSymmetry::general},
+                      Case{SolverKind::automatic, MatrixSymmetry::symmetric_positive_definite}));
+
+TEST(BandedSolvers, ReportTheBandwidthOfThePattern) {
+  const SparseMatrix matrix = random_banded(50, 5, false, 1);
+  BandedLuSolver lu;
+  ASSERT_EQ(lu.analyze(matrix), SolverStatus::success);
+  EXPECT_EQ(lu.bandwidth().lower, 5);
+  EXPECT_EQ(lu.bandwidth().upper, 5);
+  BandedCholeskySolver cholesky;
+  ASSERT_EQ(cholesky.analyze(random_banded(50, 3, true, 1)), SolverStatus::success);
+  EXPECT_EQ(cholesky.half_bandwidth(), 3);
+}
+
+TEST(BandedSolvers, StatusReportsMisuseAndIndefiniteMatrices) {
+  BandedCholeskySolver cholesky;
+  SparseMatrix matrix = random_banded(20, 2, true, 5);
+  VectorX x;
+  EXPECT_EQ(cholesky.factorize(matrix), SolverStatus::not_analyzed);
+  EXPECT_EQ(cholesky.solve(VectorX::Ones(20), x), SolverStatus::not_analyzed);
+  ASSERT_EQ(cholesky.analyze(matrix), SolverStatus::success);
+  matrix.coeffRef(7, 7) = -100.0;
+  EXPECT_EQ(cholesky.factorize(matrix), SolverStatus::not_positive_definite);
+  BandedLuSolver lu;
+  SparseMatrix singular = random_banded(20, 2, false, 5);
+  singular.coeffs().setZero();
+  ASSERT_EQ(lu.analyze(singular), SolverStatus::success);
+  EXPECT_EQ(lu.factorize(singular), SolverStatus::singular);
+  EXPECT_EQ(lu.factorize(random_banded(21, 2, false, 5)), SolverStatus::pattern_mismatch);
+}
+
+TEST(SparseMatrixHelpers, AsymmetryMeasure) {
+  EXPECT_EQ(relative_asymmetry(random_banded(30, 3, true, 2)), 0.0);
+  EXPECT_GT(relative_asymmetry(random_banded(30, 3, false, 2)), 0.01);
+}
+
+}  // namespace
+}  // namespace ancat::linalg

@@ -1,0 +1,60 @@
+#include "ancat/mesh/dof_map.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ancat/mesh/wire_mesh.hpp"
+
+namespace ancat::mesh {
+namespace {
+
+/// Two parallel wires created one after the other, joined by a bar every 5th node.
+Mesh two_wires(int nodes_per_wire) {
+  Mesh mesh;
+  for (int wire = 0; wire < 2; ++wire)
+    for (int i = 0; i < nodes_per_wire; ++i)
+      mesh.add_node({NodeKind::ancf, Vec3(0.5 * i, 0.0, 1.2 * wire), Vec3::UnitX(), wire});
+  const elements::AncfBeamSection section{1e7, 150.0, 1.0};
+  for (int wire = 0; wire < 2; ++wire)
+    for (int i = 0; i + 1 < nodes_per_wire; ++i)
+      mesh.beams.push_back({elements::AncfBeam(section, 0.5), {wire * nodes_per_wire + i, wire * nodes_per_wire + i + 1}});
+  for (int i = 0; i < nodes_per_wire; i += 5)
+    mesh.cables.push_back({elements::TensionOnlyCable({1e5, 0.1}, 1.2), {i, nodes_per_wire + i}});
+  return mesh;
+}
+
+TEST(DofMap, AlongTrackNumberingInterleavesWires) {
+  const Mesh mesh = two_wires(40);
+  const DofMap along = number_dofs_along_track(mesh);
+  EXPECT_EQ(along.dof_count(), 2 * 40 * 6);
+  // Node i of wire 0 and node i of wire 1 are neighbours in the numbering.
+  EXPECT_EQ(along.dof(40 + 7, 0) - along.dof(7, 0), 6);
+  EXPECT_EQ(along.dof({3, Component::slope_z}), along.dof(3, 0) + 5);
+  const DofMap in_order = number_dofs_in_node_order(mesh);
+  EXPECT_EQ(in_order.dof(40, 0), 240);
+}
+
+TEST(DofMap, InitialCoordinatesCarryPositionsAndSlopes) {
+  const Mesh mesh = two_wires(4);
+  const DofMap dofs = number_dofs_along_track(mesh);
+  const VectorX q = initial_coordinates(mesh, dofs);
+  EXPECT_DOUBLE_EQ(q(dofs.dof(5, 2)), 1.2);
+  EXPECT_DOUBLE_EQ(q(dofs.dof(5, 0)), 0.5);
+  EXPECT_DOUBLE_EQ(q(dofs.dof(5, 3)), 1.0);
+}
+
+TEST(WireMesh, StretchGivesTheDesignTension) {
+  const double lambda = stretch_for_tension(15000.0, 1.2e7);
+  EXPECT_NEAR(1.2e7 * 0.5 * (lambda * lambda - 1.0) * lambda, 15000.0, 1e-8);
+  model::WireSpec spec;
+  spec.element_count = 10;
+  const Mesh mesh = discretize_wire(spec);
+  EXPECT_EQ(mesh.nodes.size(), 11u);
+  EXPECT_EQ(mesh.beams.size(), 10u);
+  double total_unstrained = 0.0;
+  for (const auto& beam : mesh.beams) total_unstrained += beam.element.unstrained_length();
+  EXPECT_NEAR(total_unstrained * lambda, spec.span_length_m, 1e-12);
+  EXPECT_EQ(wire_node_nearest(spec, 24.0), 5);
+}
+
+}  // namespace
+}  // namespace ancat::mesh

@@ -1,0 +1,11 @@
+# Cross-module verification against analytic references (docs/architecture §6).
+ancat_test(ancat_verification_test
+  SOURCES verification/cable_sag_test.cpp verification/beam_statics_test.cpp verification/tensioned_beam_modal_test.cpp
+  DEPENDS ancat::statics LABEL verification)
+
+if(ANCAT_BUILD_APPS)
+  # Command-line behaviour: help, version, exit codes, one-line errors.
+  add_test(NAME cli.behaviour COMMAND ${CMAKE_COMMAND} -E env ANCAT=$<TARGET_FILE:ancat>
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.behaviour PROPERTIES LABELS integration)
+endif()
