@@ -14,11 +14,14 @@ namespace {
 
 using namespace ancat;
 
+assembly::System make_line_system() {
+  mesh::Mesh mesh = bench::two_wire_line(1000.0, 0.1);
+  mesh::DofMap dofs = mesh::number_dofs_along_track(mesh);
+  return assembly::System(std::move(mesh), std::move(dofs));
+}
+
 struct LineFixture {
-  LineFixture(bool along_track)
-      : system(bench::two_wire_line(1000.0, 0.1),
-               along_track ? mesh::number_dofs_along_track(bench::two_wire_line(1000.0, 0.1))
-                           : mesh::number_dofs_in_node_order(bench::two_wire_line(1000.0, 0.1))) {
+  LineFixture() : system(make_line_system()) {
     q = system.initial_coordinates();
     system.combined_matrix(q, 1.0, 1.0 / (0.25 * 1e-4 * 1e-4), matrix);
   }
@@ -28,7 +31,7 @@ struct LineFixture {
 };
 
 LineFixture& line() {
-  static LineFixture fixture(true);
+  static LineFixture fixture;
   return fixture;
 }
 
@@ -67,7 +70,8 @@ void BM_LineFactorize(benchmark::State& state) {
   auto solver = linalg::make_linear_solver(kind, symmetry_of(kind));
   solver->analyze(f.matrix);
   for (auto _ : state) {
-    if (solver->factorize(f.matrix) != linalg::SolverStatus::success) state.SkipWithError("factorisation failed");
+    if (solver->factorize(f.matrix) != linalg::SolverStatus::success)
+      state.SkipWithError("factorisation failed");
   }
   state.SetLabel(solver->name());
 }

@@ -9,16 +9,18 @@ namespace ancat::bench {
 mesh::Mesh two_wire_line(double length_m, double element_length_m, double dropper_spacing_m) {
   mesh::Mesh mesh;
   const int elements = static_cast<int>(std::lround(length_m / element_length_m));
-  const double heights[2] = {5.3, 6.5};                        // contact, messenger (m)
+  const double heights[2] = {5.3, 6.5};  // contact, messenger (m)
   const elements::AncfBeamSection sections[2] = {{1.5e7, 195.0, 1.35}, {1.164e7, 131.7, 1.07}};
   const double tensions[2] = {20000.0, 16000.0};
   for (int wire = 0; wire < 2; ++wire) {
     const double lambda = mesh::stretch_for_tension(tensions[wire], sections[wire].axial_stiffness);
     const Index first = static_cast<Index>(mesh.nodes.size());
     for (int i = 0; i <= elements; ++i)
-      mesh.add_node({mesh::NodeKind::ancf, Vec3(i * element_length_m, 0.0, heights[wire]), Vec3(lambda, 0, 0), wire});
+      mesh.add_node(
+          {mesh::NodeKind::ancf, Vec3(i * element_length_m, 0.0, heights[wire]), Vec3(lambda, 0, 0), wire});
     for (int i = 0; i < elements; ++i)
-      mesh.beams.push_back({elements::AncfBeam(sections[wire], element_length_m / lambda), {first + i, first + i + 1}});
+      mesh.beams.push_back(
+          {elements::AncfBeam(sections[wire], element_length_m / lambda), {first + i, first + i + 1}});
     for (int c = 0; c < 3; ++c) {
       mesh.fixed.push_back({first, static_cast<mesh::Component>(c)});
       mesh.fixed.push_back({first + elements, static_cast<mesh::Component>(c)});

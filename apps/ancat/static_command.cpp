@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <numbers>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "ancat/core/error.hpp"
 #include "ancat/core/version.hpp"
@@ -32,11 +32,14 @@ double tensioned_beam_frequency(const model::WireSpec& s, int n) {
 StaticCommandOptions& add_static_command(CLI::App& app) {
   static StaticCommandOptions options;
   CLI::App* command = app.add_subcommand(
-      "static", "Static equilibrium and natural frequencies of a tensioned wire (the built-in example "
-                "when FILE is omitted); writes summary.json and geometry.csv");
+      "static",
+      "Static equilibrium and natural frequencies of a tensioned wire (the built-in example "
+      "when FILE is omitted); writes summary.json and geometry.csv");
   command->add_option("FILE", options.file, "TOML input (see examples/tensioned-wire.toml)");
   command->add_option("--out", options.out, "results folder (default results/<file stem>/)");
-  command->add_option("--set", options.overrides, "override a config key by its dotted path, e.g. wire.tension_N=20000")
+  command
+      ->add_option("--set", options.overrides,
+                   "override a config key by its dotted path, e.g. wire.tension_N=20000")
       ->type_name("KEY=VALUE");
   return options;
 }
@@ -44,18 +47,21 @@ StaticCommandOptions& add_static_command(CLI::App& app) {
 int run_static_command(const StaticCommandOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const io::ConfigDocument document =
-      options.file.empty() ? io::ConfigDocument::parse(io::default_wire_example(), "<built-in tensioned-wire>", options.overrides)
+      options.file.empty() ? io::ConfigDocument::parse(io::default_wire_example(),
+                                                       "<built-in tensioned-wire>", options.overrides)
                            : io::ConfigDocument::load(options.file, options.overrides);
   const io::WireStaticCase input = io::read_wire_static_case(document);
   const model::WireSpec& spec = input.spec;
-  const std::string stem = options.file.empty() ? "tensioned-wire" : std::filesystem::path(options.file).stem().string();
+  const std::string stem =
+      options.file.empty() ? "tensioned-wire" : std::filesystem::path(options.file).stem().string();
   const std::filesystem::path out =
       options.out.empty() ? std::filesystem::path("results") / stem : std::filesystem::path(options.out);
 
   mesh::Mesh mesh = mesh::discretize_wire(spec);
   mesh::DofMap dofs = mesh::number_dofs_along_track(mesh);
   const assembly::System system(std::move(mesh), std::move(dofs));
-  const statics::StaticResult state = statics::solve_static(system, system.initial_coordinates(), input.newton);
+  const statics::StaticResult state =
+      statics::solve_static(system, system.initial_coordinates(), input.newton);
 
   fmt::print("ancat {} static: tensioned wire {} m, {} N, {} elements, {} DOF\n", version_string,
              spec.span_length_m, spec.tension_N, spec.element_count, system.dof_count());
@@ -67,15 +73,18 @@ int run_static_command(const StaticCommandOptions& options) {
   summary["command"] = "static";
   summary["input"] = document.source_name();
   summary["overrides"] = document.overrides();
-  summary["settings"] = {{"span_length_m", spec.span_length_m}, {"tension_N", spec.tension_N},
+  summary["settings"] = {{"span_length_m", spec.span_length_m},
+                         {"tension_N", spec.tension_N},
                          {"mass_per_length_kg_per_m", spec.mass_per_length_kg_per_m},
                          {"axial_stiffness_N", spec.axial_stiffness_N},
                          {"bending_stiffness_Nm2", spec.bending_stiffness_Nm2},
-                         {"element_count", spec.element_count}, {"gravity", spec.gravity},
-                         {"point_load_N", spec.point_load_N}, {"point_load_position_m", spec.point_load_position_m},
+                         {"element_count", spec.element_count},
+                         {"gravity", spec.gravity},
+                         {"point_load_N", spec.point_load_N},
+                         {"point_load_position_m", spec.point_load_position_m},
                          {"linear_solver", std::string(linalg::to_string(input.newton.solver))}};
-  summary["static"] = {{"converged", state.converged}, {"message", state.message},
-                       {"iterations", state.iterations}, {"load_increments", state.load_increments},
+  summary["static"] = {{"converged", state.converged},      {"message", state.message},
+                       {"iterations", state.iterations},    {"load_increments", state.load_increments},
                        {"residual_N", state.residual_norm}, {"linear_solver", state.linear_solver}};
   if (!state.converged) {
     summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -88,8 +97,8 @@ int run_static_command(const StaticCommandOptions& options) {
   const Index middle = last / 2;
   const double span = state.q(map.dof(last, 0)) - state.q(map.dof(0, 0));
   const double sag = -state.q(map.dof(middle, 2));
-  const double parabola = (spec.gravity ? spec.mass_per_length_kg_per_m * standard_gravity : 0.0) * span * span /
-                          (8.0 * spec.tension_N);
+  const double parabola = (spec.gravity ? spec.mass_per_length_kg_per_m * standard_gravity : 0.0) * span *
+                          span / (8.0 * spec.tension_N);
   double max_tension = 0.0;
   for (const auto& beam : system.mesh().beams) {
     elements::AncfBeam::Vector e;
@@ -99,7 +108,9 @@ int run_static_command(const StaticCommandOptions& options) {
   }
   fmt::print("mid-span sag        {:.6f} m   parabola w·L²/(8T) {:.6f} m\n", sag, parabola);
   fmt::print("largest wire force  {:.1f} N (design tension {:.1f} N)\n", max_tension, spec.tension_N);
-  summary["results"] = {{"span_m", span}, {"midspan_sag_m", sag}, {"parabolic_sag_m", parabola},
+  summary["results"] = {{"span_m", span},
+                        {"midspan_sag_m", sag},
+                        {"parabolic_sag_m", parabola},
                         {"max_axial_force_N", max_tension}};
 
   if (spec.mode_count > 0) {
@@ -107,13 +118,15 @@ int run_static_command(const StaticCommandOptions& options) {
     modal_options.mode_count = spec.mode_count;
     const statics::ModalResult modal = statics::modal_analysis(system, state.q, modal_options);
     if (!modal.converged) throw core::NumericalError(modal.message);
-    fmt::print("natural frequencies about the static state (reference: pinned tensioned beam without sag;\n"
-               "lateral modes follow it, vertical symmetric modes differ by the sag effect)\n");
+    fmt::print(
+        "natural frequencies about the static state (reference: pinned tensioned beam without sag;\n"
+        "lateral modes follow it, vertical symmetric modes differ by the sag effect)\n");
     fmt::print("  mode  ancat (Hz)  beam formula, n = mode pair (Hz)\n");
     nlohmann::json frequencies = nlohmann::json::array();
     for (Index k = 0; k < modal.frequencies_hz.size(); ++k) {
       const int n = static_cast<int>(k / 2) + 1;
-      fmt::print("  {:4d}  {:10.4f}  {:10.4f}\n", k + 1, modal.frequencies_hz(k), tensioned_beam_frequency(spec, n));
+      fmt::print("  {:4d}  {:10.4f}  {:10.4f}\n", k + 1, modal.frequencies_hz(k),
+                 tensioned_beam_frequency(spec, n));
       frequencies.push_back(modal.frequencies_hz(k));
     }
     summary["results"]["frequencies_hz"] = frequencies;

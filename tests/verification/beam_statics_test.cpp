@@ -12,9 +12,9 @@ namespace {
 using mesh::Component;
 
 struct Cantilever {
-  double length = 2.0;            // m
-  double axial_stiffness = 1.5e7; // N
-  double bending_stiffness = 150; // N·m²
+  double length = 2.0;             // m
+  double axial_stiffness = 1.5e7;  // N
+  double bending_stiffness = 150;  // N·m²
   int elements = 4;
 };
 
@@ -25,10 +25,12 @@ mesh::Mesh cantilever_mesh(const Cantilever& c) {
   mesh::Mesh mesh;
   mesh.gravity = Vec3::Zero();
   const double h = c.length / c.elements;
-  for (int i = 0; i <= c.elements; ++i) mesh.add_node({mesh::NodeKind::ancf, Vec3(h * i, 0, 0), Vec3::UnitX(), 0});
+  for (int i = 0; i <= c.elements; ++i)
+    mesh.add_node({mesh::NodeKind::ancf, Vec3(h * i, 0, 0), Vec3::UnitX(), 0});
   for (int i = 0; i < c.elements; ++i)
     mesh.beams.push_back({elements::AncfBeam({c.axial_stiffness, c.bending_stiffness, 1.0}, h), {i, i + 1}});
-  for (Component component : {Component::x, Component::y, Component::z, Component::slope_y, Component::slope_z})
+  for (Component component :
+       {Component::x, Component::y, Component::z, Component::slope_y, Component::slope_z})
     mesh.fixed.push_back({0, component});
   return mesh;
 }

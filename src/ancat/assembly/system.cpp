@@ -19,14 +19,12 @@ Eigen::Matrix<double, N, 1> gather(const VectorX& q, const Index* dofs) {
 }
 
 template <int N>
-void scatter_vector(const Eigen::Matrix<double, N, 1>& f, const Index* dofs, double factor,
-                    VectorX& out) {
+void scatter_vector(const Eigen::Matrix<double, N, 1>& f, const Index* dofs, double factor, VectorX& out) {
   for (int i = 0; i < N; ++i) out(dofs[i]) += factor * f(i);
 }
 
 template <int N>
-void scatter_matrix(const Eigen::Matrix<double, N, N>& k, const int* map, double factor,
-                    double* values) {
+void scatter_matrix(const Eigen::Matrix<double, N, N>& k, const int* map, double factor, double* values) {
   for (int c = 0; c < N; ++c)
     for (int r = 0; r < N; ++r) {
       const int position = map[c * N + r];
@@ -149,8 +147,8 @@ void System::build_loads() {
     if (fixed_[static_cast<std::size_t>(i)]) constant_load_(i) = ramped_load_(i) = 0.0;
 }
 
-void System::accumulate(const VectorX& q, VectorX* force, double stiffness_factor,
-                        double mass_factor, SparseMatrix* matrix) const {
+void System::accumulate(const VectorX& q, VectorX* force, double stiffness_factor, double mass_factor,
+                        SparseMatrix* matrix) const {
   const bool want_matrix = matrix != nullptr;
   const bool want_stiffness = want_matrix && stiffness_factor != 0.0;
   double* values = nullptr;
@@ -205,7 +203,8 @@ void System::accumulate(const VectorX& q, VectorX* force, double stiffness_facto
       (*force)(i) += f(0);
       (*force)(j) += f(1);
     }
-    if (want_stiffness) scatter_matrix<2>(spring.tangent(), &coupled_spring_map_[4 * k], stiffness_factor, values);
+    if (want_stiffness)
+      scatter_matrix<2>(spring.tangent(), &coupled_spring_map_[4 * k], stiffness_factor, values);
   }
   if (force)
     for (Index i = 0; i < dof_count(); ++i)

@@ -72,8 +72,7 @@ class System {
   std::vector<Index> beam_dofs_, cable_dofs_, truss_dofs_, mass_dofs_;
   std::vector<Index> ground_spring_dofs_, coupled_spring_dofs_;
   // Value-array positions, element by element, local (row, col) pairs column-major; −1 if fixed.
-  std::vector<int> beam_map_, cable_map_, truss_map_, mass_map_, ground_spring_map_,
-      coupled_spring_map_;
+  std::vector<int> beam_map_, cable_map_, truss_map_, mass_map_, ground_spring_map_, coupled_spring_map_;
   std::vector<int> diagonal_position_;
   linalg::SparseMatrix pattern_;
   std::vector<double> mass_values_;  // M on pattern_, fixed rows/columns zero

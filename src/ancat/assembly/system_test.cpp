@@ -89,12 +89,16 @@ TEST(System, MassAndGravityGiveTotalWeight) {
   free_mesh.fixed.clear();
   const System system(free_mesh, mesh::number_dofs_along_track(free_mesh));
   double expected = 0.0;
-  for (const auto& beam : mesh.beams) expected += beam.element.section().mass_per_length * beam.element.unstrained_length();
-  for (const auto& cable : mesh.cables) expected += cable.element.section().mass_per_length * cable.element.unstrained_length();
-  for (const auto& truss : mesh.trusses) expected += truss.element.section().mass_per_length * truss.element.unstrained_length();
+  for (const auto& beam : mesh.beams)
+    expected += beam.element.section().mass_per_length * beam.element.unstrained_length();
+  for (const auto& cable : mesh.cables)
+    expected += cable.element.section().mass_per_length * cable.element.unstrained_length();
+  for (const auto& truss : mesh.trusses)
+    expected += truss.element.section().mass_per_length * truss.element.unstrained_length();
   expected += 0.4;
   VectorX translation = VectorX::Zero(system.dof_count());
-  for (std::size_t n = 0; n < free_mesh.nodes.size(); ++n) translation(system.dofs().dof(static_cast<Index>(n), 2)) = 1.0;
+  for (std::size_t n = 0; n < free_mesh.nodes.size(); ++n)
+    translation(system.dofs().dof(static_cast<Index>(n), 2)) = 1.0;
   linalg::SparseMatrix mass;
   system.mass_matrix(mass);
   EXPECT_NEAR(translation.dot(mass * translation), expected, 1e-12 * expected);

@@ -59,8 +59,7 @@ void add_bending_force(const Vector12& e, const HermiteDerivatives<T>& d, const 
 }
 
 template <class T>
-Eigen::Matrix<T, 12, 1> elastic_force(const Vector12& e, const AncfBeamSection& section,
-                                      const T& length) {
+Eigen::Matrix<T, 12, 1> elastic_force(const Vector12& e, const AncfBeamSection& section, const T& length) {
   Eigen::Matrix<T, 12, 1> force = Eigen::Matrix<T, 12, 1>::Zero();
   const GaussRule<5> axial = gauss_5();
   for (std::size_t g = 0; g < 5; ++g) {
@@ -102,8 +101,7 @@ AncfBeam::AncfBeam(const AncfBeamSection& section, double unstrained_length)
   const GaussRule<5> axial = gauss_5();
   for (std::size_t g = 0; g < 5; ++g) axial_points_[g] = hermite_derivatives(axial.points[g], length_);
   const GaussRule<3> bending = gauss_3();
-  for (std::size_t g = 0; g < 3; ++g)
-    bending_points_[g] = hermite_derivatives(bending.points[g], length_);
+  for (std::size_t g = 0; g < 3; ++g) bending_points_[g] = hermite_derivatives(bending.points[g], length_);
 }
 
 AncfBeam::Vector AncfBeam::internal_force(const Vector& e) const {
@@ -163,8 +161,7 @@ void AncfBeam::internal_force_and_tangent(const Vector& e, Vector& force, Matrix
     stiffness.noalias() += (scale * 48.0 * f * inv_aa5) * u * u.transpose();
     const Eigen::Matrix4d cross = s1 * s2.transpose() + s2 * s1.transpose();
     const Eigen::Matrix4d p = (2.0 * bb * inv_aa3 - 6.0 * f * inv_aa4) * s1 * s1.transpose() +
-                              (2.0 * aa * inv_aa3) * s2 * s2.transpose() -
-                              (2.0 * ab * inv_aa3) * cross;
+                              (2.0 * aa * inv_aa3) * s2 * s2.transpose() - (2.0 * ab * inv_aa3) * cross;
     add_kronecker_identity(scale * p, stiffness);
   }
 }
@@ -207,9 +204,9 @@ double AncfBeam::strain_energy(const Vector& e) const {
 AncfBeam::Matrix AncfBeam::mass() const {
   const double l = length_;
   Eigen::Matrix4d p;
-  p << 13.0 / 35.0, 11.0 * l / 210.0, 9.0 / 70.0, -13.0 * l / 420.0,  //
+  p << 13.0 / 35.0, 11.0 * l / 210.0, 9.0 / 70.0, -13.0 * l / 420.0,      //
       11.0 * l / 210.0, l * l / 105.0, 13.0 * l / 420.0, -l * l / 140.0,  //
-      9.0 / 70.0, 13.0 * l / 420.0, 13.0 / 35.0, -11.0 * l / 210.0,     //
+      9.0 / 70.0, 13.0 * l / 420.0, 13.0 / 35.0, -11.0 * l / 210.0,       //
       -13.0 * l / 420.0, -l * l / 140.0, -11.0 * l / 210.0, l * l / 105.0;
   Matrix m = Matrix::Zero();
   add_kronecker_identity(section_.mass_per_length * l * p, m);
@@ -245,8 +242,7 @@ Vec3 AncfBeam::position(const Vector& e, double xi) const {
   return r;
 }
 
-AncfBeam::Vector AncfBeam::straight_configuration(const Vec3& start, const Vec3& direction,
-                                                  double length) {
+AncfBeam::Vector AncfBeam::straight_configuration(const Vec3& start, const Vec3& direction, double length) {
   Vector e;
   e << start, direction, start + length * direction, direction;
   return e;

@@ -48,9 +48,9 @@ HermiteDerivatives<T> hermite_derivatives(double xi, const T& length) {
 /// ANCF cable/beam element: internal force, analytic tangent, ∂(force)/∂L0, consistent mass, gravity.
 class AncfBeam {
  public:
-  static constexpr int dof_count = 12;                  ///< r_A, r'_A, r_B, r'_B
-  using Vector = Eigen::Matrix<double, 12, 1>;          ///< element DOF vector
-  using Matrix = Eigen::Matrix<double, 12, 12>;         ///< element matrix
+  static constexpr int dof_count = 12;           ///< r_A, r'_A, r_B, r'_B
+  using Vector = Eigen::Matrix<double, 12, 1>;   ///< element DOF vector
+  using Matrix = Eigen::Matrix<double, 12, 12>;  ///< element matrix
 
   /// Element of unstrained length `unstrained_length` (m, > 0) with the given section.
   AncfBeam(const AncfBeamSection& section, double unstrained_length);

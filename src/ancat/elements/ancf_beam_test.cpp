@@ -26,7 +26,9 @@ AncfBeam::Vector curved_stretched_state(unsigned seed) {
   return e;
 }
 
-AncfBeamSection contact_wire() { return {1.5e7, 195.0, 1.35}; }
+AncfBeamSection contact_wire() {
+  return {1.5e7, 195.0, 1.35};
+}
 
 class AncfBeamTangent : public ::testing::TestWithParam<AncfBeamSection> {};
 
@@ -34,7 +36,8 @@ TEST_P(AncfBeamTangent, MatchesCentralDifferencesOfForce) {
   const AncfBeam beam(GetParam(), kLength);
   for (unsigned seed = 1; seed <= 5; ++seed) {
     const AncfBeam::Vector e = curved_stretched_state(seed);
-    const auto fd = central_jacobian<12>([&](const AncfBeam::Vector& x) { return beam.internal_force(x); }, e);
+    const auto fd =
+        central_jacobian<12>([&](const AncfBeam::Vector& x) { return beam.internal_force(x); }, e);
     const AncfBeam::Matrix analytic = beam.tangent(e);
     EXPECT_LT(relative_error(analytic, fd), 1e-6) << "seed " << seed;
     EXPECT_LT(relative_error(analytic, AncfBeam::Matrix(analytic.transpose())), 1e-12);
@@ -61,21 +64,22 @@ TEST_P(AncfBeamTangent, LengthDerivativeMatchesCentralDifferences) {
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const AncfBeam::Vector e = curved_stretched_state(seed);
     const double h = 1e-6 * kLength;
-    const AncfBeam::Vector fd =
-        (AncfBeam(section, kLength + h).internal_force(e) - AncfBeam(section, kLength - h).internal_force(e)) /
-        (2.0 * h);
+    const AncfBeam::Vector fd = (AncfBeam(section, kLength + h).internal_force(e) -
+                                 AncfBeam(section, kLength - h).internal_force(e)) /
+                                (2.0 * h);
     EXPECT_LT(relative_error(beam.internal_force_length_derivative(e), fd), 1e-6) << "seed " << seed;
   }
   const Vec3 g(0.0, 0.0, -9.81);
   const double h = 1e-6;
   const AncfBeam::Vector fd_gravity =
-      (AncfBeam(section, kLength + h).gravity_force(g) - AncfBeam(section, kLength - h).gravity_force(g)) / (2.0 * h);
+      (AncfBeam(section, kLength + h).gravity_force(g) - AncfBeam(section, kLength - h).gravity_force(g)) /
+      (2.0 * h);
   EXPECT_LT(relative_error(beam.gravity_force_length_derivative(g), fd_gravity), 1e-8);
 }
 
 INSTANTIATE_TEST_SUITE_P(Sections, AncfBeamTangent,
-                         ::testing::Values(contact_wire(),                   // axial + bending
-                                           AncfBeamSection{1.5e7, 0.0, 1.0},  // axial only
+                         ::testing::Values(contact_wire(),                      // axial + bending
+                                           AncfBeamSection{1.5e7, 0.0, 1.0},    // axial only
                                            AncfBeamSection{0.0, 195.0, 1.0}));  // bending only
 
 TEST(AncfBeam, TangentMatchesFiniteDifferencesOnStraightWire) {

@@ -5,7 +5,9 @@
 namespace ancat::elements {
 
 namespace {
-Vec3 axis(const AxialBar::Vector& e) { return e.segment<3>(3) - e.segment<3>(0); }
+Vec3 axis(const AxialBar::Vector& e) {
+  return e.segment<3>(3) - e.segment<3>(0);
+}
 }  // namespace
 
 AxialBar::AxialBar(const BarSection& section, double unstrained_length)
@@ -13,9 +15,13 @@ AxialBar::AxialBar(const BarSection& section, double unstrained_length)
   ANCAT_ASSERT(unstrained_length > 0.0);
 }
 
-double AxialBar::current_length(const Vector& e) const { return axis(e).norm(); }
+double AxialBar::current_length(const Vector& e) const {
+  return axis(e).norm();
+}
 
-double AxialBar::strain(const Vector& e) const { return current_length(e) / length_ - 1.0; }
+double AxialBar::strain(const Vector& e) const {
+  return current_length(e) / length_ - 1.0;
+}
 
 AxialBar::Matrix AxialBar::mass() const {
   return Matrix::Identity() * (0.5 * section_.mass_per_length * length_);
@@ -68,9 +74,15 @@ AxialLaw Truss::law(const Vector& e) const {
   return {k * strain(e), k};
 }
 
-double Truss::axial_force(const Vector& e) const { return law(e).force; }
-Truss::Vector Truss::internal_force(const Vector& e) const { return force_for(e, law(e)); }
-Truss::Matrix Truss::tangent(const Vector& e) const { return tangent_for(e, law(e)); }
+double Truss::axial_force(const Vector& e) const {
+  return law(e).force;
+}
+Truss::Vector Truss::internal_force(const Vector& e) const {
+  return force_for(e, law(e));
+}
+Truss::Matrix Truss::tangent(const Vector& e) const {
+  return tangent_for(e, law(e));
+}
 Truss::Vector Truss::internal_force_length_derivative(const Vector& e) const {
   return length_derivative_for(e, law(e));
 }
@@ -87,7 +99,9 @@ AxialLaw TensionOnlyCable::law(const Vector& e) const {
   return {k * eps, k};
 }
 
-double TensionOnlyCable::axial_force(const Vector& e) const { return law(e).force; }
+double TensionOnlyCable::axial_force(const Vector& e) const {
+  return law(e).force;
+}
 TensionOnlyCable::Vector TensionOnlyCable::internal_force(const Vector& e) const {
   return force_for(e, law(e));
 }

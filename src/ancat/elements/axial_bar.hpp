@@ -26,9 +26,9 @@ struct AxialLaw {
 /// Shared kinematics and matrices of two-node axial elements; `Law` maps strain to AxialLaw.
 class AxialBar {
  public:
-  static constexpr int dof_count = 6;             ///< r_A, r_B
-  using Vector = Eigen::Matrix<double, 6, 1>;     ///< element DOF vector
-  using Matrix = Eigen::Matrix<double, 6, 6>;     ///< element matrix
+  static constexpr int dof_count = 6;          ///< r_A, r_B
+  using Vector = Eigen::Matrix<double, 6, 1>;  ///< element DOF vector
+  using Matrix = Eigen::Matrix<double, 6, 6>;  ///< element matrix
 
   /// Bar of unstrained length L0 (m, > 0).
   AxialBar(const BarSection& section, double unstrained_length);

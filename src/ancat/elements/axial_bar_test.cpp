@@ -10,7 +10,7 @@ namespace {
 using testing::central_jacobian;
 using testing::relative_error;
 
-constexpr double kLength = 1.3;  // m
+constexpr double kLength = 1.3;          // m
 const BarSection kDropper{1.3e5, 0.11};  // EA (N), ρA (kg/m): 10 mm² bronze-like dropper
 
 /// Bar state along a skew axis with strain `strain` and a small lateral offset.
@@ -26,7 +26,8 @@ TEST(Truss, TangentMatchesCentralDifferencesInTensionAndCompression) {
   const Truss truss(kDropper, kLength);
   for (double strain : {2e-3, -1.5e-3}) {
     const AxialBar::Vector e = state_with_strain(strain);
-    const auto fd = central_jacobian<6>([&](const AxialBar::Vector& x) { return truss.internal_force(x); }, e);
+    const auto fd =
+        central_jacobian<6>([&](const AxialBar::Vector& x) { return truss.internal_force(x); }, e);
     EXPECT_LT(relative_error(truss.tangent(e), fd), 1e-6) << "strain " << strain;
     EXPECT_NEAR(truss.axial_force(e), kDropper.axial_stiffness * strain, 1e-9);
   }
@@ -36,7 +37,8 @@ TEST(Truss, LengthDerivativeMatchesCentralDifferences) {
   const AxialBar::Vector e = state_with_strain(1e-3);
   const double h = 1e-7;
   const AxialBar::Vector fd =
-      (Truss(kDropper, kLength + h).internal_force(e) - Truss(kDropper, kLength - h).internal_force(e)) / (2 * h);
+      (Truss(kDropper, kLength + h).internal_force(e) - Truss(kDropper, kLength - h).internal_force(e)) /
+      (2 * h);
   EXPECT_LT(relative_error(Truss(kDropper, kLength).internal_force_length_derivative(e), fd), 1e-6);
 }
 
@@ -47,7 +49,8 @@ TEST(TensionOnlyCable, TautCableTangentAndLengthDerivativeMatchCentralDifference
   EXPECT_LT(relative_error(cable.tangent(e), fd), 1e-6);
   const double h = 1e-7;
   const AxialBar::Vector fd_length = (TensionOnlyCable(kDropper, kLength + h).internal_force(e) -
-                                      TensionOnlyCable(kDropper, kLength - h).internal_force(e)) / (2 * h);
+                                      TensionOnlyCable(kDropper, kLength - h).internal_force(e)) /
+                                     (2 * h);
   EXPECT_LT(relative_error(cable.internal_force_length_derivative(e), fd_length), 1e-6);
 }
 
@@ -69,7 +72,8 @@ TEST(TensionOnlyCable, TangentIsContinuousAwayFromZeroStrain) {
     for (double strain : {1e-4, -1e-4, 5e-3, -5e-3}) {
       const AxialBar::Vector e = state_with_strain(strain);
       // The analytic tangent equals the difference quotient of the force on either side, ...
-      const auto fd = central_jacobian<6>([&](const AxialBar::Vector& x) { return cable.internal_force(x); }, e, 1e-9);
+      const auto fd =
+          central_jacobian<6>([&](const AxialBar::Vector& x) { return cable.internal_force(x); }, e, 1e-9);
       if (ratio == 0.0 && strain < 0.0) {
         EXPECT_EQ(fd.cwiseAbs().maxCoeff(), 0.0);
       } else {
@@ -98,7 +102,8 @@ TEST(AxialBar, LumpedMassAndGravity) {
   EXPECT_NEAR(g(2) + g(5), -9.81 * total, 1e-14);
   const double h = 1e-6;
   const AxialBar::Vector fd = (Truss(kDropper, kLength + h).gravity_force(Vec3(0, 0, -9.81)) -
-                               Truss(kDropper, kLength - h).gravity_force(Vec3(0, 0, -9.81))) / (2 * h);
+                               Truss(kDropper, kLength - h).gravity_force(Vec3(0, 0, -9.81))) /
+                              (2 * h);
   EXPECT_LT(relative_error(truss.gravity_force_length_derivative(Vec3(0, 0, -9.81)), fd), 1e-8);
 }
 

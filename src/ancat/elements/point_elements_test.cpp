@@ -19,7 +19,8 @@ TEST(CoupledSpring, ForceIsEqualAndOppositeAndTangentMatchesDifferences) {
   EXPECT_DOUBLE_EQ(f(0), 3.0e4 * 0.08);
   EXPECT_DOUBLE_EQ(f(0) + f(1), 0.0);
   const double h = 1e-6;
-  const Eigen::Vector2d column0 = (spring.internal_force(0.5 + h, 0.4) - spring.internal_force(0.5 - h, 0.4)) / (2 * h);
+  const Eigen::Vector2d column0 =
+      (spring.internal_force(0.5 + h, 0.4) - spring.internal_force(0.5 - h, 0.4)) / (2 * h);
   EXPECT_NEAR((column0 - spring.tangent().col(0)).norm(), 0.0, 1e-6 * 3.0e4);
 }
 

@@ -45,7 +45,8 @@ void collect_leaf_keys(const toml::table& table, const std::string& prefix,
 
 }  // namespace
 
-ConfigDocument ConfigDocument::load(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+ConfigDocument ConfigDocument::load(const std::filesystem::path& file,
+                                    const std::vector<std::string>& overrides) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw core::ConfigError(file.string(), 0, "", "cannot open the file");
   std::ostringstream text;
@@ -102,7 +103,9 @@ const toml::node* ConfigDocument::find(std::string_view key) const {
   return table_.at_path(key).node();
 }
 
-bool ConfigDocument::contains(std::string_view key) const { return find(key) != nullptr; }
+bool ConfigDocument::contains(std::string_view key) const {
+  return find(key) != nullptr;
+}
 
 void ConfigDocument::fail(std::string_view key, std::string reason) const {
   const std::string key_string(key);

@@ -18,7 +18,8 @@ class ConfigDocument {
  public:
   /// Parses `file` and applies `overrides` ("a.b.c=value", value in TOML syntax, or a bare
   /// string). Throws core::ConfigError on unreadable files, syntax errors and bad overrides.
-  static ConfigDocument load(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+  static ConfigDocument load(const std::filesystem::path& file,
+                             const std::vector<std::string>& overrides = {});
   /// Parses TOML text named `source_name` (for tests and built-in examples).
   static ConfigDocument parse(std::string_view text, std::string source_name,
                               const std::vector<std::string>& overrides = {});

@@ -16,8 +16,9 @@ TEST(ConfigDocument, ReadsTypedValuesAndFallbacks) {
 }
 
 TEST(ConfigDocument, OverridesReplaceAndCreateKeys) {
-  const ConfigDocument doc = ConfigDocument::parse("[wire]\ntension_N = 20000\n", "t.toml",
-                                                   {"wire.tension_N=15000", "mesh.element_count = 40", "solver.kind=banded_lu"});
+  const ConfigDocument doc =
+      ConfigDocument::parse("[wire]\ntension_N = 20000\n", "t.toml",
+                            {"wire.tension_N=15000", "mesh.element_count = 40", "solver.kind=banded_lu"});
   EXPECT_DOUBLE_EQ(doc.number("wire.tension_N", 0.0), 15000.0);
   EXPECT_EQ(doc.integer("mesh.element_count", 0), 40);
   EXPECT_EQ(doc.string("solver.kind", ""), "banded_lu");

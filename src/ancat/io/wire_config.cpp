@@ -8,12 +8,12 @@ namespace {
 
 linalg::SolverKind solver_kind(const ConfigDocument& document, const char* key) {
   const std::string name = document.string(key, "automatic");
-  for (linalg::SolverKind kind : {linalg::SolverKind::automatic, linalg::SolverKind::banded_cholesky,
-                                  linalg::SolverKind::banded_lu, linalg::SolverKind::sparse_ldlt,
-                                  linalg::SolverKind::sparse_lu})
+  for (linalg::SolverKind kind :
+       {linalg::SolverKind::automatic, linalg::SolverKind::banded_cholesky, linalg::SolverKind::banded_lu,
+        linalg::SolverKind::sparse_ldlt, linalg::SolverKind::sparse_lu})
     if (linalg::to_string(kind) == name) return kind;
-  document.fail(key, "unknown solver '" + name +
-                         "' (automatic, banded_cholesky, banded_lu, sparse_ldlt, sparse_lu)");
+  document.fail(
+      key, "unknown solver '" + name + "' (automatic, banded_cholesky, banded_lu, sparse_ldlt, sparse_lu)");
 }
 
 }  // namespace
@@ -46,7 +46,8 @@ WireStaticCase read_wire_static_case(const ConfigDocument& document) {
   if (!(n.relative_tolerance > 0.0 && n.relative_tolerance < 1e-2))
     document.fail("solver.relative_tolerance", "must be in (0, 0.01)");
   n.max_iterations = document.integer("solver.max_iterations", n.max_iterations);
-  if (n.max_iterations < 1 || n.max_iterations > 1000) document.fail("solver.max_iterations", "must be in [1, 1000]");
+  if (n.max_iterations < 1 || n.max_iterations > 1000)
+    document.fail("solver.max_iterations", "must be in [1, 1000]");
   return c;
 }
 

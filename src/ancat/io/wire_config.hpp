@@ -19,8 +19,8 @@ namespace ancat::io {
 
 /// Everything `ancat static` needs: the wire and the solver settings.
 struct WireStaticCase {
-  model::WireSpec spec;            ///< the structure
-  statics::NewtonOptions newton;   ///< static solver settings
+  model::WireSpec spec;           ///< the structure
+  statics::NewtonOptions newton;  ///< static solver settings
 };
 
 /// Reads and validates the case; throws core::ConfigError naming file, line and key.

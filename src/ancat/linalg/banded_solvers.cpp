@@ -6,10 +6,10 @@ extern "C" {
 void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const int* ldab, int* info);
 void dpbtrs_(const char* uplo, const int* n, const int* kd, const int* nrhs, const double* ab,
              const int* ldab, double* b, const int* ldb, int* info);
-void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab,
-             int* ipiv, int* info);
-void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs,
-             const double* ab, const int* ldab, const int* ipiv, double* b, const int* ldb, int* info);
+void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab, int* ipiv,
+             int* info);
+void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs, const double* ab,
+             const int* ldab, const int* ipiv, double* b, const int* ldb, int* info);
 }
 
 namespace ancat::linalg {
@@ -112,8 +112,7 @@ SolverStatus BandedLuSolver::solve(const VectorX& rhs, VectorX& solution) const 
   const char trans = 'N';
   const int nrhs = 1;
   int info = 0;
-  dgbtrs_(&trans, &n_, &kl_, &ku_, &nrhs, band_.data(), &ldab_, pivots_.data(), solution.data(), &n_,
-          &info);
+  dgbtrs_(&trans, &n_, &kl_, &ku_, &nrhs, band_.data(), &ldab_, pivots_.data(), solution.data(), &n_, &info);
   return info == 0 ? SolverStatus::success : SolverStatus::singular;
 }
 

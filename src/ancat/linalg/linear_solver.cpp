@@ -8,22 +8,32 @@ namespace ancat::linalg {
 
 std::string_view to_string(SolverStatus status) {
   switch (status) {
-    case SolverStatus::success: return "success";
-    case SolverStatus::not_analyzed: return "not_analyzed";
-    case SolverStatus::pattern_mismatch: return "pattern_mismatch";
-    case SolverStatus::singular: return "singular";
-    case SolverStatus::not_positive_definite: return "not_positive_definite";
+    case SolverStatus::success:
+      return "success";
+    case SolverStatus::not_analyzed:
+      return "not_analyzed";
+    case SolverStatus::pattern_mismatch:
+      return "pattern_mismatch";
+    case SolverStatus::singular:
+      return "singular";
+    case SolverStatus::not_positive_definite:
+      return "not_positive_definite";
   }
   return "unknown";
 }
 
 std::string_view to_string(SolverKind kind) {
   switch (kind) {
-    case SolverKind::banded_cholesky: return "banded_cholesky";
-    case SolverKind::banded_lu: return "banded_lu";
-    case SolverKind::sparse_ldlt: return "sparse_ldlt";
-    case SolverKind::sparse_lu: return "sparse_lu";
-    case SolverKind::automatic: return "automatic";
+    case SolverKind::banded_cholesky:
+      return "banded_cholesky";
+    case SolverKind::banded_lu:
+      return "banded_lu";
+    case SolverKind::sparse_ldlt:
+      return "sparse_ldlt";
+    case SolverKind::sparse_lu:
+      return "sparse_lu";
+    case SolverKind::automatic:
+      return "automatic";
   }
   return "unknown";
 }
@@ -36,11 +46,16 @@ std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, MatrixSymmetry
     kind = symmetric ? SolverKind::banded_cholesky : SolverKind::banded_lu;
   ANCAT_ASSERT(symmetric || kind == SolverKind::banded_lu || kind == SolverKind::sparse_lu);
   switch (kind) {
-    case SolverKind::banded_cholesky: return std::make_unique<BandedCholeskySolver>();
-    case SolverKind::banded_lu: return std::make_unique<BandedLuSolver>();
-    case SolverKind::sparse_ldlt: return std::make_unique<SparseLdltSolver>();
-    case SolverKind::sparse_lu: return std::make_unique<SparseLuSolver>();
-    case SolverKind::automatic: break;
+    case SolverKind::banded_cholesky:
+      return std::make_unique<BandedCholeskySolver>();
+    case SolverKind::banded_lu:
+      return std::make_unique<BandedLuSolver>();
+    case SolverKind::sparse_ldlt:
+      return std::make_unique<SparseLdltSolver>();
+    case SolverKind::sparse_lu:
+      return std::make_unique<SparseLuSolver>();
+    case SolverKind::automatic:
+      break;
   }
   return std::make_unique<BandedLuSolver>();
 }

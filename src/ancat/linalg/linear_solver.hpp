@@ -14,10 +14,10 @@ namespace ancat::linalg {
 
 /// Outcome of a solver phase.
 enum class SolverStatus {
-  success,            ///< phase completed
-  not_analyzed,       ///< factorize() before analyze(), or solve() before factorize()
-  pattern_mismatch,   ///< the matrix is not the size/shape analysed
-  singular,           ///< zero pivot (LU) or singular matrix
+  success,                ///< phase completed
+  not_analyzed,           ///< factorize() before analyze(), or solve() before factorize()
+  pattern_mismatch,       ///< the matrix is not the size/shape analysed
+  singular,               ///< zero pivot (LU) or singular matrix
   not_positive_definite,  ///< Cholesky/LDLᵀ met a non-positive pivot
 };
 

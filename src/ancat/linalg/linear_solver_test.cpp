@@ -15,7 +15,8 @@ SparseMatrix random_banded(Index n, Index half_band, bool symmetric, unsigned se
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::vector<Eigen::Triplet<double, int>> entries;
   for (Index i = 0; i < n; ++i) {
-    entries.emplace_back(static_cast<int>(i), static_cast<int>(i), 4.0 * static_cast<double>(half_band) + 1.0);
+    entries.emplace_back(static_cast<int>(i), static_cast<int>(i),
+                         4.0 * static_cast<double>(half_band) + 1.0);
     for (Index j = std::max<Index>(0, i - half_band); j < i; ++j) {
       const double value = unit(generator);
       entries.emplace_back(static_cast<int>(i), static_cast<int>(j), value);

@@ -17,8 +17,7 @@ SolverStatus SparseLdltSolver::factorize(const SparseMatrix& matrix) {
   if (matrix.rows() != n_ || matrix.cols() != n_) return status_ = SolverStatus::pattern_mismatch;
   factorization_.factorize(matrix);
   if (factorization_.info() != Eigen::Success) return status_ = SolverStatus::singular;
-  if ((factorization_.vectorD().array() <= 0.0).any())
-    return status_ = SolverStatus::not_positive_definite;
+  if ((factorization_.vectorD().array() <= 0.0).any()) return status_ = SolverStatus::not_positive_definite;
   factorized_ = true;
   return status_ = SolverStatus::success;
 }

@@ -16,7 +16,8 @@ Mesh two_wires(int nodes_per_wire) {
   const elements::AncfBeamSection section{1e7, 150.0, 1.0};
   for (int wire = 0; wire < 2; ++wire)
     for (int i = 0; i + 1 < nodes_per_wire; ++i)
-      mesh.beams.push_back({elements::AncfBeam(section, 0.5), {wire * nodes_per_wire + i, wire * nodes_per_wire + i + 1}});
+      mesh.beams.push_back(
+          {elements::AncfBeam(section, 0.5), {wire * nodes_per_wire + i, wire * nodes_per_wire + i + 1}});
   for (int i = 0; i < nodes_per_wire; i += 5)
     mesh.cables.push_back({elements::TensionOnlyCable({1e5, 0.1}, 1.2), {i, nodes_per_wire + i}});
   return mesh;

@@ -22,36 +22,36 @@ enum class Component : int { x = 0, y = 1, z = 2, slope_x = 3, slope_y = 4, slop
 
 /// A node with its reference (initial) coordinates.
 struct Node {
-  NodeKind kind = NodeKind::ancf;          ///< DOF layout
-  Vec3 position = Vec3::Zero();            ///< r (m)
-  Vec3 slope = Vec3::UnitX();              ///< r' = ∂r/∂x (–), ANCF nodes only
-  int wire = 0;                            ///< wire/group id (tie-break of along-track numbering)
+  NodeKind kind = NodeKind::ancf;  ///< DOF layout
+  Vec3 position = Vec3::Zero();    ///< r (m)
+  Vec3 slope = Vec3::UnitX();      ///< r' = ∂r/∂x (–), ANCF nodes only
+  int wire = 0;                    ///< wire/group id (tie-break of along-track numbering)
 };
 
 /// A DOF addressed by node and component.
 struct DofRef {
-  Index node = 0;                     ///< node index
-  Component component = Component::x; ///< which coordinate
+  Index node = 0;                      ///< node index
+  Component component = Component::x;  ///< which coordinate
 };
 
 /// An element together with the nodes it connects (in element DOF order).
 template <class Element, int NodeCount>
 struct Placed {
-  Element element;                        ///< element parameters
-  std::array<Index, NodeCount> nodes{};   ///< node indices
+  Element element;                       ///< element parameters
+  std::array<Index, NodeCount> nodes{};  ///< node indices
 };
 
 /// A linear spring from a DOF to ground.
 struct GroundSpringAt {
-  DofRef dof;                        ///< sprung DOF
-  elements::GroundSpring spring;     ///< stiffness and reference value
+  DofRef dof;                     ///< sprung DOF
+  elements::GroundSpring spring;  ///< stiffness and reference value
 };
 
 /// A linear spring between two DOFs.
 struct CoupledSpringAt {
-  DofRef first;                      ///< q_i
-  DofRef second;                     ///< q_j
-  elements::CoupledSpring spring;    ///< stiffness and offset
+  DofRef first;                    ///< q_i
+  DofRef second;                   ///< q_j
+  elements::CoupledSpring spring;  ///< stiffness and offset
 };
 
 /// A nodal force on one DOF (N). Ramped loads are scaled by the load factor during load
@@ -83,6 +83,8 @@ struct Mesh {
 };
 
 /// Number of DOFs of a node kind (3 or 6).
-inline int dofs_per_node(NodeKind kind) { return kind == NodeKind::ancf ? 6 : 3; }
+inline int dofs_per_node(NodeKind kind) {
+  return kind == NodeKind::ancf ? 6 : 3;
+}
 
 }  // namespace ancat::mesh

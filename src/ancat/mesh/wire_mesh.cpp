@@ -36,12 +36,12 @@ Mesh discretize_wire(const model::WireSpec& spec) {
   for (int i = 0; i < n; ++i)
     mesh.beams.push_back({elements::AncfBeam(section, element_length / lambda), {i, i + 1}});
   const Index last = n;
-  mesh.fixed = {{0, Component::x}, {0, Component::y}, {0, Component::z},
-                {last, Component::y}, {last, Component::z}};
+  mesh.fixed = {
+      {0, Component::x}, {0, Component::y}, {0, Component::z}, {last, Component::y}, {last, Component::z}};
   mesh.loads.push_back({{last, Component::x}, spec.tension_N, false});
   if (spec.point_load_N != 0.0)
-    mesh.loads.push_back({{wire_node_nearest(spec, spec.point_load_position_m), Component::z},
-                          spec.point_load_N, true});
+    mesh.loads.push_back(
+        {{wire_node_nearest(spec, spec.point_load_position_m), Component::z}, spec.point_load_N, true});
   mesh.gravity = spec.gravity ? Vec3(0.0, 0.0, -standard_gravity) : Vec3::Zero();
   return mesh;
 }

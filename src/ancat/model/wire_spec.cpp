@@ -20,8 +20,7 @@ std::vector<SpecProblem> validate(const WireSpec& spec) {
     problems.push_back({"wire.tension_N", "must be below 10 % of wire.axial_stiffness_N (small strain)"});
   if (spec.element_count < 2 || spec.element_count % 2 != 0 || spec.element_count > 1000000)
     problems.push_back({"mesh.element_count", "must be an even integer in [2, 1000000]"});
-  if (!std::isfinite(spec.point_load_N))
-    problems.push_back({"load.force_N", "must be a finite number"});
+  if (!std::isfinite(spec.point_load_N)) problems.push_back({"load.force_N", "must be a finite number"});
   if (!(std::isfinite(spec.point_load_position_m) && spec.point_load_position_m >= 0.0 &&
         spec.point_load_position_m <= spec.span_length_m))
     problems.push_back({"load.position_m", "must lie within [0, wire.span_length_m]"});

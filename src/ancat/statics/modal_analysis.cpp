@@ -19,7 +19,8 @@ using linalg::SparseMatrix;
 /// Restriction of a matrix to the free DOFs (rows and columns in `free` order).
 SparseMatrix restrict_to(const SparseMatrix& matrix, const std::vector<Index>& free, Index n) {
   std::vector<int> reduced(static_cast<std::size_t>(n), -1);
-  for (std::size_t k = 0; k < free.size(); ++k) reduced[static_cast<std::size_t>(free[k])] = static_cast<int>(k);
+  for (std::size_t k = 0; k < free.size(); ++k)
+    reduced[static_cast<std::size_t>(free[k])] = static_cast<int>(k);
   std::vector<Eigen::Triplet<double, int>> entries;
   entries.reserve(static_cast<std::size_t>(matrix.nonZeros()));
   for (Index col = 0; col < matrix.outerSize(); ++col)

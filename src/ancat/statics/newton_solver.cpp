@@ -9,7 +9,9 @@ namespace ancat::statics {
 
 namespace {
 
-double infinity_norm(const VectorX& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+double infinity_norm(const VectorX& v) {
+  return v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
+}
 
 /// Factorises the tangent; a symmetric solver that meets an indefinite tangent (e.g. a slack,
 /// buckling state) is replaced by the general LU of the same family.
@@ -26,8 +28,9 @@ class TangentSolver {
     linalg::SolverStatus status = solver_->factorize(tangent);
     if (status == linalg::SolverStatus::not_positive_definite && !general_) {
       const bool sparse = kind_ == linalg::SolverKind::sparse_ldlt;
-      solver_ = linalg::make_linear_solver(sparse ? linalg::SolverKind::sparse_lu : linalg::SolverKind::banded_lu,
-                                           linalg::MatrixSymmetry::general);
+      solver_ =
+          linalg::make_linear_solver(sparse ? linalg::SolverKind::sparse_lu : linalg::SolverKind::banded_lu,
+                                     linalg::MatrixSymmetry::general);
       general_ = true;
       solver_->analyze(tangent);
       status = solver_->factorize(tangent);
@@ -48,8 +51,8 @@ class TangentSolver {
 /// (Crisfield, Non-linear Finite Element Analysis of Solids and Structures, Vol. 1, §9.3):
 /// the full step is kept when |g(1)| ≤ 0.8·|g(0)|, else the root of g in (0, 1) is bracketed by
 /// the Illinois method. Unlike a search on ‖R‖, it is not misled by stiff axial DOFs.
-double line_search(const assembly::System& system, const VectorX& q, const VectorX& step, const VectorX& residual,
-                   double load_factor, VectorX& trial, VectorX& trial_residual) {
+double line_search(const assembly::System& system, const VectorX& q, const VectorX& step,
+                   const VectorX& residual, double load_factor, VectorX& trial, VectorX& trial_residual) {
   const double g0 = step.dot(residual);
   if (!(g0 < 0.0)) return 1.0;  // not a descent direction (indefinite tangent): plain Newton
   auto g = [&](double s) {
@@ -107,8 +110,8 @@ StaticResult solve_static(const assembly::System& system, const VectorX& q_start
   // Round-off floor of the residual: about 100 ε·max|K_ii|·max(‖q‖∞, 1 m), which exceeds a
   // load-relative tolerance when the loads are small against EA (e.g. a cantilever tip load).
   system.residual_and_tangent(result.q, 0.0, residual, tangent);
-  result.tolerance = std::max(result.tolerance,
-                              1e-14 * largest_diagonal(tangent) * std::max(1.0, infinity_norm(result.q)));
+  result.tolerance =
+      std::max(result.tolerance, 1e-14 * largest_diagonal(tangent) * std::max(1.0, infinity_norm(result.q)));
 
   double load_factor = 0.0;
   double increment = 1.0 / std::max(1, options.load_steps);
@@ -128,8 +131,8 @@ StaticResult solve_static(const assembly::System& system, const VectorX& q_start
         break;
       }
       solver.solve(-residual, step);
-      const double length = options.line_search ? line_search(system, q, step, residual, target, trial, trial_residual)
-                                                : 1.0;
+      const double length =
+          options.line_search ? line_search(system, q, step, residual, target, trial, trial_residual) : 1.0;
       q += length * step;
       system.residual_and_tangent(q, target, residual, tangent);
       norm = infinity_norm(residual);
@@ -152,7 +155,8 @@ StaticResult solve_static(const assembly::System& system, const VectorX& q_start
       result.residual_norm = norm;
       continue;
     }
-    if (failure.empty()) failure = "no convergence in " + std::to_string(options.max_iterations) + " iterations";
+    if (failure.empty())
+      failure = "no convergence in " + std::to_string(options.max_iterations) + " iterations";
     if (++cuts > options.max_step_cuts) {
       result.residual_norm = norm;
       result.message = "static solve failed at load factor " + std::to_string(target) + ": " + failure +

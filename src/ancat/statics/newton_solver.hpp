@@ -16,10 +16,10 @@ struct NewtonOptions {
   /// An increment converges when ‖R‖∞ ≤ max(tol·max(‖f_ext‖∞, 1 N), round-off floor), the floor
   /// being 1e-14·max|K_ii|·max(‖q‖∞, 1 m).
   double relative_tolerance = 1e-9;
-  int max_iterations = 30;            ///< Newton iterations per load increment
-  int load_steps = 1;                 ///< initial number of equal load increments
-  int max_step_cuts = 10;             ///< halvings of a failed increment before giving up
-  bool line_search = true;            ///< line search on Δqᵀ·R(q + s·Δq) (Crisfield)
+  int max_iterations = 30;  ///< Newton iterations per load increment
+  int load_steps = 1;       ///< initial number of equal load increments
+  int max_step_cuts = 10;   ///< halvings of a failed increment before giving up
+  bool line_search = true;  ///< line search on Δqᵀ·R(q + s·Δq) (Crisfield)
   linalg::SolverKind solver = linalg::SolverKind::automatic;  ///< linear solver
 };
 
