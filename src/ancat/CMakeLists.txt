@@ -3,7 +3,7 @@ ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp DEPENDS Eigen3::Ei
 ancat_module(linalg
   SOURCES linalg/sparse_matrix.cpp linalg/linear_solver.cpp linalg/banded_solvers.cpp linalg/sparse_solvers.cpp
   DEPENDS ancat::core ${LAPACK_LIBRARIES})
-ancat_module(model SOURCES model/wire_spec.cpp DEPENDS ancat::core)
+ancat_module(model SOURCES model/wire_spec.cpp model/catenary_spec.cpp DEPENDS ancat::core)
 ancat_module(elements SOURCES elements/ancf_beam.cpp elements/axial_bar.cpp DEPENDS ancat::core)
 ancat_module(mesh SOURCES mesh/dof_map.cpp mesh/wire_mesh.cpp DEPENDS ancat::elements ancat::model)
 ancat_module(assembly SOURCES assembly/system.cpp DEPENDS ancat::mesh ancat::linalg)

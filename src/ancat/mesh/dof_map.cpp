@@ -7,21 +7,30 @@
 
 namespace ancat::mesh {
 
-DofMap::DofMap(const Mesh& mesh, const std::vector<Index>& order)
-    : first_(mesh.nodes.size(), -1), sizes_(mesh.nodes.size(), 0) {
+DofMap::DofMap(const Mesh& mesh, const std::vector<Index>& order) {
   ANCAT_ASSERT(order.size() == mesh.nodes.size());
+  std::array<Index, 6> none;
+  none.fill(-1);
+  map_.assign(mesh.nodes.size(), none);
   for (const Index node : order) {
     const auto n = static_cast<std::size_t>(node);
-    first_[n] = count_;
-    sizes_[n] = dofs_per_node(mesh.nodes[n].kind);
-    count_ += sizes_[n];
+    const Node& info = mesh.nodes[n];
+    const bool shared = info.shares_position_with >= 0;
+    const int count = dofs_per_node(info.kind);
+    for (int c = shared ? 3 : 0; c < count; ++c) map_[n][static_cast<std::size_t>(c)] = count_++;
+  }
+  for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
+    const Index master = mesh.nodes[n].shares_position_with;
+    if (master < 0) continue;
+    ANCAT_ASSERT(mesh.nodes[static_cast<std::size_t>(master)].shares_position_with < 0);
+    for (std::size_t c = 0; c < 3; ++c) map_[n][c] = map_[static_cast<std::size_t>(master)][c];
   }
 }
 
 Index DofMap::dof(const DofRef& ref) const {
-  const int component = static_cast<int>(ref.component);
-  ANCAT_ASSERT(component < sizes_[static_cast<std::size_t>(ref.node)]);
-  return first_[static_cast<std::size_t>(ref.node)] + component;
+  const Index index = dof(ref.node, static_cast<int>(ref.component));
+  ANCAT_ASSERT(index >= 0);
+  return index;
 }
 
 DofMap number_dofs_along_track(const Mesh& mesh) {
@@ -46,9 +55,11 @@ VectorX initial_coordinates(const Mesh& mesh, const DofMap& dofs) {
   VectorX q(dofs.dof_count());
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
     const Node& node = mesh.nodes[n];
-    const Index first = dofs.first_dofs()[n];
-    q.segment<3>(first) = node.position;
-    if (node.kind == NodeKind::ancf) q.segment<3>(first + 3) = node.slope;
+    const auto index = static_cast<Index>(n);
+    if (node.shares_position_with < 0)
+      for (int c = 0; c < 3; ++c) q(dofs.dof(index, c)) = node.position(c);
+    if (node.kind == NodeKind::ancf)
+      for (int c = 0; c < 3; ++c) q(dofs.dof(index, 3 + c)) = node.slope(c);
   }
   return q;
 }

@@ -12,21 +12,23 @@ namespace ancat::mesh {
 /// Map from (node, component) to global DOF index.
 class DofMap {
  public:
-  /// Numbering with nodes taken in `order` (a permutation of all node indices).
+  /// Numbering with nodes taken in `order` (a permutation of all node indices). A node that shares
+  /// its position with another gets only its slope DOFs; its position maps to the other's.
   DofMap(const Mesh& mesh, const std::vector<Index>& order);
 
   /// Global index of a DOF; the component must exist on the node.
   Index dof(const DofRef& ref) const;
   /// Global index of component `component` (0–5) of node `node`.
-  Index dof(Index node, int component) const { return first_[static_cast<std::size_t>(node)] + component; }
+  Index dof(Index node, int component) const {
+    return map_[static_cast<std::size_t>(node)][static_cast<std::size_t>(component)];
+  }
   /// Total number of DOFs.
   Index dof_count() const { return count_; }
-  /// First global DOF of each node.
-  const std::vector<Index>& first_dofs() const { return first_; }
+  /// Number of nodes mapped.
+  Index node_count() const { return static_cast<Index>(map_.size()); }
 
  private:
-  std::vector<Index> first_;
-  std::vector<int> sizes_;
+  std::vector<std::array<Index, 6>> map_;  // −1 where a node has no such component
   Index count_ = 0;
 };
 
