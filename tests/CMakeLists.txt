@@ -1,7 +1,9 @@
 # Cross-module verification against analytic references (docs/architecture §6).
 ancat_test(ancat_verification_test
   SOURCES verification/cable_sag_test.cpp verification/beam_statics_test.cpp verification/tensioned_beam_modal_test.cpp
-  DEPENDS ancat::statics LABEL verification)
+          verification/shape_finding_test.cpp
+  DEPENDS ancat::simulation ancat::io LABEL verification)
+target_compile_definitions(ancat_verification_test PRIVATE ANCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(ANCAT_BUILD_APPS)
   # Command-line behaviour: help, version, exit codes, one-line errors.

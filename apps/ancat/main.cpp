@@ -2,24 +2,24 @@
 // (0 success, 1 numerical failure, 2 bad input or usage).
 
 #include <iostream>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "ancat/core/error.hpp"
 #include "ancat/core/version.hpp"
-#include "static_command.hpp"
+#include "command.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "ancat: pantograph-catenary dynamic interaction simulator (ANCF catenary, "
-      "spatially distributed damping).\nConventions: ancat <subcommand> FILE [--out DIR] "
-      "[--set key=value]...; exit codes 0 success, 1 numerical failure, 2 bad input or usage.",
-      "ancat"};
+  CLI::App app{"ancat: pantograph-catenary dynamic interaction simulator (ANCF catenary, "
+               "spatially distributed damping).\nConventions: ancat <subcommand> FILE [--out DIR] "
+               "[--set key=value]...; exit codes 0 success, 1 numerical failure, 2 bad input or usage.",
+               "ancat"};
   app.set_version_flag("--version", std::string("ancat ") + ancat::version_string);
   app.require_subcommand(1);
-  CLI::App* static_app = nullptr;
-  auto& static_options = ancat::app::add_static_command(app);
-  static_app = app.get_subcommand("static");
+  const std::vector<ancat::app::Command> commands{
+      ancat::app::add_shape_command(app), ancat::app::add_elasticity_command(app),
+      ancat::app::add_config_command(app), ancat::app::add_static_command(app)};
 
   try {
     app.parse(argc, argv);
@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (static_app->parsed()) return ancat::app::run_static_command(static_options);
+    for (const ancat::app::Command& command : commands)
+      if (command.app->parsed()) return command.run();
   } catch (const ancat::core::ConfigError& e) {
     std::cerr << "ancat: " << e.what() << "\n";
     return 2;

@@ -1,8 +1,9 @@
-#include "static_command.hpp"
+#include "command.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -29,22 +30,18 @@ double tensioned_beam_frequency(const model::WireSpec& s, int n) {
 
 }  // namespace
 
-StaticCommandOptions& add_static_command(CLI::App& app) {
-  static StaticCommandOptions options;
+int run_static_command(const CommonOptions& options);
+
+Command add_static_command(CLI::App& app) {
+  auto options = std::make_shared<CommonOptions>();
   CLI::App* command = app.add_subcommand(
-      "static",
-      "Static equilibrium and natural frequencies of a tensioned wire (the built-in example "
-      "when FILE is omitted); writes summary.json and geometry.csv");
-  command->add_option("FILE", options.file, "TOML input (see examples/tensioned-wire.toml)");
-  command->add_option("--out", options.out, "results folder (default results/<file stem>/)");
-  command
-      ->add_option("--set", options.overrides,
-                   "override a config key by its dotted path, e.g. wire.tension_N=20000")
-      ->type_name("KEY=VALUE");
-  return options;
+      "static", "Static equilibrium and natural frequencies of a tensioned wire (the built-in example "
+                "when FILE is omitted); writes summary.json and geometry.csv");
+  add_common_options(*command, *options, false);
+  return {command, [options] { return run_static_command(*options); }};
 }
 
-int run_static_command(const StaticCommandOptions& options) {
+int run_static_command(const CommonOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const io::ConfigDocument document =
       options.file.empty() ? io::ConfigDocument::parse(io::default_wire_example(),
@@ -52,10 +49,7 @@ int run_static_command(const StaticCommandOptions& options) {
                            : io::ConfigDocument::load(options.file, options.overrides);
   const io::WireStaticCase input = io::read_wire_static_case(document);
   const model::WireSpec& spec = input.spec;
-  const std::string stem =
-      options.file.empty() ? "tensioned-wire" : std::filesystem::path(options.file).stem().string();
-  const std::filesystem::path out =
-      options.out.empty() ? std::filesystem::path("results") / stem : std::filesystem::path(options.out);
+  const std::filesystem::path out = results_folder(options, "tensioned-wire");
 
   mesh::Mesh mesh = mesh::discretize_wire(spec);
   mesh::DofMap dofs = mesh::number_dofs_along_track(mesh);

@@ -5,18 +5,26 @@ ancat_module(linalg
   DEPENDS ancat::core ${LAPACK_LIBRARIES})
 ancat_module(model SOURCES model/wire_spec.cpp model/catenary_spec.cpp DEPENDS ancat::core)
 ancat_module(elements SOURCES elements/ancf_beam.cpp elements/axial_bar.cpp DEPENDS ancat::core)
-ancat_module(mesh SOURCES mesh/dof_map.cpp mesh/wire_mesh.cpp DEPENDS ancat::elements ancat::model)
+ancat_module(mesh SOURCES mesh/dof_map.cpp mesh/wire_mesh.cpp mesh/catenary_mesh.cpp
+  DEPENDS ancat::elements ancat::model)
 ancat_module(assembly SOURCES assembly/system.cpp DEPENDS ancat::mesh ancat::linalg)
-ancat_module(statics SOURCES statics/newton_solver.cpp statics/modal_analysis.cpp
+ancat_module(statics SOURCES statics/newton_solver.cpp statics/modal_analysis.cpp statics/shape_finding.cpp
+  statics/catenary_shape.cpp statics/elasticity.cpp
   DEPENDS ancat::assembly Spectra::Spectra)
-ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/json_output.cpp
+ancat_module(simulation SOURCES simulation/shaped_catenary.cpp DEPENDS ancat::statics)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLATE)
+configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)
+ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/json_output.cpp io/catenary_config.cpp
+  ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
   DEPENDS ancat::statics tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 ancat_test(ancat_linalg_test SOURCES linalg/linear_solver_test.cpp DEPENDS ancat::linalg LABEL unit)
 ancat_test(ancat_elements_test
   SOURCES elements/ancf_beam_test.cpp elements/axial_bar_test.cpp elements/point_elements_test.cpp
   DEPENDS ancat::elements LABEL unit)
-ancat_test(ancat_mesh_test SOURCES mesh/dof_map_test.cpp DEPENDS ancat::mesh ancat::linalg LABEL unit)
+ancat_test(ancat_mesh_test SOURCES mesh/dof_map_test.cpp mesh/catenary_mesh_test.cpp DEPENDS ancat::mesh ancat::linalg
+  LABEL unit)
 ancat_test(ancat_assembly_test SOURCES assembly/system_test.cpp DEPENDS ancat::assembly LABEL unit)
 ancat_test(ancat_statics_test SOURCES statics/newton_solver_test.cpp DEPENDS ancat::statics LABEL unit)
-ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp DEPENDS ancat::io LABEL unit)
+ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp io/catenary_config_test.cpp DEPENDS ancat::io LABEL unit)

@@ -48,5 +48,36 @@ expect_text missing-file "$work/err" "none.toml: cannot open the file"
 check bad-override 2 "$ANCAT" static --set mesh.element_count=3 --out "$work/ovr"
 expect_text bad-override "$work/err" "--set: mesh.element_count: must be an even integer"
 
+# Catenary inputs: template, check, shape finding, elasticity and every kind of bad input.
+check print-defaults 0 "$ANCAT" config --print-defaults
+cp "$work/out" "$work/template.toml"
+check template-is-valid 0 "$ANCAT" config --check "$work/template.toml"
+expect_text template-is-valid "$work/out" "valid catenary"
+check shape 0 "$ANCAT" shape "$source_dir/examples/en50318-2002.toml" --out "$work/shape" --set layout.span_count=3
+for f in shape.json droppers.csv geometry.csv; do
+  [ -s "$work/shape/$f" ] || { echo "FAIL shape: no $f"; failures=$((failures + 1)); }
+done
+expect_text shape "$work/shape/droppers.csv" "span,index,x_m,unstrained_length_m,installed_length_m,force_N"
+expect_text shape "$work/shape/geometry.csv" "wire,node,x_m,y_m,z_m"
+check elasticity 0 "$ANCAT" elasticity "$source_dir/examples/en50318-2002.toml" --out "$work/el" \
+  --set layout.span_count=3 --span 1 --step 2.0
+expect_text elasticity "$work/el/elasticity.csv" "x_m,uplift_m,elasticity_mm_per_N"
+expect_text elasticity "$work/el/elasticity.json" "uniformity"
+
+bad_config() {  # bad_config NAME CODE EXPECTED_TEXT SED_EXPRESSION
+  sed "$4" "$work/template.toml" >"$work/$1.toml"
+  check "$1" "$2" "$ANCAT" shape "$work/$1.toml" --out "$work/$1" --set layout.span_count=2
+  expect_text "$1" "$work/err" "$3"
+  [ "$(wc -l <"$work/err")" -eq 1 ] || { echo "FAIL $1: error is not one line"; cat "$work/err"; failures=$((failures + 1)); }
+}
+bad_config missing-key 2 "wires.contact.tension_N: required key is missing" '/^tension_N = 20000.0/d'
+bad_config wrong-type 2 ":17: layout.presag_m: expected a number" 's/^presag_m = 0.0 /presag_m = "none"/'
+bad_config negative-length 2 "layout.span_length_m: must be > 0" 's/^span_length_m = 60.0 /span_length_m = -60.0 /'
+bad_config dropper-outside 2 "layout.dropper_positions_m: dropper at 61" 's/49.5, 55.0\]/49.5, 61.0]/'
+bad_config unknown-key 2 "supports.stager_m: unknown key" 's/^stagger_m = 0.2 /stager_m = 0.2 /'
+bad_config impossible-design 1 "the first-guess messenger is not above the contact wire" \
+  's/^system_height_m = 1.2 /system_height_m = 0.3 /'
+bad_config not-convergent 1 "shape finding did not converge in 1 iterations" 's/^max_iterations = 40/max_iterations = 1/'
+
 if [ "$failures" -ne 0 ]; then echo "$failures CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

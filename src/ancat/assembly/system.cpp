@@ -218,13 +218,40 @@ void System::internal_force(const VectorX& q, VectorX& force) const {
 
 void System::residual(const VectorX& q, double load_factor, VectorX& residual) const {
   internal_force(q, residual);
+  subtract_loads(load_factor, residual);
+}
+
+void System::subtract_loads(double load_factor, VectorX& residual) const {
   residual -= constant_load_ + load_factor * ramped_load_;
+  if (additional_load_.size() == residual.size())
+    for (Index i = 0; i < residual.size(); ++i)
+      if (!fixed_[static_cast<std::size_t>(i)]) residual(i) -= additional_load_(i);
+}
+
+void System::set_beam_length(Index k, double unstrained_length) {
+  auto& placed = mesh_.beams[static_cast<std::size_t>(k)];
+  placed.element = elements::AncfBeam(placed.element.section(), unstrained_length);
+}
+
+void System::set_cable_length(Index k, double unstrained_length) {
+  auto& placed = mesh_.cables[static_cast<std::size_t>(k)];
+  placed.element =
+      elements::TensionOnlyCable(placed.element.section(), unstrained_length, placed.element.slack_stiffness_ratio());
+}
+
+void System::set_ground_spring_reference(Index k, double reference) {
+  mesh_.ground_springs[static_cast<std::size_t>(k)].spring.reference = reference;
+}
+
+void System::refresh_loads() {
+  build_mass();
+  build_loads();
 }
 
 void System::residual_and_tangent(const VectorX& q, double load_factor, VectorX& residual,
                                   SparseMatrix& tangent) const {
   accumulate(q, &residual, 1.0, 0.0, &tangent);
-  residual -= constant_load_ + load_factor * ramped_load_;
+  subtract_loads(load_factor, residual);
 }
 
 void System::combined_matrix(const VectorX& q, double stiffness_factor, double mass_factor,

@@ -53,6 +53,24 @@ class System {
   /// Mass matrix M (kg) into `matrix`; fixed rows/columns are zero, including the diagonal.
   void mass_matrix(linalg::SparseMatrix& matrix) const;
 
+  /// Replaces the unstrained length L0 (m) of beam `k`; call refresh_loads() after a batch of changes.
+  void set_beam_length(Index k, double unstrained_length);
+  /// Replaces the unstrained length L0 (m) of cable (dropper) `k`; call refresh_loads() after.
+  void set_cable_length(Index k, double unstrained_length);
+  /// Replaces the zero-force reference value of ground spring `k` (m).
+  void set_ground_spring_reference(Index k, double reference);
+  /// Recomputes gravity loads and the mass matrix after length changes.
+  void refresh_loads();
+  /// An extra constant load vector (N) added to f_constant, e.g. a moving test force; zero to clear.
+  void set_additional_load(const VectorX& load) { additional_load_ = load; }
+
+  /// Global DOFs of beam `k` (12: r_A, r'_A, r_B, r'_B).
+  const Index* beam_dofs(Index k) const { return &beam_dofs_[static_cast<std::size_t>(12 * k)]; }
+  /// Global DOFs of cable `k` (6: r_A, r_B).
+  const Index* cable_dofs(Index k) const { return &cable_dofs_[static_cast<std::size_t>(6 * k)]; }
+  /// Global DOF of ground spring `k`.
+  Index ground_spring_dof(Index k) const { return ground_spring_dofs_[static_cast<std::size_t>(k)]; }
+
   /// The sparsity pattern (values zero): all element couplings among free DOFs plus the diagonal.
   const linalg::SparseMatrix& pattern() const { return pattern_; }
 
@@ -64,6 +82,7 @@ class System {
   void build_loads();
   void build_mass();
   void apply_fixed_diagonal(linalg::SparseMatrix& matrix, double value) const;
+  void subtract_loads(double load_factor, VectorX& residual) const;
 
   mesh::Mesh mesh_;
   mesh::DofMap dofs_;
@@ -77,6 +96,7 @@ class System {
   linalg::SparseMatrix pattern_;
   std::vector<double> mass_values_;  // M on pattern_, fixed rows/columns zero
   VectorX constant_load_;
+  VectorX additional_load_;
   VectorX ramped_load_;
 };
 

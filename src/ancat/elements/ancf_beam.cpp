@@ -228,6 +228,25 @@ double AncfBeam::axial_force(const Vector& e, double xi) const {
   return section_.axial_stiffness * 0.5 * (a.dot(a) - 1.0) * a.norm();
 }
 
+AncfBeam::Vector AncfBeam::axial_force_gradient(const Vector& e, double xi) const {
+  const HermiteDerivatives<double> d = hermite_derivatives(xi, length_);
+  const Vec3 a = combine(e, d.first);
+  const double norm = a.norm();
+  const double strain = 0.5 * (a.dot(a) - 1.0);
+  // N = EA·ε_G·‖a‖ ⇒ ∂N/∂a = EA·(‖a‖ + ε_G/‖a‖)·a, and ∂a/∂e_i = s'_i.
+  return spread(as_vector(d.first), section_.axial_stiffness * (norm + strain / norm) * a);
+}
+
+double AncfBeam::axial_force_length_derivative(const Vector& e, double xi) const {
+  const HermiteDerivatives<double> d = hermite_derivatives(xi, length_);
+  const Vec3 a = combine(e, d.first);
+  const double norm = a.norm();
+  const double strain = 0.5 * (a.dot(a) - 1.0);
+  // Only s'_1 and s'_3 depend on L0 (∝ 1/L0).
+  const Vec3 da = -(d.first[0] * e.segment<3>(0) + d.first[2] * e.segment<3>(6)) / length_;
+  return section_.axial_stiffness * (norm + strain / norm) * a.dot(da);
+}
+
 std::array<double, 4> AncfBeam::shape_values(double xi) const {
   const double x2 = xi * xi;
   const double x3 = x2 * xi;

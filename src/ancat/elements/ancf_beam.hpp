@@ -75,6 +75,10 @@ class AncfBeam {
 
   /// Axial force N = EA·ε_G·‖r'‖ (N, tension positive) at ξ ∈ [0, 1].
   double axial_force(const Vector& e, double xi) const;
+  /// ∂N/∂e (N/m) of axial_force() at ξ.
+  Vector axial_force_gradient(const Vector& e, double xi) const;
+  /// ∂N/∂L0 (N/m) of axial_force() at ξ and fixed e.
+  double axial_force_length_derivative(const Vector& e, double xi) const;
   /// Position r(ξ) (m) at ξ ∈ [0, 1].
   Vec3 position(const Vector& e, double xi) const;
   /// Hermite shape function values [S1, S2, S3, S4] at ξ for this element (S2, S4 in m).

@@ -77,6 +77,28 @@ TEST_P(AncfBeamTangent, LengthDerivativeMatchesCentralDifferences) {
   EXPECT_LT(relative_error(beam.gravity_force_length_derivative(g), fd_gravity), 1e-8);
 }
 
+TEST_P(AncfBeamTangent, AxialForceDerivativesMatchCentralDifferences) {
+  const AncfBeamSection section = GetParam();
+  if (section.axial_stiffness == 0.0) GTEST_SKIP() << "no axial force without EA";
+  const AncfBeam beam(section, kLength);
+  const AncfBeam::Vector e = curved_stretched_state(7);
+  for (double xi : {0.0, 0.37, 1.0}) {
+    AncfBeam::Vector fd;
+    for (int j = 0; j < 12; ++j) {
+      AncfBeam::Vector plus = e, minus = e;
+      plus(j) += 1e-7;
+      minus(j) -= 1e-7;
+      fd(j) = (beam.axial_force(plus, xi) - beam.axial_force(minus, xi)) / 2e-7;
+    }
+    EXPECT_LT(relative_error(beam.axial_force_gradient(e, xi), fd), 1e-6);
+    const double h = 1e-7;
+    const double fd_length =
+        (AncfBeam(section, kLength + h).axial_force(e, xi) - AncfBeam(section, kLength - h).axial_force(e, xi)) /
+        (2 * h);
+    EXPECT_NEAR(beam.axial_force_length_derivative(e, xi), fd_length, 1e-6 * std::abs(fd_length));
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Sections, AncfBeamTangent,
                          ::testing::Values(contact_wire(),                      // axial + bending
                                            AncfBeamSection{1.5e7, 0.0, 1.0},    // axial only

@@ -15,7 +15,7 @@ namespace {
 std::vector<std::string> split_key(std::string_view key) {
   std::vector<std::string> parts;
   std::size_t start = 0;
-  while (start <= key.size()) {
+  for (;;) {
     const std::size_t dot = key.find('.', start);
     const std::size_t end = dot == std::string_view::npos ? key.size() : dot;
     parts.emplace_back(key.substr(start, end - start));
@@ -45,10 +45,116 @@ void collect_leaf_keys(const toml::table& table, const std::string& prefix,
 
 }  // namespace
 
-ConfigDocument ConfigDocument::load(const std::filesystem::path& file,
-                                    const std::vector<std::string>& overrides) {
+const toml::node* ConfigSection::find(std::string_view key) const {
+  if (!table_) return nullptr;
+  return table_->at_path(key).node();
+}
+
+std::string ConfigSection::path(std::string_view key) const { return prefix_ + std::string(key); }
+
+bool ConfigSection::contains(std::string_view key) const { return find(key) != nullptr; }
+
+void ConfigSection::fail(std::string_view key, std::string reason) const {
+  const std::string full = path(key);
+  if (document_->overridden_keys_.count(full)) throw core::ConfigError("--set", 0, full, std::move(reason));
+  const toml::node* node = find(key);
+  int line = node ? static_cast<int>(node->source().begin.line) : 0;
+  if (line == 0 && table_) line = static_cast<int>(table_->source().begin.line);
+  throw core::ConfigError(document_->source_, line, full, std::move(reason));
+}
+
+double ConfigSection::number(std::string_view key, double fallback) const {
+  const toml::node* node = find(key);
+  if (!node) return fallback;
+  if (const auto* value = node->as_floating_point()) {
+    if (!std::isfinite(value->get())) fail(key, "must be a finite number");
+    return value->get();
+  }
+  if (const auto* value = node->as_integer()) return static_cast<double>(value->get());
+  fail(key, "expected a number");
+}
+
+int ConfigSection::integer(std::string_view key, int fallback) const {
+  const toml::node* node = find(key);
+  if (!node) return fallback;
+  const auto* value = node->as_integer();
+  if (!value) fail(key, "expected an integer");
+  if (value->get() < std::numeric_limits<int>::min() || value->get() > std::numeric_limits<int>::max())
+    fail(key, "integer out of range");
+  return static_cast<int>(value->get());
+}
+
+bool ConfigSection::boolean(std::string_view key, bool fallback) const {
+  const toml::node* node = find(key);
+  if (!node) return fallback;
+  const auto* value = node->as_boolean();
+  if (!value) fail(key, "expected true or false");
+  return value->get();
+}
+
+std::string ConfigSection::string(std::string_view key, std::string fallback) const {
+  const toml::node* node = find(key);
+  if (!node) return fallback;
+  const auto* value = node->as_string();
+  if (!value) fail(key, "expected a string");
+  return value->get();
+}
+
+std::vector<double> ConfigSection::numbers(std::string_view key, std::vector<double> fallback) const {
+  const toml::node* node = find(key);
+  if (!node) return fallback;
+  const auto* array = node->as_array();
+  if (!array) fail(key, "expected an array of numbers");
+  std::vector<double> values;
+  for (const toml::node& element : *array) {
+    if (const auto* f = element.as_floating_point())
+      values.push_back(f->get());
+    else if (const auto* i = element.as_integer())
+      values.push_back(static_cast<double>(i->get()));
+    else
+      fail(key, "expected an array of numbers");
+    if (!std::isfinite(values.back())) fail(key, "must contain finite numbers");
+  }
+  return values;
+}
+
+ConfigSection ConfigSection::section(std::string_view key) const {
+  const toml::node* node = find(key);
+  const std::string prefix = path(key) + ".";
+  if (!node) return ConfigSection(document_, nullptr, prefix);
+  const toml::table* table = node->as_table();
+  if (!table) fail(key, "expected a table");
+  return ConfigSection(document_, table, prefix);
+}
+
+std::vector<ConfigSection> ConfigSection::sections(std::string_view key) const {
+  std::vector<ConfigSection> out;
+  const toml::node* node = find(key);
+  if (!node) return out;
+  const toml::array* array = node->as_array();
+  if (!array) fail(key, "expected an array of tables ([[" + path(key) + "]])");
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::table* table = (*array)[i].as_table();
+    if (!table) fail(key, "expected an array of tables ([[" + path(key) + "]])");
+    out.push_back(ConfigSection(document_, table, path(key) + "[" + std::to_string(i) + "]."));
+  }
+  return out;
+}
+
+void ConfigSection::reject_unknown_keys(const std::set<std::string>& known) const {
+  if (!table_) return;
+  std::vector<std::pair<std::string, const toml::node*>> leaves;
+  collect_leaf_keys(*table_, "", leaves);
+  std::stable_sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
+    return a.second->source().begin.line < b.second->source().begin.line;
+  });
+  for (const auto& [key, node] : leaves)
+    if (!known.count(key)) fail(key, "unknown key");
+}
+
+ConfigDocument ConfigDocument::load(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw core::ConfigError(file.string(), 0, "", "cannot open the file");
+  if (!in || std::filesystem::is_directory(file)) throw core::ConfigError(file.string(), 0, "", "cannot open the file");
   std::ostringstream text;
   text << in.rdbuf();
   return parse(text.str(), file.string(), overrides);
@@ -97,69 +203,6 @@ void ConfigDocument::apply_override(const std::string& assignment) {
   }
   table->insert_or_assign(parts.back(), *parsed.get("value"));
   overridden_keys_.insert(key);
-}
-
-const toml::node* ConfigDocument::find(std::string_view key) const {
-  return table_.at_path(key).node();
-}
-
-bool ConfigDocument::contains(std::string_view key) const {
-  return find(key) != nullptr;
-}
-
-void ConfigDocument::fail(std::string_view key, std::string reason) const {
-  const std::string key_string(key);
-  if (overridden_keys_.count(key_string)) throw core::ConfigError("--set", 0, key_string, std::move(reason));
-  const toml::node* node = find(key);
-  const int line = node ? static_cast<int>(node->source().begin.line) : 0;
-  throw core::ConfigError(source_, line, key_string, std::move(reason));
-}
-
-double ConfigDocument::number(std::string_view key, double fallback) const {
-  const toml::node* node = find(key);
-  if (!node) return fallback;
-  if (const auto* value = node->as_floating_point()) {
-    if (!std::isfinite(value->get())) fail(key, "must be a finite number");
-    return value->get();
-  }
-  if (const auto* value = node->as_integer()) return static_cast<double>(value->get());
-  fail(key, "expected a number");
-}
-
-int ConfigDocument::integer(std::string_view key, int fallback) const {
-  const toml::node* node = find(key);
-  if (!node) return fallback;
-  const auto* value = node->as_integer();
-  if (!value) fail(key, "expected an integer");
-  if (value->get() < std::numeric_limits<int>::min() || value->get() > std::numeric_limits<int>::max())
-    fail(key, "integer out of range");
-  return static_cast<int>(value->get());
-}
-
-bool ConfigDocument::boolean(std::string_view key, bool fallback) const {
-  const toml::node* node = find(key);
-  if (!node) return fallback;
-  const auto* value = node->as_boolean();
-  if (!value) fail(key, "expected true or false");
-  return value->get();
-}
-
-std::string ConfigDocument::string(std::string_view key, std::string fallback) const {
-  const toml::node* node = find(key);
-  if (!node) return fallback;
-  const auto* value = node->as_string();
-  if (!value) fail(key, "expected a string");
-  return value->get();
-}
-
-void ConfigDocument::reject_unknown_keys(const std::set<std::string>& known) const {
-  std::vector<std::pair<std::string, const toml::node*>> leaves;
-  collect_leaf_keys(table_, "", leaves);
-  std::stable_sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
-    return a.second->source().begin.line < b.second->source().begin.line;
-  });
-  for (const auto& [key, node] : leaves)
-    if (!known.count(key)) fail(key, "unknown key");
 }
 
 }  // namespace ancat::io

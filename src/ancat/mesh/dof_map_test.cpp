@@ -59,3 +59,24 @@ TEST(WireMesh, StretchGivesTheDesignTension) {
 
 }  // namespace
 }  // namespace ancat::mesh
+
+namespace ancat::mesh {
+namespace {
+
+TEST(DofMap, PinnedNodeSharesPositionButNotSlope) {
+  Mesh mesh;
+  const Index a = mesh.add_node({NodeKind::ancf, Vec3(1, 0, 6), Vec3(1, 0, 0.1), 0});
+  Node pinned{NodeKind::ancf, Vec3(1, 0, 6), Vec3(1, 0, -0.2), 1};
+  pinned.shares_position_with = a;
+  const Index b = mesh.add_node(pinned);
+  const DofMap dofs = number_dofs_along_track(mesh);
+  EXPECT_EQ(dofs.dof_count(), 9);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(dofs.dof(b, c), dofs.dof(a, c));
+  EXPECT_NE(dofs.dof(b, 5), dofs.dof(a, 5));
+  const VectorX q = initial_coordinates(mesh, dofs);
+  EXPECT_DOUBLE_EQ(q(dofs.dof(b, 5)), -0.2);
+  EXPECT_DOUBLE_EQ(q(dofs.dof(a, 5)), 0.1);
+}
+
+}  // namespace
+}  // namespace ancat::mesh

@@ -26,6 +26,9 @@ struct Node {
   Vec3 position = Vec3::Zero();    ///< r (m)
   Vec3 slope = Vec3::UnitX();      ///< r' = ∂r/∂x (–), ANCF nodes only
   int wire = 0;                    ///< wire/group id (tie-break of along-track numbering)
+  /// −1, or the node whose position DOFs this node shares (a pin joint: same position, own slope;
+  /// e.g. a stitch-wire end clamped to the messenger wire).
+  Index shares_position_with = -1;
 };
 
 /// A DOF addressed by node and component.

@@ -99,10 +99,18 @@ std::vector<SpecProblem> validate(const CatenarySpec& spec) {
       if (i > 0 && i + 1 < spec.supports.size())
         check(half < spec.spans[i - 1].length_m && half < spec.spans[i].length_m, key + ".stitch_length_m",
               "longer than twice the adjacent spans");
-      for (double offset : s.stitch_dropper_offsets_m)
+      for (double offset : s.stitch_dropper_offsets_m) {
         check(std::isfinite(offset) && std::abs(offset) < half - 1e-3 && std::abs(offset) > 1e-3,
-              key + ".stitch_dropper_offsets_m", "stitch dropper at " + std::to_string(offset) +
-                                                     " m lies outside the stitch wire");
+              key + ".stitch_dropper_offsets_m",
+              "stitch dropper at " + std::to_string(offset) + " m lies outside the stitch wire");
+        if (i == 0 || i + 1 >= spec.supports.size()) continue;
+        const SpanSpec& span = offset < 0.0 ? spec.spans[i - 1] : spec.spans[i];
+        const double local = offset < 0.0 ? span.length_m + offset : offset;
+        bool found = false;
+        for (double x : span.dropper_positions_m) found = found || std::abs(x - local) < 1e-3;
+        check(found, key + ".stitch_dropper_offsets_m",
+              "no dropper of the adjacent span at offset " + std::to_string(offset) + " m from the support");
+      }
     } else {
       check(s.stitch_dropper_offsets_m.empty(), key + ".stitch_dropper_offsets_m", "given without a stitch wire");
     }

@@ -1,0 +1,45 @@
+#pragma once
+/// \file
+/// Shared pieces of the subcommands: the common options and the results folder convention.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace ancat::app {
+
+/// `FILE [--out DIR] [--set key=value]...`, common to the subcommands.
+struct CommonOptions {
+  std::string file;                    ///< TOML input
+  std::string out;                     ///< results folder; empty: results/<file stem>/
+  std::vector<std::string> overrides;  ///< --set key=value
+};
+
+/// Adds FILE (required or not), --out and --set to `command`.
+void add_common_options(CLI::App& command, CommonOptions& options, bool file_required);
+
+/// The results folder: --out, or results/<stem of FILE, or `fallback_stem`>.
+std::filesystem::path results_folder(const CommonOptions& options, const std::string& fallback_stem);
+
+/// A registered subcommand: its parsed CLI object and the function that runs it (returns the exit
+/// code; throws core::ConfigError / IoError / NumericalError).
+struct Command {
+  CLI::App* app = nullptr;      ///< set by the register function
+  std::function<int()> run;     ///< runs the command
+};
+
+/// Registration functions, one per subcommand file.
+Command add_static_command(CLI::App& app);
+/// `ancat shape`.
+Command add_shape_command(CLI::App& app);
+/// `ancat elasticity`.
+Command add_elasticity_command(CLI::App& app);
+/// `ancat config`.
+Command add_config_command(CLI::App& app);
+
+}  // namespace ancat::app

@@ -1,0 +1,51 @@
+// `ancat config --print-defaults` and `ancat config --check FILE [--set key=value]...`
+
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "ancat/core/error.hpp"
+#include "ancat/io/catenary_config.hpp"
+#include "command.hpp"
+
+namespace ancat::app {
+
+namespace {
+
+struct ConfigCommandOptions {
+  bool print_defaults = false;
+  std::string check;
+  std::vector<std::string> overrides;
+};
+
+int run_config_command(const ConfigCommandOptions& options) {
+  if (options.print_defaults) {
+    std::cout << io::catenary_template();
+    return 0;
+  }
+  if (options.check.empty())
+    throw core::ConfigError("ancat config", 0, "", "give --print-defaults or --check FILE");
+  const io::ConfigDocument document = io::ConfigDocument::load(options.check, options.overrides);
+  const io::CatenaryCase input = io::read_catenary_case(document);
+  std::size_t droppers = 0;
+  for (const auto& span : input.spec.spans) droppers += span.dropper_positions_m.size();
+  fmt::print("{}: valid catenary '{}': {} spans, {:.1f} m, {} droppers\n", options.check, input.spec.name,
+             input.spec.spans.size(), input.spec.length(), droppers);
+  return 0;
+}
+
+}  // namespace
+
+Command add_config_command(CLI::App& app) {
+  auto options = std::make_shared<ConfigCommandOptions>();
+  CLI::App* command = app.add_subcommand("config", "Catenary input files: print a fully commented template, or check a file");
+  auto* print = command->add_flag("--print-defaults", options->print_defaults, "print the template with every key and default");
+  auto* check = command->add_option("--check", options->check, "validate FILE and exit (0 valid, 2 invalid)")->type_name("FILE");
+  print->excludes(check);
+  command->add_option("--set", options->overrides, "override a config key by its dotted path")->type_name("KEY=VALUE");
+  return {command, [options] { return run_config_command(*options); }};
+}
+
+}  // namespace ancat::app

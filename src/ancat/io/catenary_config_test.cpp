@@ -1,0 +1,117 @@
+#include "ancat/io/catenary_config.hpp"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "ancat/core/error.hpp"
+
+namespace ancat::io {
+namespace {
+
+const char* kMinimal = R"(
+[layout]
+spans_m = [50.0, 60.0, 50.0]
+dropper_positions_normalised = [0.1, 0.5, 0.9]
+presag_m = 0.05
+
+[[span]]
+index = 1
+dropper_positions_m = [5.0, 30.0, 55.0]
+presag_at_droppers_m = [0.0, 0.06, 0.0]
+
+[supports]
+stagger_m = 0.3
+
+[[support]]
+index = 3
+stagger_m = 0.0
+messenger_support = "spring"
+
+[stitch]
+length_m = 12.0
+dropper_offsets_m = [-5.0, 5.0]
+
+[wires.contact]
+tension_N = 20000
+mass_per_length_kg_per_m = 1.35
+axial_stiffness_N = 1.5e7
+[wires.messenger]
+tension_N = 16000
+mass_per_length_kg_per_m = 1.07
+axial_stiffness_N = 1.164e7
+[wires.stitch]
+tension_N = 2800
+mass_per_length_kg_per_m = 0.3
+axial_stiffness_N = 3.5e6
+)";
+
+TEST(CatenaryConfig, ReadsLayoutOverridesAndStitches) {
+  const CatenaryCase c = read_catenary_case(ConfigDocument::parse(kMinimal, "minimal.toml"));
+  const model::CatenarySpec& s = c.spec;
+  ASSERT_EQ(s.spans.size(), 3u);
+  ASSERT_EQ(s.supports.size(), 4u);
+  EXPECT_DOUBLE_EQ(s.spans[0].dropper_positions_m[0], 5.0);   // 0.1 × 50 m
+  EXPECT_DOUBLE_EQ(s.spans[1].dropper_positions_m[1], 30.0);  // per-span override
+  EXPECT_DOUBLE_EQ(s.presag_at_dropper(1, 1), 0.06);
+  EXPECT_DOUBLE_EQ(s.presag_at_dropper(0, 1), 0.05);  // parabola at mid-span
+  EXPECT_DOUBLE_EQ(s.supports[0].stagger_m, 0.3);
+  EXPECT_DOUBLE_EQ(s.supports[1].stagger_m, -0.3);  // alternating
+  EXPECT_DOUBLE_EQ(s.supports[3].stagger_m, 0.0);   // as given
+  EXPECT_EQ(s.supports[3].messenger_support, model::MessengerSupport::spring);
+  EXPECT_EQ(s.supports[0].stitch_length_m, 0.0);  // none at the end supports
+  EXPECT_EQ(s.supports[1].stitch_length_m, 12.0);
+  EXPECT_DOUBLE_EQ(s.droppers.stiffness_N_per_m, 1e5);
+  EXPECT_DOUBLE_EQ(c.shape.reference_force, 20000.0);
+}
+
+void expect_error(const std::string& extra, const std::vector<std::string>& overrides, const std::string& key,
+                  const std::string& text) {
+  try {
+    read_catenary_case(ConfigDocument::parse(std::string(kMinimal) + extra, "minimal.toml", overrides));
+    FAIL() << "expected ConfigError for " << key;
+  } catch (const core::ConfigError& error) {
+    EXPECT_EQ(error.key(), key) << error.what();
+    EXPECT_NE(std::string(error.what()).find(text), std::string::npos) << error.what();
+  }
+}
+
+TEST(CatenaryConfig, ErrorsNameTheKeyTheyComeFrom) {
+  expect_error("[[span]]\nindex = 7\n", {}, "span[1].index", "no span 7");
+  expect_error("[[span]]\nindex = 1\n", {}, "span[1].index", "given twice");
+  expect_error("", {"stitch.dropper_offsets_m=[-4.0, 5.0]"}, "stitch.dropper_offsets_m",
+               "no dropper of the adjacent span");
+  expect_error("", {"wires.contact.tension_N=-1"}, "wires.contact.tension_N", "must be > 0");
+  expect_error("", {"supports.messenger_support=\"hinged\""}, "supports.messenger_support", "\"fixed\" or \"spring\"");
+  expect_error("", {"layout.spans_m=[50.0, 0.5, 50.0]"}, "layout.spans_m", "span 1");
+  expect_error("", {"layout.presag_m=20.0"}, "layout.presag_m", "small against the span");
+  expect_error("[droppers]\naxial_stiffness_N = 2e5\nstiffness_N_per_m = 1e5\n", {}, "droppers.axial_stiffness_N",
+               "not both");
+}
+
+TEST(CatenaryConfig, PerSpanEntryErrorsCarryTheirLine) {
+  try {
+    read_catenary_case(ConfigDocument::parse(kMinimal, "minimal.toml", {}));
+  } catch (const core::ConfigError& error) {
+    FAIL() << error.what();
+  }
+  const std::string text = std::string(kMinimal) + "[[span]]\nindex = 2\ndropper_positions_m = [10.0, 60.0]\n";
+  try {
+    read_catenary_case(ConfigDocument::parse(text, "minimal.toml"));
+    FAIL() << "expected ConfigError";
+  } catch (const core::ConfigError& error) {
+    EXPECT_EQ(error.key(), "span[1].dropper_positions_m");
+    const std::size_t at = text.find("dropper_positions_m = [10.0, 60.0]");
+    EXPECT_EQ(error.line(), 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  }
+}
+
+TEST(CatenaryConfig, TemplateParsesWithItsDefaults) {
+  const CatenaryCase c = read_catenary_case(ConfigDocument::parse(catenary_template(), "template"));
+  EXPECT_EQ(c.spec.spans.size(), 10u);
+  EXPECT_EQ(c.spec.spans[3].dropper_positions_m.size(), 9u);
+  EXPECT_DOUBLE_EQ(c.spec.contact.tension_N, 20000.0);
+}
+
+}  // namespace
+}  // namespace ancat::io

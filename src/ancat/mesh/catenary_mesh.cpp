@@ -1,0 +1,256 @@
+#include "ancat/mesh/catenary_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "ancat/core/error.hpp"
+#include "ancat/mesh/wire_mesh.hpp"
+
+namespace ancat::mesh {
+
+namespace {
+
+constexpr double kCoincident = 1e-6;  // m: breakpoints closer than this are the same point
+
+std::vector<double> sorted_unique(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  std::vector<double> out;
+  for (double v : values)
+    if (out.empty() || v - out.back() > kCoincident) out.push_back(v);
+  return out;
+}
+
+/// Index of the node with x ≈ `x` in `xs` (ascending), or −1.
+Index find_x(const std::vector<double>& xs, double x) {
+  const auto it = std::lower_bound(xs.begin(), xs.end(), x - kCoincident);
+  if (it == xs.end() || std::abs(*it - x) > kCoincident) return -1;
+  return static_cast<Index>(it - xs.begin());
+}
+
+/// Span containing x and the local coordinate.
+std::pair<std::size_t, double> locate(const model::CatenarySpec& spec, double x) {
+  std::size_t span = 0;
+  while (span + 1 < spec.spans.size() && x > spec.support_x(span + 1)) ++span;
+  return {span, x - spec.support_x(span)};
+}
+
+double stagger_at(const model::CatenarySpec& spec, double x) {
+  const auto [span, local] = locate(spec, x);
+  const double xi = local / spec.spans[span].length_m;
+  return spec.supports[span].stagger_m * (1.0 - xi) + spec.supports[span + 1].stagger_m * xi;
+}
+
+double messenger_height(const model::SupportSpec& s) { return s.contact_wire_height_m + s.system_height_m; }
+
+/// Parabolic first guess of the messenger: it carries both wires' weight.
+double messenger_guess(const model::CatenarySpec& spec, double x) {
+  const auto [span, local] = locate(spec, x);
+  const double length = spec.spans[span].length_m;
+  const double xi = local / length;
+  const double weight =
+      (spec.contact.mass_per_length_kg_per_m + spec.messenger.mass_per_length_kg_per_m) * standard_gravity;
+  const double sag = spec.gravity ? weight * length * length / (8.0 * spec.messenger.tension_N) : 0.0;
+  const double h0 = messenger_height(spec.supports[span]);
+  const double h1 = messenger_height(spec.supports[span + 1]);
+  return h0 + (h1 - h0) * xi - 4.0 * sag * xi * (1.0 - xi);
+}
+
+/// Adds ANCF nodes at `points` (slopes along the polyline scaled by the stretch) and the beams
+/// between them; returns node and beam indices.
+void add_wire(Mesh& mesh, const std::vector<Vec3>& points, int wire, const model::WireProperties& properties,
+              double stretch, std::vector<Index>& nodes, std::vector<Index>& beams, Index first_shared = -1,
+              Index last_shared = -1) {
+  const std::size_t n = points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 ahead = points[std::min(i + 1, n - 1)];
+    const Vec3 behind = points[i == 0 ? 0 : i - 1];
+    Node node;
+    node.kind = NodeKind::ancf;
+    node.position = points[i];
+    node.slope = stretch * (ahead - behind).normalized();
+    node.wire = wire;
+    if (i == 0) node.shares_position_with = first_shared;
+    if (i + 1 == n) node.shares_position_with = last_shared;
+    nodes.push_back(mesh.add_node(node));
+  }
+  const elements::AncfBeamSection section{properties.axial_stiffness_N, properties.bending_stiffness_Nm2,
+                                          properties.mass_per_length_kg_per_m * stretch};
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double chord = (points[i + 1] - points[i]).norm();
+    beams.push_back(static_cast<Index>(mesh.beams.size()));
+    mesh.beams.push_back({elements::AncfBeam(section, chord / stretch), {nodes[i], nodes[i + 1]}});
+  }
+}
+
+}  // namespace
+
+std::vector<double> subdivide(const std::vector<double>& keys, double target) {
+  std::vector<double> out;
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+    const double gap = keys[k + 1] - keys[k];
+    const int pieces = std::max(1, static_cast<int>(std::ceil(gap / target - 1e-9)));
+    for (int p = 0; p < pieces; ++p) out.push_back(keys[k] + gap * p / pieces);
+  }
+  if (!keys.empty()) out.push_back(keys.back());
+  return out;
+}
+
+CatenaryMesh discretize_catenary(const model::CatenarySpec& spec) {
+  CatenaryMesh result;
+  Mesh& mesh = result.mesh;
+  mesh.gravity = spec.gravity ? Vec3(0.0, 0.0, -standard_gravity) : Vec3::Zero();
+  result.contact_stretch = stretch_for_tension(spec.contact.tension_N, spec.contact.axial_stiffness_N);
+  result.messenger_stretch = stretch_for_tension(spec.messenger.tension_N, spec.messenger.axial_stiffness_N);
+  const std::size_t support_count = spec.supports.size();
+
+  // Dropper table and which droppers hang from stitch wires.
+  struct Planned {
+    std::size_t span, index;
+    double x, design_height;
+    int stitch;  // index into stitch list, −1 for the messenger
+  };
+  std::vector<Planned> planned;
+  std::vector<std::size_t> stitch_supports;
+  for (std::size_t i = 0; i < support_count; ++i)
+    if (spec.supports[i].stitch_length_m > 0.0) stitch_supports.push_back(i);
+  for (std::size_t s = 0; s < spec.spans.size(); ++s)
+    for (std::size_t d = 0; d < spec.spans[s].dropper_positions_m.size(); ++d) {
+      const double local = spec.spans[s].dropper_positions_m[d];
+      const double x = spec.support_x(s) + local;
+      const double h0 = spec.supports[s].contact_wire_height_m, h1 = spec.supports[s + 1].contact_wire_height_m;
+      const double xi = local / spec.spans[s].length_m;
+      const double height = h0 + (h1 - h0) * xi - spec.presag_at_dropper(s, d);
+      int stitch = -1;
+      for (std::size_t k = 0; k < stitch_supports.size(); ++k) {
+        const model::SupportSpec& support = spec.supports[stitch_supports[k]];
+        for (double offset : support.stitch_dropper_offsets_m)
+          if (std::abs(spec.support_x(stitch_supports[k]) + offset - x) < 1e-3) stitch = static_cast<int>(k);
+      }
+      planned.push_back({s, d, x, height, stitch});
+    }
+
+  // Contact wire.
+  std::vector<double> contact_keys;
+  for (std::size_t i = 0; i < support_count; ++i) contact_keys.push_back(spec.support_x(i));
+  for (const Planned& p : planned) contact_keys.push_back(p.x);
+  const std::vector<double> contact_x = subdivide(sorted_unique(contact_keys), spec.mesh.contact_element_length_m);
+  std::vector<Vec3> contact_points;
+  for (double x : contact_x) {
+    const auto [span, local] = locate(spec, x);
+    contact_points.emplace_back(x, stagger_at(spec, x), spec.design_contact_height(span, local));
+  }
+  for (const Planned& p : planned) contact_points[static_cast<std::size_t>(find_x(contact_x, p.x))].z() = p.design_height;
+  add_wire(mesh, contact_points, contact_wire, spec.contact, result.contact_stretch, result.contact_nodes,
+           result.contact_beams);
+
+  // Messenger wire.
+  std::vector<double> messenger_keys;
+  for (std::size_t i = 0; i < support_count; ++i) messenger_keys.push_back(spec.support_x(i));
+  for (const Planned& p : planned)
+    if (p.stitch < 0) messenger_keys.push_back(p.x);
+  for (std::size_t i : stitch_supports) {
+    messenger_keys.push_back(spec.support_x(i) - 0.5 * spec.supports[i].stitch_length_m);
+    messenger_keys.push_back(spec.support_x(i) + 0.5 * spec.supports[i].stitch_length_m);
+  }
+  const std::vector<double> messenger_x = subdivide(sorted_unique(messenger_keys), spec.mesh.element_length_m);
+  std::vector<Vec3> messenger_points;
+  for (double x : messenger_x) messenger_points.emplace_back(x, 0.0, messenger_guess(spec, x));
+  add_wire(mesh, messenger_points, messenger_wire, spec.messenger, result.messenger_stretch, result.messenger_nodes,
+           result.messenger_beams);
+
+  // Stitch wires: ends pinned to the messenger, straight first guess between them.
+  if (!stitch_supports.empty())
+    result.stitch_stretch = stretch_for_tension(spec.stitch.tension_N, spec.stitch.axial_stiffness_N);
+  std::vector<std::vector<double>> stitch_x;
+  for (std::size_t k = 0; k < stitch_supports.size(); ++k) {
+    const std::size_t i = stitch_supports[k];
+    const double xs = spec.support_x(i), half = 0.5 * spec.supports[i].stitch_length_m;
+    std::vector<double> keys{xs - half, xs, xs + half};
+    for (double offset : spec.supports[i].stitch_dropper_offsets_m) keys.push_back(xs + offset);
+    stitch_x.push_back(subdivide(sorted_unique(keys), spec.mesh.element_length_m));
+    const Index first = result.messenger_nodes[static_cast<std::size_t>(find_x(messenger_x, xs - half))];
+    const Index last = result.messenger_nodes[static_cast<std::size_t>(find_x(messenger_x, xs + half))];
+    const Vec3 a = mesh.nodes[static_cast<std::size_t>(first)].position;
+    const Vec3 b = mesh.nodes[static_cast<std::size_t>(last)].position;
+    std::vector<Vec3> points;
+    for (double x : stitch_x.back()) points.push_back(a + (b - a) * ((x - a.x()) / (b.x() - a.x())));
+    StitchInMesh stitch;
+    stitch.support = i;
+    add_wire(mesh, points, stitch_wire, spec.stitch, result.stitch_stretch, stitch.nodes, stitch.beams, first, last);
+    result.stitches.push_back(std::move(stitch));
+  }
+
+  // Droppers with their clamps.
+  const model::DropperProperties& dp = spec.droppers;
+  for (const Planned& p : planned) {
+    DropperInMesh dropper;
+    dropper.span = p.span;
+    dropper.index = p.index;
+    dropper.x_m = p.x;
+    dropper.design_height_m = p.design_height;
+    dropper.from_stitch = p.stitch >= 0;
+    dropper.lower_node = result.contact_nodes[static_cast<std::size_t>(find_x(contact_x, p.x))];
+    if (p.stitch >= 0) {
+      const auto k = static_cast<std::size_t>(p.stitch);
+      dropper.upper_node = result.stitches[k].nodes[static_cast<std::size_t>(find_x(stitch_x[k], p.x))];
+    } else {
+      dropper.upper_node = result.messenger_nodes[static_cast<std::size_t>(find_x(messenger_x, p.x))];
+    }
+    const Vec3 lower = mesh.nodes[static_cast<std::size_t>(dropper.lower_node)].position;
+    const Node& upper_node = mesh.nodes[static_cast<std::size_t>(dropper.upper_node)];
+    const Vec3 upper = upper_node.position;
+    const double length = (upper - lower).norm();
+    if (!(upper.z() > lower.z() + 0.05))
+      throw core::NumericalError("dropper " + std::to_string(p.index) + " of span " + std::to_string(p.span) +
+                                 " at x = " + std::to_string(p.x) +
+                                 " m: the first-guess messenger is not above the contact wire");
+    const double axial = dp.stiffness_N_per_m > 0.0 ? dp.stiffness_N_per_m * length : dp.axial_stiffness_N;
+    dropper.design_stiffness_N_per_m = axial / length;
+    // Start slightly taut: a dropper at exactly zero strain would be slack.
+    const double strain = std::max(1e-5, spec.contact.mass_per_length_kg_per_m * standard_gravity * 5.0 / axial);
+    dropper.cable = static_cast<Index>(mesh.cables.size());
+    mesh.cables.push_back({elements::TensionOnlyCable({axial, dp.mass_per_length_kg_per_m}, length / (1.0 + strain),
+                                                      dp.slack_stiffness_ratio),
+                           {dropper.lower_node, dropper.upper_node}});
+    if (dp.contact_clamp_mass_kg > 0.0) mesh.masses.push_back({{dp.contact_clamp_mass_kg}, {dropper.lower_node}});
+    const Index upper_owner = upper_node.shares_position_with >= 0 ? upper_node.shares_position_with : dropper.upper_node;
+    if (dp.messenger_clamp_mass_kg > 0.0) mesh.masses.push_back({{dp.messenger_clamp_mass_kg}, {upper_owner}});
+    result.droppers.push_back(dropper);
+  }
+
+  // Supports: steady arms (vertical spring, lateral fixed at the stagger), messenger supports.
+  for (std::size_t i = 0; i < support_count; ++i) {
+    const model::SupportSpec& s = spec.supports[i];
+    SupportInMesh support;
+    support.x_m = spec.support_x(i);
+    support.contact_height_m = s.contact_wire_height_m;
+    support.messenger_height_m = messenger_height(s);
+    support.registration_node = result.contact_nodes[static_cast<std::size_t>(find_x(contact_x, support.x_m))];
+    support.messenger_node = result.messenger_nodes[static_cast<std::size_t>(find_x(messenger_x, support.x_m))];
+    support.registration_spring = static_cast<Index>(mesh.ground_springs.size());
+    mesh.ground_springs.push_back({{support.registration_node, Component::z},
+                                   {s.steady_arm_stiffness_N_per_m, support.contact_height_m}});
+    mesh.fixed.push_back({support.registration_node, Component::y});
+    if (s.steady_arm_mass_kg > 0.0) mesh.masses.push_back({{s.steady_arm_mass_kg}, {support.registration_node}});
+    mesh.nodes[static_cast<std::size_t>(support.messenger_node)].position.z() = support.messenger_height_m;
+    if (s.messenger_support == model::MessengerSupport::spring) {
+      support.messenger_spring = static_cast<Index>(mesh.ground_springs.size());
+      mesh.ground_springs.push_back({{support.messenger_node, Component::z},
+                                     {s.messenger_support_stiffness_N_per_m, support.messenger_height_m}});
+    } else {
+      mesh.fixed.push_back({support.messenger_node, Component::z});
+    }
+    mesh.fixed.push_back({support.messenger_node, Component::y});
+    result.supports.push_back(support);
+  }
+
+  // Anchors at the first support, tensioning devices at the last.
+  mesh.fixed.push_back({result.contact_nodes.front(), Component::x});
+  mesh.fixed.push_back({result.messenger_nodes.front(), Component::x});
+  mesh.loads.push_back({{result.contact_nodes.back(), Component::x}, spec.contact.tension_N, false});
+  mesh.loads.push_back({{result.messenger_nodes.back(), Component::x}, spec.messenger.tension_N, false});
+  return result;
+}
+
+}  // namespace ancat::mesh

@@ -1,0 +1,85 @@
+#include "ancat/mesh/catenary_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ancat/core/error.hpp"
+#include "ancat/mesh/dof_map.hpp"
+
+namespace ancat::mesh {
+namespace {
+
+model::CatenarySpec two_spans_with_stitch() {
+  model::CatenarySpec spec;
+  for (int i = 0; i < 2; ++i) {
+    model::SpanSpec span;
+    span.length_m = 50.0;
+    span.dropper_positions_m = {2.5, 12.0, 25.0, 38.0, 47.5};
+    spec.spans.push_back(span);
+  }
+  spec.supports.resize(3);
+  spec.supports[1].stitch_length_m = 14.0;
+  spec.supports[1].stitch_dropper_offsets_m = {-2.5, 2.5};
+  spec.contact = {15000, 1.07, 1.44e7, 135};
+  spec.messenger = {15000, 0.6, 6.6e6, 10};
+  spec.stitch = {2800, 0.31, 3.5e6, 2};
+  spec.droppers.stiffness_N_per_m = 1e5;
+  spec.mesh.element_length_m = 0.4;
+  spec.mesh.contact_element_length_m = 0.3;
+  return spec;
+}
+
+TEST(Subdivide, KeepsBreakpointsAndRespectsTheTarget) {
+  const std::vector<double> x = subdivide({0.0, 1.0, 3.5}, 0.6);
+  EXPECT_EQ(x.front(), 0.0);
+  EXPECT_EQ(x.back(), 3.5);
+  for (std::size_t i = 1; i < x.size(); ++i) EXPECT_LE(x[i] - x[i - 1], 0.6 + 1e-12);
+  EXPECT_NE(std::find(x.begin(), x.end(), 1.0), x.end());
+}
+
+TEST(CatenaryMesh, NodesAtDroppersSupportsAndStitchPoints) {
+  const model::CatenarySpec spec = two_spans_with_stitch();
+  ASSERT_TRUE(model::validate(spec).empty());
+  const CatenaryMesh c = discretize_catenary(spec);
+  EXPECT_EQ(c.droppers.size(), 10u);
+  EXPECT_EQ(c.supports.size(), 3u);
+  ASSERT_EQ(c.stitches.size(), 1u);
+  int from_stitch = 0;
+  for (const DropperInMesh& d : c.droppers) {
+    const Node& lower = c.mesh.nodes[static_cast<std::size_t>(d.lower_node)];
+    const Node& upper = c.mesh.nodes[static_cast<std::size_t>(d.upper_node)];
+    EXPECT_NEAR(lower.position.x(), d.x_m, 1e-9);
+    EXPECT_NEAR(upper.position.x(), d.x_m, 1e-9);
+    EXPECT_EQ(lower.wire, contact_wire);
+    from_stitch += d.from_stitch ? 1 : 0;
+    EXPECT_EQ(upper.wire, d.from_stitch ? stitch_wire : messenger_wire);
+  }
+  EXPECT_EQ(from_stitch, 2);
+  for (Index beam : c.contact_beams) {
+    const auto& placed = c.mesh.beams[static_cast<std::size_t>(beam)];
+    const double dx = c.mesh.nodes[static_cast<std::size_t>(placed.nodes[1])].position.x() -
+                      c.mesh.nodes[static_cast<std::size_t>(placed.nodes[0])].position.x();
+    EXPECT_GT(dx, 0.0);
+    EXPECT_LE(dx, 0.3 + 1e-9);
+  }
+  // The stitch ends are pinned to messenger nodes: same position DOFs, own slopes.
+  const DofMap dofs = number_dofs_along_track(c.mesh);
+  const Index end = c.stitches[0].nodes.front();
+  const Index master = c.mesh.nodes[static_cast<std::size_t>(end)].shares_position_with;
+  ASSERT_GE(master, 0);
+  EXPECT_EQ(dofs.dof(end, 2), dofs.dof(master, 2));
+  EXPECT_NE(dofs.dof(end, 5), dofs.dof(master, 5));
+}
+
+TEST(CatenaryMesh, ImpossibleFirstGuessIsReportedWithItsPosition) {
+  model::CatenarySpec spec = two_spans_with_stitch();
+  for (auto& s : spec.supports) s.system_height_m = 0.2;  // the messenger sags below the contact wire
+  try {
+    discretize_catenary(spec);
+    FAIL() << "expected NumericalError";
+  } catch (const core::NumericalError& error) {
+    EXPECT_NE(std::string(error.what()).find("x = "), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace ancat::mesh

@@ -1,0 +1,77 @@
+// Shape finding of the two example lines against the design conditions, equilibrium, the weight
+// balance, and the funicular (simply supported cable) sag of the messenger wire.
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "ancat/io/catenary_config.hpp"
+#include "ancat/simulation/shaped_catenary.hpp"
+#include "ancat/statics/newton_solver.hpp"
+
+namespace ancat {
+namespace {
+
+io::CatenaryCase load_example(const std::string& name, const std::vector<std::string>& overrides = {}) {
+  return io::read_catenary_case(
+      io::ConfigDocument::load(std::string(ANCAT_SOURCE_DIR) + "/examples/" + name, overrides));
+}
+
+class ExampleShape : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ExampleShape, MeetsDesignConditionsAndEquilibrium) {
+  const io::CatenaryCase input = load_example(GetParam());
+  simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
+  ASSERT_TRUE(shaped.shape.converged) << shaped.shape.message;
+  const statics::CatenaryShapeReport& r = shaped.report;
+  EXPECT_LT(r.max_height_error_m, 1e-4);
+  EXPECT_LT(r.max_messenger_height_error_m, 1e-4);
+  EXPECT_LT(r.max_tension_error_rel, 1e-3);
+  EXPECT_LT(shaped.shape.force_residual, 1e-6 * input.shape.reference_force);
+  // Dropper forces plus steady-arm reactions carry the contact wire and its clamps.
+  EXPECT_NEAR(r.contact_support_N, r.contact_weight_N, 0.005 * r.contact_weight_N);
+  // Droppers are vertical in the x–z plane, so the horizontal force is the device tension throughout.
+  EXPECT_NEAR(r.horizontal_tension_min_N, input.spec.contact.tension_N, 1e-6 * input.spec.contact.tension_N);
+  EXPECT_NEAR(r.horizontal_tension_max_N, input.spec.contact.tension_N, 1e-6 * input.spec.contact.tension_N);
+  for (const statics::DropperResult& d : r.droppers) EXPECT_GT(d.force_N, 0.0) << "slack dropper at " << d.x_m;
+
+  // Plain equilibrium with the found lengths frozen reproduces the configuration.
+  const statics::StaticResult frozen = statics::solve_static(shaped.system, shaped.shape.q);
+  ASSERT_TRUE(frozen.converged) << frozen.message;
+  double largest_move = 0.0;
+  for (Index node = 0; node < shaped.system.dofs().node_count(); ++node)
+    for (int c = 0; c < 3; ++c) {
+      const Index dof = shaped.system.dofs().dof(node, c);
+      largest_move = std::max(largest_move, std::abs(frozen.q(dof) - shaped.shape.q(dof)));
+    }
+  EXPECT_LT(largest_move, 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ExampleShape, ::testing::Values("en50318-2002.toml", "gardermoen-s25.toml"));
+
+TEST(ShapeFinding, MessengerSagIsTheFunicularOfItsLoads) {
+  // Mid-span sag of the messenger below its chord = M(L/2)/H, M the simply-supported moment of the
+  // vertical loads it carries (own weight, dropper pulls, upper dropper halves and clamps). The
+  // cable formula ignores bending: with the example's EI = 131.7 N·m² the support moments lift
+  // mid-span by 4 mm (0.6 %), so the messenger's EI is made negligible here.
+  const io::CatenaryCase input = load_example("en50318-2002.toml", {"wires.messenger.bending_stiffness_Nm2=0.01"});
+  const simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
+  ASSERT_TRUE(shaped.shape.converged);
+  const std::size_t span = 5;
+  const double x0 = input.spec.support_x(span), length = input.spec.spans[span].length_m;
+  const double g = standard_gravity;
+  const auto& dp = input.spec.droppers;
+  double moment = input.spec.messenger.mass_per_length_kg_per_m * g * length * length / 8.0;
+  for (const statics::DropperResult& d : shaped.report.droppers) {
+    if (d.span != span) continue;
+    const double a = d.x_m - x0;
+    const double load = d.force_N + (0.5 * dp.mass_per_length_kg_per_m * d.unstrained_length_m + dp.messenger_clamp_mass_kg) * g;
+    moment += 0.5 * load * std::min(a, length - a);  // P at a: moment P·min(a, L − a)/2 at L/2
+  }
+  const double expected = moment / input.spec.messenger.tension_N;
+  EXPECT_NEAR(shaped.report.spans[span].messenger_midspan_sag_m, expected, 0.005 * expected);
+}
+
+}  // namespace
+}  // namespace ancat
