@@ -22,7 +22,7 @@ asan: deps
 	@cmake --build --preset asan -j $(JOBS)
 
 run: release
-	$(ANCAT) static examples/tensioned-wire.toml
+	$(ANCAT) shape examples/en50318-2002.toml
 
 test-release: release
 	ctest --preset release -j $(JOBS)

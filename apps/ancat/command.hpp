@@ -29,8 +29,8 @@ std::filesystem::path results_folder(const CommonOptions& options, const std::st
 /// A registered subcommand: its parsed CLI object and the function that runs it (returns the exit
 /// code; throws core::ConfigError / IoError / NumericalError).
 struct Command {
-  CLI::App* app = nullptr;      ///< set by the register function
-  std::function<int()> run;     ///< runs the command
+  CLI::App* app = nullptr;   ///< set by the register function
+  std::function<int()> run;  ///< runs the command
 };
 
 /// Registration functions, one per subcommand file.

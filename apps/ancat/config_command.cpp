@@ -3,8 +3,8 @@
 #include <iostream>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "ancat/core/error.hpp"
 #include "ancat/io/catenary_config.hpp"
@@ -40,11 +40,15 @@ int run_config_command(const ConfigCommandOptions& options) {
 
 Command add_config_command(CLI::App& app) {
   auto options = std::make_shared<ConfigCommandOptions>();
-  CLI::App* command = app.add_subcommand("config", "Catenary input files: print a fully commented template, or check a file");
-  auto* print = command->add_flag("--print-defaults", options->print_defaults, "print the template with every key and default");
-  auto* check = command->add_option("--check", options->check, "validate FILE and exit (0 valid, 2 invalid)")->type_name("FILE");
+  CLI::App* command =
+      app.add_subcommand("config", "Catenary input files: print a fully commented template, or check a file");
+  auto* print = command->add_flag("--print-defaults", options->print_defaults,
+                                  "print the template with every key and default");
+  auto* check = command->add_option("--check", options->check, "validate FILE and exit (0 valid, 2 invalid)")
+                    ->type_name("FILE");
   print->excludes(check);
-  command->add_option("--set", options->overrides, "override a config key by its dotted path")->type_name("KEY=VALUE");
+  command->add_option("--set", options->overrides, "override a config key by its dotted path")
+      ->type_name("KEY=VALUE");
   return {command, [options] { return run_config_command(*options); }};
 }
 

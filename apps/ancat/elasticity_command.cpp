@@ -2,8 +2,8 @@
 
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "ancat/core/error.hpp"
 #include "ancat/core/version.hpp"
@@ -30,8 +30,9 @@ int run_elasticity_command(const ElasticityCommandOptions& options) {
   const std::size_t spans = input.spec.spans.size();
   const std::size_t span = options.span < 0 ? spans / 2 : static_cast<std::size_t>(options.span);
   if (span >= spans)
-    throw core::ConfigError("--span", 0, "span", "no span " + std::to_string(options.span) + " (there are " +
-                                                     std::to_string(spans) + ", numbered from 0)");
+    throw core::ConfigError("--span", 0, "span",
+                            "no span " + std::to_string(options.span) + " (there are " +
+                                std::to_string(spans) + ", numbered from 0)");
   if (!(options.force_N > 0.0 && options.force_N < 1e4))
     throw core::ConfigError("--force", 0, "force", "must be in (0, 10000) N");
   if (!(options.step_m > 0.0)) throw core::ConfigError("--step", 0, "step", "must be > 0 m");
@@ -62,10 +63,10 @@ int run_elasticity_command(const ElasticityCommandOptions& options) {
                                            {"max_mm_per_N", result.max_mm_per_N},
                                            {"min_mm_per_N", result.min_mm_per_N},
                                            {"uniformity", result.uniformity}});
-  fmt::print("ancat {} elasticity: {}, span {} ({:.1f}–{:.1f} m), force {:.0f} N\n", version_string, input.spec.name,
-             span, x0, x1, options.force_N);
-  fmt::print("  elasticity mean {:.4f}  max {:.4f}  min {:.4f} mm/N, uniformity {:.3f}\n", result.mean_mm_per_N,
-             result.max_mm_per_N, result.min_mm_per_N, result.uniformity);
+  fmt::print("ancat {} elasticity: {}, span {} ({:.1f}–{:.1f} m), force {:.0f} N\n", version_string,
+             input.spec.name, span, x0, x1, options.force_N);
+  fmt::print("  elasticity mean {:.4f}  max {:.4f}  min {:.4f} mm/N, uniformity {:.3f}\n",
+             result.mean_mm_per_N, result.max_mm_per_N, result.min_mm_per_N, result.uniformity);
   fmt::print("results in {}/ (elasticity.csv, elasticity.json)\n", out.string());
   return 0;
 }
@@ -75,8 +76,9 @@ int run_elasticity_command(const ElasticityCommandOptions& options) {
 Command add_elasticity_command(CLI::App& app) {
   auto options = std::make_shared<ElasticityCommandOptions>();
   CLI::App* command = app.add_subcommand(
-      "elasticity", "Static elasticity: contact-wire uplift under a point force moved along a span in steps; "
-                    "writes elasticity.csv and elasticity.json");
+      "elasticity",
+      "Static elasticity: contact-wire uplift under a point force moved along a span in steps; "
+      "writes elasticity.csv and elasticity.json");
   add_common_options(*command, options->common, true);
   command->add_option("--force", options->force_N, "upward force on the contact wire (N, default 200)");
   command->add_option("--span", options->span, "span index from 0 (default: the middle span)");

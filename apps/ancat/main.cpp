@@ -11,10 +11,11 @@
 #include "command.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"ancat: pantograph-catenary dynamic interaction simulator (ANCF catenary, "
-               "spatially distributed damping).\nConventions: ancat <subcommand> FILE [--out DIR] "
-               "[--set key=value]...; exit codes 0 success, 1 numerical failure, 2 bad input or usage.",
-               "ancat"};
+  CLI::App app{
+      "ancat: pantograph-catenary dynamic interaction simulator (ANCF catenary, "
+      "spatially distributed damping).\nConventions: ancat <subcommand> FILE [--out DIR] "
+      "[--set key=value]...; exit codes 0 success, 1 numerical failure, 2 bad input or usage.",
+      "ancat"};
   app.set_version_flag("--version", std::string("ancat ") + ancat::version_string);
   app.require_subcommand(1);
   const std::vector<ancat::app::Command> commands{

@@ -2,8 +2,8 @@
 
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "ancat/core/error.hpp"
 #include "ancat/core/version.hpp"
@@ -21,8 +21,8 @@ int run_shape_command(const CommonOptions& options) {
   const io::ConfigDocument document = io::ConfigDocument::load(options.file, options.overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
   const std::filesystem::path out = results_folder(options, "catenary");
-  fmt::print("ancat {} shape: {} ({} spans, {:.1f} m)\n", version_string, input.spec.name, input.spec.spans.size(),
-             input.spec.length());
+  fmt::print("ancat {} shape: {} ({} spans, {:.1f} m)\n", version_string, input.spec.name,
+             input.spec.spans.size(), input.spec.length());
   const simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
   nlohmann::json summary = shape_summary(document, input, shaped);
   io::write_json(out / "shape.json", summary);
@@ -39,8 +39,9 @@ int run_shape_command(const CommonOptions& options) {
 Command add_shape_command(CLI::App& app) {
   auto options = std::make_shared<CommonOptions>();
   CLI::App* command = app.add_subcommand(
-      "shape", "Shape finding: the initial configuration and dropper lengths of a catenary from its design; "
-               "writes shape.json, droppers.csv and geometry.csv");
+      "shape",
+      "Shape finding: the initial configuration and dropper lengths of a catenary from its design; "
+      "writes shape.json, droppers.csv and geometry.csv");
   add_common_options(*command, *options, true);
   return {command, [options] { return run_shape_command(*options); }};
 }

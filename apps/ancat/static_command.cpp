@@ -35,8 +35,9 @@ int run_static_command(const CommonOptions& options);
 Command add_static_command(CLI::App& app) {
   auto options = std::make_shared<CommonOptions>();
   CLI::App* command = app.add_subcommand(
-      "static", "Static equilibrium and natural frequencies of a tensioned wire (the built-in example "
-                "when FILE is omitted); writes summary.json and geometry.csv");
+      "static",
+      "Static equilibrium and natural frequencies of a tensioned wire (the built-in example "
+      "when FILE is omitted); writes summary.json and geometry.csv");
   add_common_options(*command, *options, false);
   return {command, [options] { return run_static_command(*options); }};
 }

@@ -34,7 +34,8 @@ TEST_P(ExampleShape, MeetsDesignConditionsAndEquilibrium) {
   // Droppers are vertical in the x–z plane, so the horizontal force is the device tension throughout.
   EXPECT_NEAR(r.horizontal_tension_min_N, input.spec.contact.tension_N, 1e-6 * input.spec.contact.tension_N);
   EXPECT_NEAR(r.horizontal_tension_max_N, input.spec.contact.tension_N, 1e-6 * input.spec.contact.tension_N);
-  for (const statics::DropperResult& d : r.droppers) EXPECT_GT(d.force_N, 0.0) << "slack dropper at " << d.x_m;
+  for (const statics::DropperResult& d : r.droppers)
+    EXPECT_GT(d.force_N, 0.0) << "slack dropper at " << d.x_m;
 
   // Plain equilibrium with the found lengths frozen reproduces the configuration.
   const statics::StaticResult frozen = statics::solve_static(shaped.system, shaped.shape.q);
@@ -48,14 +49,16 @@ TEST_P(ExampleShape, MeetsDesignConditionsAndEquilibrium) {
   EXPECT_LT(largest_move, 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(Examples, ExampleShape, ::testing::Values("en50318-2002.toml", "gardermoen-s25.toml"));
+INSTANTIATE_TEST_SUITE_P(Examples, ExampleShape,
+                         ::testing::Values("en50318-2002.toml", "gardermoen-s25.toml"));
 
 TEST(ShapeFinding, MessengerSagIsTheFunicularOfItsLoads) {
   // Mid-span sag of the messenger below its chord = M(L/2)/H, M the simply-supported moment of the
   // vertical loads it carries (own weight, dropper pulls, upper dropper halves and clamps). The
   // cable formula ignores bending: with the example's EI = 131.7 N·m² the support moments lift
   // mid-span by 4 mm (0.6 %), so the messenger's EI is made negligible here.
-  const io::CatenaryCase input = load_example("en50318-2002.toml", {"wires.messenger.bending_stiffness_Nm2=0.01"});
+  const io::CatenaryCase input =
+      load_example("en50318-2002.toml", {"wires.messenger.bending_stiffness_Nm2=0.01"});
   const simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
   ASSERT_TRUE(shaped.shape.converged);
   const std::size_t span = 5;
@@ -66,11 +69,47 @@ TEST(ShapeFinding, MessengerSagIsTheFunicularOfItsLoads) {
   for (const statics::DropperResult& d : shaped.report.droppers) {
     if (d.span != span) continue;
     const double a = d.x_m - x0;
-    const double load = d.force_N + (0.5 * dp.mass_per_length_kg_per_m * d.unstrained_length_m + dp.messenger_clamp_mass_kg) * g;
+    const double load =
+        d.force_N +
+        (0.5 * dp.mass_per_length_kg_per_m * d.unstrained_length_m + dp.messenger_clamp_mass_kg) * g;
     moment += 0.5 * load * std::min(a, length - a);  // P at a: moment P·min(a, L − a)/2 at L/2
   }
   const double expected = moment / input.spec.messenger.tension_N;
   EXPECT_NEAR(shaped.report.spans[span].messenger_midspan_sag_m, expected, 0.005 * expected);
+}
+
+}  // namespace
+}  // namespace ancat
+
+#include "ancat/statics/elasticity.hpp"
+
+namespace ancat {
+namespace {
+
+TEST(Elasticity, SymmetricSpanGivesSymmetricCurveStiffestAtTheSupports) {
+  const io::CatenaryCase input = load_example("en50318-2002.toml", {"layout.span_count=3"});
+  simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
+  ASSERT_TRUE(shaped.shape.converged);
+  statics::ElasticityOptions options;
+  options.step_m = 5.0;
+  const statics::ElasticityResult curve =
+      statics::elasticity_curve(shaped.system, shaped.catenary, shaped.shape.q, 60.0, 120.0, options);
+  ASSERT_TRUE(curve.converged) << curve.message;
+  ASSERT_EQ(curve.points.size(), 13u);
+  for (std::size_t i = 0; i < curve.points.size(); ++i) {
+    const double a = curve.points[i].elasticity_mm_per_N;
+    const double b = curve.points[curve.points.size() - 1 - i].elasticity_mm_per_N;
+    EXPECT_NEAR(a, b, 0.01 * a) << "x = " << curve.points[i].x_m;
+    EXPECT_GT(a, 0.0);
+  }
+  EXPECT_DOUBLE_EQ(curve.min_mm_per_N, curve.points.front().elasticity_mm_per_N);
+  EXPECT_GT(curve.points[6].elasticity_mm_per_N, curve.points[0].elasticity_mm_per_N);
+  EXPECT_NEAR(curve.uniformity,
+              (curve.max_mm_per_N - curve.min_mm_per_N) / (curve.max_mm_per_N + curve.min_mm_per_N), 1e-12);
+  // The state is restored: no load is left on the system.
+  VectorX residual;
+  shaped.system.residual(shaped.shape.q, 1.0, residual);
+  EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-3);
 }
 
 }  // namespace

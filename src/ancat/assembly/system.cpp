@@ -235,8 +235,8 @@ void System::set_beam_length(Index k, double unstrained_length) {
 
 void System::set_cable_length(Index k, double unstrained_length) {
   auto& placed = mesh_.cables[static_cast<std::size_t>(k)];
-  placed.element =
-      elements::TensionOnlyCable(placed.element.section(), unstrained_length, placed.element.slack_stiffness_ratio());
+  placed.element = elements::TensionOnlyCable(placed.element.section(), unstrained_length,
+                                              placed.element.slack_stiffness_ratio());
 }
 
 void System::set_ground_spring_reference(Index k, double reference) {

@@ -92,9 +92,9 @@ TEST_P(AncfBeamTangent, AxialForceDerivativesMatchCentralDifferences) {
     }
     EXPECT_LT(relative_error(beam.axial_force_gradient(e, xi), fd), 1e-6);
     const double h = 1e-7;
-    const double fd_length =
-        (AncfBeam(section, kLength + h).axial_force(e, xi) - AncfBeam(section, kLength - h).axial_force(e, xi)) /
-        (2 * h);
+    const double fd_length = (AncfBeam(section, kLength + h).axial_force(e, xi) -
+                              AncfBeam(section, kLength - h).axial_force(e, xi)) /
+                             (2 * h);
     EXPECT_NEAR(beam.axial_force_length_derivative(e, xi), fd_length, 1e-6 * std::abs(fd_length));
   }
 }

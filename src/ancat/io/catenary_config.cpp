@@ -21,20 +21,26 @@ model::WireProperties read_wire(const ConfigSection& section) {
   w.mass_per_length_kg_per_m = required_number(section, "mass_per_length_kg_per_m");
   w.axial_stiffness_N = required_number(section, "axial_stiffness_N");
   w.bending_stiffness_Nm2 = section.number("bending_stiffness_Nm2", 0.0);
-  section.reject_unknown_keys({"tension_N", "mass_per_length_kg_per_m", "axial_stiffness_N", "bending_stiffness_Nm2"});
+  section.reject_unknown_keys(
+      {"tension_N", "mass_per_length_kg_per_m", "axial_stiffness_N", "bending_stiffness_Nm2"});
   return w;
 }
 
 const std::set<std::string> kSpanKeys{"dropper_positions_m", "dropper_positions_normalised", "presag_m",
                                       "presag_at_droppers_m"};
-const std::set<std::string> kSupportKeys{"contact_wire_height_m", "system_height_m", "stagger_m",
-                                         "steady_arm_stiffness_N_per_m", "steady_arm_mass_kg", "messenger_support",
+const std::set<std::string> kSupportKeys{"contact_wire_height_m",
+                                         "system_height_m",
+                                         "stagger_m",
+                                         "steady_arm_stiffness_N_per_m",
+                                         "steady_arm_mass_kg",
+                                         "messenger_support",
                                          "messenger_support_stiffness_N_per_m"};
 
 /// Dropper positions of a span from a section holding _m or _normalised lists.
 bool read_droppers(const ConfigSection& section, double length, std::vector<double>& out) {
   if (section.contains("dropper_positions_m") && section.contains("dropper_positions_normalised"))
-    section.fail("dropper_positions_normalised", "give dropper_positions_m or dropper_positions_normalised, not both");
+    section.fail("dropper_positions_normalised",
+                 "give dropper_positions_m or dropper_positions_normalised, not both");
   if (section.contains("dropper_positions_m")) {
     out = section.numbers("dropper_positions_m", {});
     return true;
@@ -54,9 +60,11 @@ void read_support(const ConfigSection& section, model::SupportSpec& s) {
   s.contact_wire_height_m = section.number("contact_wire_height_m", s.contact_wire_height_m);
   s.system_height_m = section.number("system_height_m", s.system_height_m);
   s.stagger_m = section.number("stagger_m", s.stagger_m);
-  s.steady_arm_stiffness_N_per_m = section.number("steady_arm_stiffness_N_per_m", s.steady_arm_stiffness_N_per_m);
+  s.steady_arm_stiffness_N_per_m =
+      section.number("steady_arm_stiffness_N_per_m", s.steady_arm_stiffness_N_per_m);
   s.steady_arm_mass_kg = section.number("steady_arm_mass_kg", s.steady_arm_mass_kg);
-  const std::string kind = section.string("messenger_support", s.messenger_support == model::MessengerSupport::fixed ? "fixed" : "spring");
+  const std::string kind = section.string(
+      "messenger_support", s.messenger_support == model::MessengerSupport::fixed ? "fixed" : "spring");
   if (kind == "fixed")
     s.messenger_support = model::MessengerSupport::fixed;
   else if (kind == "spring")
@@ -78,7 +86,8 @@ std::size_t entry_index(const ConfigSection& entry, std::size_t count, const cha
 }
 
 /// Maps a model::validate key ("spans[3].presag_m") to the file section and key it came from.
-[[noreturn]] void fail_at_source(const ConfigDocument& document, const std::map<std::size_t, ConfigSection>& spans,
+[[noreturn]] void fail_at_source(const ConfigDocument& document,
+                                 const std::map<std::size_t, ConfigSection>& spans,
                                  const std::map<std::size_t, ConfigSection>& supports, const std::string& key,
                                  const std::string& reason) {
   auto split = [&](const std::string& prefix, std::size_t& index, std::string& rest) {
@@ -92,8 +101,10 @@ std::size_t entry_index(const ConfigSection& entry, std::size_t count, const cha
   std::string rest;
   if (split("spans", index, rest)) {
     const auto it = spans.find(index);
-    if (it != spans.end() && it->second.contains(rest)) it->second.fail(rest, reason + " (span " + std::to_string(index) + ")");
-    if (rest == "length_m" && document.contains("layout.spans_m")) document.fail("layout.spans_m", reason + " (span " + std::to_string(index) + ")");
+    if (it != spans.end() && it->second.contains(rest))
+      it->second.fail(rest, reason + " (span " + std::to_string(index) + ")");
+    if (rest == "length_m" && document.contains("layout.spans_m"))
+      document.fail("layout.spans_m", reason + " (span " + std::to_string(index) + ")");
     if (rest == "length_m") document.fail("layout.span_length_m", reason);
     if (rest == "dropper_positions_m" && document.contains("layout.dropper_positions_normalised"))
       rest = "dropper_positions_normalised";
@@ -103,7 +114,8 @@ std::size_t entry_index(const ConfigSection& entry, std::size_t count, const cha
     if (rest == "stitch_length_m") document.fail("stitch.length_m", reason);
     if (rest == "stitch_dropper_offsets_m") document.fail("stitch.dropper_offsets_m", reason);
     const auto it = supports.find(index);
-    if (it != supports.end() && it->second.contains(rest)) it->second.fail(rest, reason + " (support " + std::to_string(index) + ")");
+    if (it != supports.end() && it->second.contains(rest))
+      it->second.fail(rest, reason + " (support " + std::to_string(index) + ")");
     document.fail("supports." + rest, reason + " (support " + std::to_string(index) + ")");
   }
   if (key == "spans" || key == "supports") document.fail("layout.span_count", reason);
@@ -114,23 +126,47 @@ std::size_t entry_index(const ConfigSection& entry, std::size_t count, const cha
 
 CatenaryCase read_catenary_case(const ConfigDocument& document) {
   const ConfigSection root = document.root();
-  root.reject_unknown_keys({"name", "gravity", "layout.span_count", "layout.span_length_m", "layout.spans_m",
-                            "layout.dropper_positions_m", "layout.dropper_positions_normalised", "layout.presag_m",
-                            "span", "support", "supports.contact_wire_height_m", "supports.system_height_m",
-                            "supports.stagger_m", "supports.steady_arm_stiffness_N_per_m",
-                            "supports.steady_arm_mass_kg", "supports.messenger_support",
-                            "supports.messenger_support_stiffness_N_per_m", "stitch.length_m",
-                            "stitch.dropper_offsets_m", "wires.contact.tension_N",
-                            "wires.contact.mass_per_length_kg_per_m", "wires.contact.axial_stiffness_N",
-                            "wires.contact.bending_stiffness_Nm2", "wires.messenger.tension_N",
-                            "wires.messenger.mass_per_length_kg_per_m", "wires.messenger.axial_stiffness_N",
-                            "wires.messenger.bending_stiffness_Nm2", "wires.stitch.tension_N",
-                            "wires.stitch.mass_per_length_kg_per_m", "wires.stitch.axial_stiffness_N",
-                            "wires.stitch.bending_stiffness_Nm2", "droppers.stiffness_N_per_m",
-                            "droppers.axial_stiffness_N", "droppers.mass_per_length_kg_per_m",
-                            "droppers.contact_clamp_mass_kg", "droppers.messenger_clamp_mass_kg",
-                            "droppers.slack_stiffness_ratio", "mesh.element_length_m",
-                            "mesh.contact_element_length_m", "shape.force_tolerance", "shape.max_iterations"});
+  root.reject_unknown_keys({"name",
+                            "gravity",
+                            "layout.span_count",
+                            "layout.span_length_m",
+                            "layout.spans_m",
+                            "layout.dropper_positions_m",
+                            "layout.dropper_positions_normalised",
+                            "layout.presag_m",
+                            "span",
+                            "support",
+                            "supports.contact_wire_height_m",
+                            "supports.system_height_m",
+                            "supports.stagger_m",
+                            "supports.steady_arm_stiffness_N_per_m",
+                            "supports.steady_arm_mass_kg",
+                            "supports.messenger_support",
+                            "supports.messenger_support_stiffness_N_per_m",
+                            "stitch.length_m",
+                            "stitch.dropper_offsets_m",
+                            "wires.contact.tension_N",
+                            "wires.contact.mass_per_length_kg_per_m",
+                            "wires.contact.axial_stiffness_N",
+                            "wires.contact.bending_stiffness_Nm2",
+                            "wires.messenger.tension_N",
+                            "wires.messenger.mass_per_length_kg_per_m",
+                            "wires.messenger.axial_stiffness_N",
+                            "wires.messenger.bending_stiffness_Nm2",
+                            "wires.stitch.tension_N",
+                            "wires.stitch.mass_per_length_kg_per_m",
+                            "wires.stitch.axial_stiffness_N",
+                            "wires.stitch.bending_stiffness_Nm2",
+                            "droppers.stiffness_N_per_m",
+                            "droppers.axial_stiffness_N",
+                            "droppers.mass_per_length_kg_per_m",
+                            "droppers.contact_clamp_mass_kg",
+                            "droppers.messenger_clamp_mass_kg",
+                            "droppers.slack_stiffness_ratio",
+                            "mesh.element_length_m",
+                            "mesh.contact_element_length_m",
+                            "shape.force_tolerance",
+                            "shape.max_iterations"});
   CatenaryCase result;
   CatenarySpec& spec = result.spec;
   spec.name = root.string("name", "unnamed catenary");
@@ -143,7 +179,8 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
     lengths = layout.numbers("spans_m", {});
     if (lengths.empty()) layout.fail("spans_m", "needs at least one span");
   } else {
-    if (!layout.contains("span_count")) layout.fail("span_count", "required key is missing (or give spans_m)");
+    if (!layout.contains("span_count"))
+      layout.fail("span_count", "required key is missing (or give spans_m)");
     const int count = layout.integer("span_count", 0);
     if (count < 1 || count > 1000) layout.fail("span_count", "must be in [1, 1000]");
     lengths.assign(static_cast<std::size_t>(count), required_number(layout, "span_length_m"));
@@ -169,7 +206,8 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
   for (std::size_t i = 0; i < spec.spans.size(); ++i) {
     model::SpanSpec& span = spec.spans[i];
     const auto it = span_entries.find(i);
-    const bool own = it != span_entries.end() && read_droppers(it->second, span.length_m, span.dropper_positions_m);
+    const bool own =
+        it != span_entries.end() && read_droppers(it->second, span.length_m, span.dropper_positions_m);
     if (!own && !read_droppers(layout, span.length_m, span.dropper_positions_m))
       layout.fail("dropper_positions_m", "required key is missing (or dropper_positions_normalised)");
     if (it != span_entries.end()) {
@@ -196,7 +234,8 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
       return keys;
     }());
     const std::size_t index = entry_index(entry, spec.supports.size(), "support");
-    if (support_entries.count(index)) entry.fail("index", "support " + std::to_string(index) + " is given twice");
+    if (support_entries.count(index))
+      entry.fail("index", "support " + std::to_string(index) + " is given twice");
     support_entries.emplace(index, entry);
     read_support(entry, spec.supports[index]);
   }
@@ -222,7 +261,8 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
   if (droppers.contains("stiffness_N_per_m") && droppers.contains("axial_stiffness_N"))
     droppers.fail("axial_stiffness_N", "give stiffness_N_per_m or axial_stiffness_N, not both");
   d.axial_stiffness_N = droppers.number("axial_stiffness_N", 0.0);
-  d.stiffness_N_per_m = droppers.number("stiffness_N_per_m", droppers.contains("axial_stiffness_N") ? 0.0 : 1.0e5);
+  d.stiffness_N_per_m =
+      droppers.number("stiffness_N_per_m", droppers.contains("axial_stiffness_N") ? 0.0 : 1.0e5);
   d.mass_per_length_kg_per_m = droppers.number("mass_per_length_kg_per_m", 0.117);
   d.contact_clamp_mass_kg = droppers.number("contact_clamp_mass_kg", 0.165);
   d.messenger_clamp_mass_kg = droppers.number("messenger_clamp_mass_kg", 0.195);
@@ -230,7 +270,8 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
 
   const ConfigSection mesh = root.section("mesh");
   spec.mesh.element_length_m = mesh.number("element_length_m", spec.mesh.element_length_m);
-  spec.mesh.contact_element_length_m = mesh.number("contact_element_length_m", spec.mesh.contact_element_length_m);
+  spec.mesh.contact_element_length_m =
+      mesh.number("contact_element_length_m", spec.mesh.contact_element_length_m);
 
   const ConfigSection shape = root.section("shape");
   result.shape.force_tolerance = shape.number("force_tolerance", result.shape.force_tolerance);

@@ -13,8 +13,8 @@ namespace ancat::io {
 
 /// A catenary with its shape-finding settings.
 struct CatenaryCase {
-  model::CatenarySpec spec;        ///< the design
-  statics::ShapeOptions shape;     ///< shape-finding settings
+  model::CatenarySpec spec;     ///< the design
+  statics::ShapeOptions shape;  ///< shape-finding settings
 };
 
 /// Reads and validates; throws core::ConfigError naming file, line and key.

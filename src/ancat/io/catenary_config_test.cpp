@@ -82,11 +82,12 @@ TEST(CatenaryConfig, ErrorsNameTheKeyTheyComeFrom) {
   expect_error("", {"stitch.dropper_offsets_m=[-4.0, 5.0]"}, "stitch.dropper_offsets_m",
                "no dropper of the adjacent span");
   expect_error("", {"wires.contact.tension_N=-1"}, "wires.contact.tension_N", "must be > 0");
-  expect_error("", {"supports.messenger_support=\"hinged\""}, "supports.messenger_support", "\"fixed\" or \"spring\"");
+  expect_error("", {"supports.messenger_support=\"hinged\""}, "supports.messenger_support",
+               "\"fixed\" or \"spring\"");
   expect_error("", {"layout.spans_m=[50.0, 0.5, 50.0]"}, "layout.spans_m", "span 1");
   expect_error("", {"layout.presag_m=20.0"}, "layout.presag_m", "small against the span");
-  expect_error("[droppers]\naxial_stiffness_N = 2e5\nstiffness_N_per_m = 1e5\n", {}, "droppers.axial_stiffness_N",
-               "not both");
+  expect_error("[droppers]\naxial_stiffness_N = 2e5\nstiffness_N_per_m = 1e5\n", {},
+               "droppers.axial_stiffness_N", "not both");
 }
 
 TEST(CatenaryConfig, PerSpanEntryErrorsCarryTheirLine) {
@@ -95,7 +96,8 @@ TEST(CatenaryConfig, PerSpanEntryErrorsCarryTheirLine) {
   } catch (const core::ConfigError& error) {
     FAIL() << error.what();
   }
-  const std::string text = std::string(kMinimal) + "[[span]]\nindex = 2\ndropper_positions_m = [10.0, 60.0]\n";
+  const std::string text =
+      std::string(kMinimal) + "[[span]]\nindex = 2\ndropper_positions_m = [10.0, 60.0]\n";
   try {
     read_catenary_case(ConfigDocument::parse(text, "minimal.toml"));
     FAIL() << "expected ConfigError";

@@ -50,9 +50,13 @@ const toml::node* ConfigSection::find(std::string_view key) const {
   return table_->at_path(key).node();
 }
 
-std::string ConfigSection::path(std::string_view key) const { return prefix_ + std::string(key); }
+std::string ConfigSection::path(std::string_view key) const {
+  return prefix_ + std::string(key);
+}
 
-bool ConfigSection::contains(std::string_view key) const { return find(key) != nullptr; }
+bool ConfigSection::contains(std::string_view key) const {
+  return find(key) != nullptr;
+}
 
 void ConfigSection::fail(std::string_view key, std::string reason) const {
   const std::string full = path(key);
@@ -152,9 +156,11 @@ void ConfigSection::reject_unknown_keys(const std::set<std::string>& known) cons
     if (!known.count(key)) fail(key, "unknown key");
 }
 
-ConfigDocument ConfigDocument::load(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+ConfigDocument ConfigDocument::load(const std::filesystem::path& file,
+                                    const std::vector<std::string>& overrides) {
   std::ifstream in(file, std::ios::binary);
-  if (!in || std::filesystem::is_directory(file)) throw core::ConfigError(file.string(), 0, "", "cannot open the file");
+  if (!in || std::filesystem::is_directory(file))
+    throw core::ConfigError(file.string(), 0, "", "cannot open the file");
   std::ostringstream text;
   text << in.rdbuf();
   return parse(text.str(), file.string(), overrides);

@@ -59,7 +59,8 @@ class ConfigDocument {
  public:
   /// Parses `file` and applies `overrides` ("a.b.c=value", value in TOML syntax, or a bare
   /// string). Throws core::ConfigError on unreadable files, syntax errors and bad overrides.
-  static ConfigDocument load(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+  static ConfigDocument load(const std::filesystem::path& file,
+                             const std::vector<std::string>& overrides = {});
   /// Parses TOML text named `source_name` (for tests and built-in examples).
   static ConfigDocument parse(std::string_view text, std::string source_name,
                               const std::vector<std::string>& overrides = {});
@@ -77,13 +78,17 @@ class ConfigDocument {
   /// Boolean at a dotted key.
   bool boolean(std::string_view key, bool fallback) const { return root().boolean(key, fallback); }
   /// String at a dotted key.
-  std::string string(std::string_view key, std::string fallback) const { return root().string(key, fallback); }
+  std::string string(std::string_view key, std::string fallback) const {
+    return root().string(key, fallback);
+  }
   /// True when the dotted key is present.
   bool contains(std::string_view key) const { return root().contains(key); }
   /// Unknown-key check on the root.
   void reject_unknown_keys(const std::set<std::string>& known) const { root().reject_unknown_keys(known); }
   /// ConfigError for a dotted key.
-  [[noreturn]] void fail(std::string_view key, std::string reason) const { root().fail(key, std::move(reason)); }
+  [[noreturn]] void fail(std::string_view key, std::string reason) const {
+    root().fail(key, std::move(reason));
+  }
 
   /// Name of the source file.
   const std::string& source_name() const { return source_; }

@@ -41,7 +41,9 @@ double stagger_at(const model::CatenarySpec& spec, double x) {
   return spec.supports[span].stagger_m * (1.0 - xi) + spec.supports[span + 1].stagger_m * xi;
 }
 
-double messenger_height(const model::SupportSpec& s) { return s.contact_wire_height_m + s.system_height_m; }
+double messenger_height(const model::SupportSpec& s) {
+  return s.contact_wire_height_m + s.system_height_m;
+}
 
 /// Parabolic first guess of the messenger: it carries both wires' weight.
 double messenger_guess(const model::CatenarySpec& spec, double x) {
@@ -118,7 +120,8 @@ CatenaryMesh discretize_catenary(const model::CatenarySpec& spec) {
     for (std::size_t d = 0; d < spec.spans[s].dropper_positions_m.size(); ++d) {
       const double local = spec.spans[s].dropper_positions_m[d];
       const double x = spec.support_x(s) + local;
-      const double h0 = spec.supports[s].contact_wire_height_m, h1 = spec.supports[s + 1].contact_wire_height_m;
+      const double h0 = spec.supports[s].contact_wire_height_m,
+                   h1 = spec.supports[s + 1].contact_wire_height_m;
       const double xi = local / spec.spans[s].length_m;
       const double height = h0 + (h1 - h0) * xi - spec.presag_at_dropper(s, d);
       int stitch = -1;
@@ -134,13 +137,15 @@ CatenaryMesh discretize_catenary(const model::CatenarySpec& spec) {
   std::vector<double> contact_keys;
   for (std::size_t i = 0; i < support_count; ++i) contact_keys.push_back(spec.support_x(i));
   for (const Planned& p : planned) contact_keys.push_back(p.x);
-  const std::vector<double> contact_x = subdivide(sorted_unique(contact_keys), spec.mesh.contact_element_length_m);
+  const std::vector<double> contact_x =
+      subdivide(sorted_unique(contact_keys), spec.mesh.contact_element_length_m);
   std::vector<Vec3> contact_points;
   for (double x : contact_x) {
     const auto [span, local] = locate(spec, x);
     contact_points.emplace_back(x, stagger_at(spec, x), spec.design_contact_height(span, local));
   }
-  for (const Planned& p : planned) contact_points[static_cast<std::size_t>(find_x(contact_x, p.x))].z() = p.design_height;
+  for (const Planned& p : planned)
+    contact_points[static_cast<std::size_t>(find_x(contact_x, p.x))].z() = p.design_height;
   add_wire(mesh, contact_points, contact_wire, spec.contact, result.contact_stretch, result.contact_nodes,
            result.contact_beams);
 
@@ -153,11 +158,12 @@ CatenaryMesh discretize_catenary(const model::CatenarySpec& spec) {
     messenger_keys.push_back(spec.support_x(i) - 0.5 * spec.supports[i].stitch_length_m);
     messenger_keys.push_back(spec.support_x(i) + 0.5 * spec.supports[i].stitch_length_m);
   }
-  const std::vector<double> messenger_x = subdivide(sorted_unique(messenger_keys), spec.mesh.element_length_m);
+  const std::vector<double> messenger_x =
+      subdivide(sorted_unique(messenger_keys), spec.mesh.element_length_m);
   std::vector<Vec3> messenger_points;
   for (double x : messenger_x) messenger_points.emplace_back(x, 0.0, messenger_guess(spec, x));
-  add_wire(mesh, messenger_points, messenger_wire, spec.messenger, result.messenger_stretch, result.messenger_nodes,
-           result.messenger_beams);
+  add_wire(mesh, messenger_points, messenger_wire, spec.messenger, result.messenger_stretch,
+           result.messenger_nodes, result.messenger_beams);
 
   // Stitch wires: ends pinned to the messenger, straight first guess between them.
   if (!stitch_supports.empty())
@@ -177,7 +183,8 @@ CatenaryMesh discretize_catenary(const model::CatenarySpec& spec) {
     for (double x : stitch_x.back()) points.push_back(a + (b - a) * ((x - a.x()) / (b.x() - a.x())));
     StitchInMesh stitch;
     stitch.support = i;
-    add_wire(mesh, points, stitch_wire, spec.stitch, result.stitch_stretch, stitch.nodes, stitch.beams, first, last);
+    add_wire(mesh, points, stitch_wire, spec.stitch, result.stitch_stretch, stitch.nodes, stitch.beams, first,
+             last);
     result.stitches.push_back(std::move(stitch));
   }
 
@@ -208,14 +215,18 @@ CatenaryMesh discretize_catenary(const model::CatenarySpec& spec) {
     const double axial = dp.stiffness_N_per_m > 0.0 ? dp.stiffness_N_per_m * length : dp.axial_stiffness_N;
     dropper.design_stiffness_N_per_m = axial / length;
     // Start slightly taut: a dropper at exactly zero strain would be slack.
-    const double strain = std::max(1e-5, spec.contact.mass_per_length_kg_per_m * standard_gravity * 5.0 / axial);
+    const double strain =
+        std::max(1e-5, spec.contact.mass_per_length_kg_per_m * standard_gravity * 5.0 / axial);
     dropper.cable = static_cast<Index>(mesh.cables.size());
-    mesh.cables.push_back({elements::TensionOnlyCable({axial, dp.mass_per_length_kg_per_m}, length / (1.0 + strain),
-                                                      dp.slack_stiffness_ratio),
+    mesh.cables.push_back({elements::TensionOnlyCable({axial, dp.mass_per_length_kg_per_m},
+                                                      length / (1.0 + strain), dp.slack_stiffness_ratio),
                            {dropper.lower_node, dropper.upper_node}});
-    if (dp.contact_clamp_mass_kg > 0.0) mesh.masses.push_back({{dp.contact_clamp_mass_kg}, {dropper.lower_node}});
-    const Index upper_owner = upper_node.shares_position_with >= 0 ? upper_node.shares_position_with : dropper.upper_node;
-    if (dp.messenger_clamp_mass_kg > 0.0) mesh.masses.push_back({{dp.messenger_clamp_mass_kg}, {upper_owner}});
+    if (dp.contact_clamp_mass_kg > 0.0)
+      mesh.masses.push_back({{dp.contact_clamp_mass_kg}, {dropper.lower_node}});
+    const Index upper_owner =
+        upper_node.shares_position_with >= 0 ? upper_node.shares_position_with : dropper.upper_node;
+    if (dp.messenger_clamp_mass_kg > 0.0)
+      mesh.masses.push_back({{dp.messenger_clamp_mass_kg}, {upper_owner}});
     result.droppers.push_back(dropper);
   }
 
@@ -226,13 +237,16 @@ CatenaryMesh discretize_catenary(const model::CatenarySpec& spec) {
     support.x_m = spec.support_x(i);
     support.contact_height_m = s.contact_wire_height_m;
     support.messenger_height_m = messenger_height(s);
-    support.registration_node = result.contact_nodes[static_cast<std::size_t>(find_x(contact_x, support.x_m))];
-    support.messenger_node = result.messenger_nodes[static_cast<std::size_t>(find_x(messenger_x, support.x_m))];
+    support.registration_node =
+        result.contact_nodes[static_cast<std::size_t>(find_x(contact_x, support.x_m))];
+    support.messenger_node =
+        result.messenger_nodes[static_cast<std::size_t>(find_x(messenger_x, support.x_m))];
     support.registration_spring = static_cast<Index>(mesh.ground_springs.size());
     mesh.ground_springs.push_back({{support.registration_node, Component::z},
                                    {s.steady_arm_stiffness_N_per_m, support.contact_height_m}});
     mesh.fixed.push_back({support.registration_node, Component::y});
-    if (s.steady_arm_mass_kg > 0.0) mesh.masses.push_back({{s.steady_arm_mass_kg}, {support.registration_node}});
+    if (s.steady_arm_mass_kg > 0.0)
+      mesh.masses.push_back({{s.steady_arm_mass_kg}, {support.registration_node}});
     mesh.nodes[static_cast<std::size_t>(support.messenger_node)].position.z() = support.messenger_height_m;
     if (s.messenger_support == model::MessengerSupport::spring) {
       support.messenger_spring = static_cast<Index>(mesh.ground_springs.size());

@@ -20,21 +20,21 @@ enum WireId : int { contact_wire = 0, messenger_wire = 1, stitch_wire = 2 };
 
 /// A stitch wire in the mesh.
 struct StitchInMesh {
-  std::size_t support = 0;    ///< support index it is centred on
-  std::vector<Index> nodes;   ///< ascending x; the end nodes share position with messenger nodes
-  std::vector<Index> beams;   ///< beam k joins nodes k and k + 1
+  std::size_t support = 0;   ///< support index it is centred on
+  std::vector<Index> nodes;  ///< ascending x; the end nodes share position with messenger nodes
+  std::vector<Index> beams;  ///< beam k joins nodes k and k + 1
 };
 
 /// A dropper in the mesh.
 struct DropperInMesh {
-  std::size_t span = 0;          ///< span index
-  std::size_t index = 0;         ///< dropper index within the span
-  double x_m = 0.0;              ///< global x (m)
-  Index cable = 0;               ///< index into Mesh::cables
-  Index lower_node = 0;          ///< contact-wire node
-  Index upper_node = 0;          ///< messenger or stitch-wire node
-  bool from_stitch = false;      ///< hangs from a stitch wire
-  double design_height_m = 0.0;  ///< contact-wire design height at the dropper (m)
+  std::size_t span = 0;                   ///< span index
+  std::size_t index = 0;                  ///< dropper index within the span
+  double x_m = 0.0;                       ///< global x (m)
+  Index cable = 0;                        ///< index into Mesh::cables
+  Index lower_node = 0;                   ///< contact-wire node
+  Index upper_node = 0;                   ///< messenger or stitch-wire node
+  bool from_stitch = false;               ///< hangs from a stitch wire
+  double design_height_m = 0.0;           ///< contact-wire design height at the dropper (m)
   double design_stiffness_N_per_m = 0.0;  ///< EA / design length (N/m)
 };
 
@@ -51,17 +51,17 @@ struct SupportInMesh {
 
 /// The mesh with the bookkeeping that shape finding and the results need.
 struct CatenaryMesh {
-  Mesh mesh;                              ///< nodes and elements
-  std::vector<Index> contact_nodes;       ///< ascending x
-  std::vector<Index> contact_beams;       ///< beam k joins contact_nodes[k], [k + 1]
-  std::vector<Index> messenger_nodes;     ///< ascending x
-  std::vector<Index> messenger_beams;     ///< beam k joins messenger_nodes[k], [k + 1]
-  std::vector<StitchInMesh> stitches;     ///< stitch wires
-  std::vector<DropperInMesh> droppers;    ///< span by span, ascending x
-  std::vector<SupportInMesh> supports;    ///< N + 1 supports
-  double contact_stretch = 1.0;           ///< λ of the contact wire at its design tension
-  double messenger_stretch = 1.0;         ///< λ of the messenger wire
-  double stitch_stretch = 1.0;            ///< λ of the stitch wire
+  Mesh mesh;                            ///< nodes and elements
+  std::vector<Index> contact_nodes;     ///< ascending x
+  std::vector<Index> contact_beams;     ///< beam k joins contact_nodes[k], [k + 1]
+  std::vector<Index> messenger_nodes;   ///< ascending x
+  std::vector<Index> messenger_beams;   ///< beam k joins messenger_nodes[k], [k + 1]
+  std::vector<StitchInMesh> stitches;   ///< stitch wires
+  std::vector<DropperInMesh> droppers;  ///< span by span, ascending x
+  std::vector<SupportInMesh> supports;  ///< N + 1 supports
+  double contact_stretch = 1.0;         ///< λ of the contact wire at its design tension
+  double messenger_stretch = 1.0;       ///< λ of the messenger wire
+  double stitch_stretch = 1.0;          ///< λ of the stitch wire
 };
 
 /// Builds the mesh; the spec must have passed model::validate().

@@ -30,12 +30,15 @@ std::vector<SpecProblem> validate(const CatenarySpec& spec) {
   auto check = [&](bool ok, std::string key, std::string reason) {
     if (!ok) problems.push_back({std::move(key), std::move(reason)});
   };
-  auto positive = [&](double v, const std::string& key) { check(std::isfinite(v) && v > 0.0, key, "must be > 0"); };
+  auto positive = [&](double v, const std::string& key) {
+    check(std::isfinite(v) && v > 0.0, key, "must be > 0");
+  };
   auto non_negative = [&](double v, const std::string& key) {
     check(std::isfinite(v) && v >= 0.0, key, "must be >= 0");
   };
   check(!spec.spans.empty(), "spans", "at least one span is required");
-  check(spec.supports.size() == spec.spans.size() + 1, "supports", "there must be one support more than spans");
+  check(spec.supports.size() == spec.spans.size() + 1, "supports",
+        "there must be one support more than spans");
   auto wire = [&](const WireProperties& w, const std::string& name) {
     positive(w.tension_N, "wires." + name + ".tension_N");
     positive(w.mass_per_length_kg_per_m, "wires." + name + ".mass_per_length_kg_per_m");
@@ -86,7 +89,8 @@ std::vector<SpecProblem> validate(const CatenarySpec& spec) {
     const std::string key = "supports[" + std::to_string(i) + "]";
     positive(s.contact_wire_height_m, key + ".contact_wire_height_m");
     positive(s.system_height_m, key + ".system_height_m");
-    check(std::isfinite(s.stagger_m) && std::abs(s.stagger_m) < 1.0, key + ".stagger_m", "must be within ±1 m");
+    check(std::isfinite(s.stagger_m) && std::abs(s.stagger_m) < 1.0, key + ".stagger_m",
+          "must be within ±1 m");
     positive(s.steady_arm_stiffness_N_per_m, key + ".steady_arm_stiffness_N_per_m");
     non_negative(s.steady_arm_mass_kg, key + ".steady_arm_mass_kg");
     if (s.messenger_support == MessengerSupport::spring)
@@ -112,7 +116,8 @@ std::vector<SpecProblem> validate(const CatenarySpec& spec) {
               "no dropper of the adjacent span at offset " + std::to_string(offset) + " m from the support");
       }
     } else {
-      check(s.stitch_dropper_offsets_m.empty(), key + ".stitch_dropper_offsets_m", "given without a stitch wire");
+      check(s.stitch_dropper_offsets_m.empty(), key + ".stitch_dropper_offsets_m",
+            "given without a stitch wire");
     }
   }
   return problems;

@@ -23,12 +23,12 @@ struct WireProperties {
 
 /// Dropper wire and its clamps.
 struct DropperProperties {
-  double axial_stiffness_N = 0.0;        ///< EA (N); used when stiffness_N_per_m is 0
-  double stiffness_N_per_m = 0.0;        ///< k = EA/L; EA = k·(design length) when > 0
-  double mass_per_length_kg_per_m = 0.0; ///< ρA (kg/m)
-  double contact_clamp_mass_kg = 0.0;    ///< clamp on the contact wire (kg)
-  double messenger_clamp_mass_kg = 0.0;  ///< clamp/claw on the messenger or stitch wire (kg)
-  double slack_stiffness_ratio = 0.0;    ///< compressive stiffness / EA (0: truly slack)
+  double axial_stiffness_N = 0.0;         ///< EA (N); used when stiffness_N_per_m is 0
+  double stiffness_N_per_m = 0.0;         ///< k = EA/L; EA = k·(design length) when > 0
+  double mass_per_length_kg_per_m = 0.0;  ///< ρA (kg/m)
+  double contact_clamp_mass_kg = 0.0;     ///< clamp on the contact wire (kg)
+  double messenger_clamp_mass_kg = 0.0;   ///< clamp/claw on the messenger or stitch wire (kg)
+  double slack_stiffness_ratio = 0.0;     ///< compressive stiffness / EA (0: truly slack)
 };
 
 /// How the messenger wire is held at a support.
@@ -39,14 +39,14 @@ enum class MessengerSupport {
 
 /// One support (mast): heights, stagger, steady arm, messenger support, stitch wire.
 struct SupportSpec {
-  double contact_wire_height_m = 5.3;     ///< registration-point height (m)
-  double system_height_m = 1.2;           ///< messenger height above the contact wire at the support (m)
-  double stagger_m = 0.0;                 ///< lateral offset of the contact wire (m)
+  double contact_wire_height_m = 5.3;  ///< registration-point height (m)
+  double system_height_m = 1.2;        ///< messenger height above the contact wire at the support (m)
+  double stagger_m = 0.0;              ///< lateral offset of the contact wire (m)
   double steady_arm_stiffness_N_per_m = 300.0;  ///< vertical stiffness at the registration point
-  double steady_arm_mass_kg = 1.0;        ///< steady-arm mass lumped at the registration point (kg)
+  double steady_arm_mass_kg = 1.0;              ///< steady-arm mass lumped at the registration point (kg)
   MessengerSupport messenger_support = MessengerSupport::fixed;  ///< support type
-  double messenger_support_stiffness_N_per_m = 5.0e4;             ///< if spring (N/m)
-  double stitch_length_m = 0.0;           ///< stitch wire length centred on the support; 0: none
+  double messenger_support_stiffness_N_per_m = 5.0e4;            ///< if spring (N/m)
+  double stitch_length_m = 0.0;  ///< stitch wire length centred on the support; 0: none
   /// Positions of droppers hanging from the stitch wire, relative to the support (m); each must
   /// coincide with a dropper of the adjacent span.
   std::vector<double> stitch_dropper_offsets_m;
@@ -54,10 +54,10 @@ struct SupportSpec {
 
 /// One span: length, droppers, pre-sag.
 struct SpanSpec {
-  double length_m = 60.0;                   ///< distance between its supports (m)
-  std::vector<double> dropper_positions_m;  ///< from the span's first support (m), ascending
-  double presag_m = 0.0;                    ///< mid-span pre-sag, parabolic between the supports (m)
-  std::vector<double> presag_at_droppers_m; ///< per-dropper pre-sag (m); overrides presag_m
+  double length_m = 60.0;                    ///< distance between its supports (m)
+  std::vector<double> dropper_positions_m;   ///< from the span's first support (m), ascending
+  double presag_m = 0.0;                     ///< mid-span pre-sag, parabolic between the supports (m)
+  std::vector<double> presag_at_droppers_m;  ///< per-dropper pre-sag (m); overrides presag_m
 };
 
 /// Mesh density.
@@ -68,15 +68,15 @@ struct MeshSpec {
 
 /// A tension section with its design.
 struct CatenarySpec {
-  std::string name;                  ///< free text
-  std::vector<SpanSpec> spans;       ///< N spans
-  std::vector<SupportSpec> supports; ///< N + 1 supports
-  WireProperties contact;            ///< contact wire
-  WireProperties messenger;          ///< messenger wire
-  WireProperties stitch;             ///< stitch wire (used where a support has one)
-  DropperProperties droppers;        ///< all droppers
-  MeshSpec mesh;                     ///< discretisation
-  bool gravity = true;               ///< apply standard gravity
+  std::string name;                   ///< free text
+  std::vector<SpanSpec> spans;        ///< N spans
+  std::vector<SupportSpec> supports;  ///< N + 1 supports
+  WireProperties contact;             ///< contact wire
+  WireProperties messenger;           ///< messenger wire
+  WireProperties stitch;              ///< stitch wire (used where a support has one)
+  DropperProperties droppers;         ///< all droppers
+  MeshSpec mesh;                      ///< discretisation
+  bool gravity = true;                ///< apply standard gravity
 
   /// x of support i (m).
   double support_x(std::size_t i) const;

@@ -13,11 +13,11 @@ namespace ancat::simulation {
 
 /// A shape-found catenary: the system holds the found lengths, `shape.q` the configuration.
 struct ShapedCatenary {
-  mesh::CatenaryMesh catenary;           ///< mesh and bookkeeping (first-guess positions)
-  assembly::System system;               ///< assembled model with the found parameters
-  statics::ShapeResult shape;            ///< convergence and configuration
-  statics::CatenaryShapeReport report;   ///< heights, tensions, droppers, spans
-  double wall_time_s = 0.0;              ///< time of mesh + shape finding (s)
+  mesh::CatenaryMesh catenary;          ///< mesh and bookkeeping (first-guess positions)
+  assembly::System system;              ///< assembled model with the found parameters
+  statics::ShapeResult shape;           ///< convergence and configuration
+  statics::CatenaryShapeReport report;  ///< heights, tensions, droppers, spans
+  double wall_time_s = 0.0;             ///< time of mesh + shape finding (s)
 };
 
 /// Meshes and shape-finds `spec` (validated). Check `shape.converged`.

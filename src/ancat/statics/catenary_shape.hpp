@@ -37,21 +37,21 @@ struct DropperResult {
 
 /// Per-span figures.
 struct SpanResult {
-  std::size_t span = 0;                   ///< index
-  double length_m = 0.0;                  ///< span length (m)
-  double max_height_error_m = 0.0;        ///< worst contact-wire height error at its droppers (m)
-  double messenger_midspan_sag_m = 0.0;   ///< messenger sag below the chord at mid-span (m)
-  double min_dropper_length_m = 0.0;      ///< shortest installed dropper (m)
-  double max_dropper_length_m = 0.0;      ///< longest installed dropper (m)
+  std::size_t span = 0;                  ///< index
+  double length_m = 0.0;                 ///< span length (m)
+  double max_height_error_m = 0.0;       ///< worst contact-wire height error at its droppers (m)
+  double messenger_midspan_sag_m = 0.0;  ///< messenger sag below the chord at mid-span (m)
+  double min_dropper_length_m = 0.0;     ///< shortest installed dropper (m)
+  double max_dropper_length_m = 0.0;     ///< longest installed dropper (m)
 };
 
 /// Everything `ancat shape` reports.
 struct CatenaryShapeReport {
-  double max_height_error_m = 0.0;        ///< droppers and registration points (m)
+  double max_height_error_m = 0.0;            ///< droppers and registration points (m)
   double max_messenger_height_error_m = 0.0;  ///< at the supports (m)
-  double max_tension_error_rel = 0.0;     ///< device forces and stitch tensions vs design (–)
-  double max_x_error_m = 0.0;             ///< node x vs design x (m)
-  double contact_weight_N = 0.0;          ///< contact wire, its clamps, steady arms, lower dropper halves
+  double max_tension_error_rel = 0.0;         ///< device forces and stitch tensions vs design (–)
+  double max_x_error_m = 0.0;                 ///< node x vs design x (m)
+  double contact_weight_N = 0.0;              ///< contact wire, its clamps, steady arms, lower dropper halves
   double contact_support_N = 0.0;         ///< Σ dropper forces on the contact wire + steady-arm reactions
   double horizontal_tension_min_N = 0.0;  ///< range of the contact wire's horizontal force component
   double horizontal_tension_max_N = 0.0;  ///< (it varies with the droppers' inclination)

@@ -8,8 +8,8 @@ namespace ancat::statics {
 namespace {
 
 /// Contact-wire beam containing x (design positions) and the local coordinate ξ.
-std::pair<Index, double> locate_on_contact_wire(const assembly::System& system, const mesh::CatenaryMesh& catenary,
-                                                double x) {
+std::pair<Index, double> locate_on_contact_wire(const assembly::System& system,
+                                                const mesh::CatenaryMesh& catenary, double x) {
   const auto& nodes = catenary.contact_nodes;
   const auto node_x = [&](std::size_t i) {
     return catenary.mesh.nodes[static_cast<std::size_t>(nodes[i])].position.x();
@@ -30,8 +30,9 @@ double height_at(const assembly::System& system, Index beam, double xi, const Ve
 
 }  // namespace
 
-ElasticityResult elasticity_curve(assembly::System& system, const mesh::CatenaryMesh& catenary, const VectorX& q0,
-                                  double x_start, double x_end, const ElasticityOptions& options) {
+ElasticityResult elasticity_curve(assembly::System& system, const mesh::CatenaryMesh& catenary,
+                                  const VectorX& q0, double x_start, double x_end,
+                                  const ElasticityOptions& options) {
   ElasticityResult result;
   const int count = static_cast<int>(std::floor((x_end - x_start) / options.step_m + 1e-9)) + 1;
   VectorX q = q0;
@@ -39,7 +40,8 @@ ElasticityResult elasticity_curve(assembly::System& system, const mesh::Catenary
   for (int i = 0; i < count; ++i) {
     const double x = std::min(x_start + i * options.step_m, x_end);
     const auto [beam, xi] = locate_on_contact_wire(system, catenary, x);
-    const std::array<double, 4> shape = system.mesh().beams[static_cast<std::size_t>(beam)].element.shape_values(xi);
+    const std::array<double, 4> shape =
+        system.mesh().beams[static_cast<std::size_t>(beam)].element.shape_values(xi);
     const Index* dofs = system.beam_dofs(beam);
     load.setZero();
     // Consistent nodal load of a point force: Sᵀ(ξ)·F·e_z on the z components of r_A, r'_A, r_B, r'_B.
@@ -47,8 +49,8 @@ ElasticityResult elasticity_curve(assembly::System& system, const mesh::Catenary
     system.set_additional_load(load);
     const StaticResult solved = solve_static(system, q, options.newton);
     if (!solved.converged) {
-      result.message = "elasticity: static solve failed with the force at x = " + std::to_string(x) + " m: " +
-                       solved.message;
+      result.message = "elasticity: static solve failed with the force at x = " + std::to_string(x) +
+                       " m: " + solved.message;
       system.set_additional_load(VectorX());
       return result;
     }
@@ -66,7 +68,8 @@ ElasticityResult elasticity_curve(assembly::System& system, const mesh::Catenary
     result.min_mm_per_N = std::min(result.min_mm_per_N, p.elasticity_mm_per_N);
   }
   result.mean_mm_per_N = sum / static_cast<double>(result.points.size());
-  result.uniformity = (result.max_mm_per_N - result.min_mm_per_N) / (result.max_mm_per_N + result.min_mm_per_N);
+  result.uniformity =
+      (result.max_mm_per_N - result.min_mm_per_N) / (result.max_mm_per_N + result.min_mm_per_N);
   result.converged = true;
   return result;
 }

@@ -28,17 +28,18 @@ struct ElasticityPoint {
 
 /// The elasticity curve of one span.
 struct ElasticityResult {
-  bool converged = false;              ///< every position solved
-  std::string message;                 ///< failure reason, if any
-  std::vector<ElasticityPoint> points; ///< in x order
-  double mean_mm_per_N = 0.0;          ///< mean elasticity
-  double max_mm_per_N = 0.0;           ///< largest
-  double min_mm_per_N = 0.0;           ///< smallest
-  double uniformity = 0.0;             ///< (e_max − e_min)/(e_max + e_min)
+  bool converged = false;               ///< every position solved
+  std::string message;                  ///< failure reason, if any
+  std::vector<ElasticityPoint> points;  ///< in x order
+  double mean_mm_per_N = 0.0;           ///< mean elasticity
+  double max_mm_per_N = 0.0;            ///< largest
+  double min_mm_per_N = 0.0;            ///< smallest
+  double uniformity = 0.0;              ///< (e_max − e_min)/(e_max + e_min)
 };
 
 /// Sweeps the force over [x_start, x_end] (m) of the contact wire.
-ElasticityResult elasticity_curve(assembly::System& system, const mesh::CatenaryMesh& catenary, const VectorX& q0,
-                                  double x_start, double x_end, const ElasticityOptions& options = {});
+ElasticityResult elasticity_curve(assembly::System& system, const mesh::CatenaryMesh& catenary,
+                                  const VectorX& q0, double x_start, double x_end,
+                                  const ElasticityOptions& options = {});
 
 }  // namespace ancat::statics

@@ -11,7 +11,9 @@ namespace {
 using linalg::SparseMatrix;
 using Triplet = Eigen::Triplet<double, int>;
 
-double infinity_norm(const VectorX& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+double infinity_norm(const VectorX& v) {
+  return v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
+}
 
 template <int N>
 Eigen::Matrix<double, N, 1> gather(const VectorX& q, const Index* dofs) {
@@ -23,18 +25,27 @@ Eigen::Matrix<double, N, 1> gather(const VectorX& q, const Index* dofs) {
 double parameter_value(const assembly::System& system, const DesignUnknown& u) {
   const auto k = static_cast<std::size_t>(u.element);
   switch (u.kind) {
-    case DesignUnknown::Kind::beam_length: return system.mesh().beams[k].element.unstrained_length();
-    case DesignUnknown::Kind::cable_length: return system.mesh().cables[k].element.unstrained_length();
-    case DesignUnknown::Kind::spring_reference: return system.mesh().ground_springs[k].spring.reference;
+    case DesignUnknown::Kind::beam_length:
+      return system.mesh().beams[k].element.unstrained_length();
+    case DesignUnknown::Kind::cable_length:
+      return system.mesh().cables[k].element.unstrained_length();
+    case DesignUnknown::Kind::spring_reference:
+      return system.mesh().ground_springs[k].spring.reference;
   }
   return 0.0;
 }
 
 void set_parameter(assembly::System& system, const DesignUnknown& u, double value) {
   switch (u.kind) {
-    case DesignUnknown::Kind::beam_length: system.set_beam_length(u.element, value); break;
-    case DesignUnknown::Kind::cable_length: system.set_cable_length(u.element, value); break;
-    case DesignUnknown::Kind::spring_reference: system.set_ground_spring_reference(u.element, value); break;
+    case DesignUnknown::Kind::beam_length:
+      system.set_beam_length(u.element, value);
+      break;
+    case DesignUnknown::Kind::cable_length:
+      system.set_cable_length(u.element, value);
+      break;
+    case DesignUnknown::Kind::spring_reference:
+      system.set_ground_spring_reference(u.element, value);
+      break;
   }
 }
 
@@ -43,7 +54,8 @@ constexpr double kConditionScale = 1e6;  // N/m
 
 class AugmentedProblem {
  public:
-  AugmentedProblem(assembly::System& system, const ShapeProblem& problem) : system_(system), problem_(problem) {
+  AugmentedProblem(assembly::System& system, const ShapeProblem& problem)
+      : system_(system), problem_(problem) {
     n_ = system.dof_count();
     m_ = static_cast<Index>(problem.unknowns.size());
   }
@@ -99,14 +111,16 @@ class AugmentedProblem {
         const auto& beam = system_.mesh().beams[e].element;
         const Index* dofs = system_.beam_dofs(u.element);
         const auto local = gather<12>(q, dofs);
-        add_column(column, dofs,
-                   beam.internal_force_length_derivative(local) - beam.gravity_force_length_derivative(gravity));
+        add_column(
+            column, dofs,
+            beam.internal_force_length_derivative(local) - beam.gravity_force_length_derivative(gravity));
       } else if (u.kind == DesignUnknown::Kind::cable_length) {
         const auto& cable = system_.mesh().cables[e].element;
         const Index* dofs = system_.cable_dofs(u.element);
         const auto local = gather<6>(q, dofs);
-        add_column(column, dofs,
-                   cable.internal_force_length_derivative(local) - cable.gravity_force_length_derivative(gravity));
+        add_column(
+            column, dofs,
+            cable.internal_force_length_derivative(local) - cable.gravity_force_length_derivative(gravity));
       } else {
         const Index dof = system_.ground_spring_dof(u.element);
         if (!fixed[static_cast<std::size_t>(dof)])
@@ -129,7 +143,8 @@ class AugmentedProblem {
       for (Index k = 0; k < m_; ++k) {
         const DesignUnknown& u = problem_.unknowns[static_cast<std::size_t>(k)];
         if (u.kind == DesignUnknown::Kind::beam_length && u.element == c.element)
-          entries.emplace_back(row, static_cast<int>(n_ + k), beam.axial_force_length_derivative(local, c.xi));
+          entries.emplace_back(row, static_cast<int>(n_ + k),
+                               beam.axial_force_length_derivative(local, c.xi));
       }
     }
     out.resize(size(), size());
@@ -161,7 +176,8 @@ ShapeResult find_shape(assembly::System& system, const ShapeProblem& problem, co
   VectorX p(m);
   for (Index k = 0; k < m; ++k) p(k) = parameter_value(system, problem.unknowns[static_cast<std::size_t>(k)]);
   auto apply = [&](const VectorX& values) {
-    for (Index k = 0; k < m; ++k) set_parameter(system, problem.unknowns[static_cast<std::size_t>(k)], values(k));
+    for (Index k = 0; k < m; ++k)
+      set_parameter(system, problem.unknowns[static_cast<std::size_t>(k)], values(k));
     system.refresh_loads();
   };
 
@@ -193,8 +209,8 @@ ShapeResult find_shape(assembly::System& system, const ShapeProblem& problem, co
     }
     lu.factorize(jacobian);
     if (lu.info() != Eigen::Success) {
-      result.message = "shape finding failed: singular augmented Jacobian at iteration " + std::to_string(iteration) +
-                       " (a design condition that the unknowns cannot meet)";
+      result.message = "shape finding failed: singular augmented Jacobian at iteration " +
+                       std::to_string(iteration) + " (a design condition that the unknowns cannot meet)";
       break;
     }
     step = lu.solve(-f);
@@ -222,7 +238,8 @@ ShapeResult find_shape(assembly::System& system, const ShapeProblem& problem, co
     result.iterations = iteration;
     result.history.push_back({iteration, force_norm, dof_norm, length});
     if (!std::isfinite(f.norm())) {
-      result.message = "shape finding failed: residual is not finite at iteration " + std::to_string(iteration);
+      result.message =
+          "shape finding failed: residual is not finite at iteration " + std::to_string(iteration);
       break;
     }
   }

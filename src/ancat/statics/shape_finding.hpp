@@ -28,8 +28,8 @@ struct DesignUnknown {
 struct DesignCondition {
   /// Which condition.
   enum class Kind {
-    dof_value,          ///< q(dof) = target (m)
-    beam_axial_force,   ///< axial force of beam `element` at ξ = `xi` equals target (N)
+    dof_value,         ///< q(dof) = target (m)
+    beam_axial_force,  ///< axial force of beam `element` at ξ = `xi` equals target (N)
   };
   Kind kind = Kind::dof_value;  ///< condition kind
   mesh::DofRef dof;             ///< for dof_value
@@ -46,32 +46,32 @@ struct ShapeProblem {
 
 /// Settings of shape finding.
 struct ShapeOptions {
-  double force_tolerance = 1e-9;     ///< ‖R‖∞ ≤ tol·reference force (N/N), or the round-off floor
-  double reference_force = 1.0;      ///< e.g. the largest wire tension (N)
-  double length_tolerance = 1e-10;   ///< |q − target| for dof conditions (m)
-  int max_iterations = 40;           ///< Newton iterations
+  double force_tolerance = 1e-9;    ///< ‖R‖∞ ≤ tol·reference force (N/N), or the round-off floor
+  double reference_force = 1.0;     ///< e.g. the largest wire tension (N)
+  double length_tolerance = 1e-10;  ///< |q − target| for dof conditions (m)
+  int max_iterations = 40;          ///< Newton iterations
 };
 
 /// One Newton iteration.
 struct ShapeIterate {
-  int iteration = 0;              ///< 1-based
-  double force_residual = 0.0;    ///< ‖R‖∞ (N)
+  int iteration = 0;                ///< 1-based
+  double force_residual = 0.0;      ///< ‖R‖∞ (N)
   double condition_residual = 0.0;  ///< largest |g| of dof conditions (m)
-  double step_length = 1.0;       ///< line-search factor
+  double step_length = 1.0;         ///< line-search factor
 };
 
 /// Result of shape finding; on success the system holds the found parameters.
 struct ShapeResult {
-  bool converged = false;           ///< tolerances met
-  std::string message;              ///< summary or reason of failure
-  VectorX q;                        ///< configuration
-  std::vector<double> unknowns;     ///< final p
-  int iterations = 0;               ///< Newton iterations
-  double force_residual = 0.0;      ///< final ‖R‖∞ (N)
-  double force_tolerance = 0.0;     ///< tolerance used (N)
-  double condition_residual = 0.0;  ///< final largest |g| of dof conditions (m)
+  bool converged = false;                 ///< tolerances met
+  std::string message;                    ///< summary or reason of failure
+  VectorX q;                              ///< configuration
+  std::vector<double> unknowns;           ///< final p
+  int iterations = 0;                     ///< Newton iterations
+  double force_residual = 0.0;            ///< final ‖R‖∞ (N)
+  double force_tolerance = 0.0;           ///< tolerance used (N)
+  double condition_residual = 0.0;        ///< final largest |g| of dof conditions (m)
   double force_condition_residual = 0.0;  ///< final largest |g| of force conditions (N)
-  std::vector<ShapeIterate> history;  ///< every iteration
+  std::vector<ShapeIterate> history;      ///< every iteration
 };
 
 /// Solves the shape-finding problem from `q_guess`; updates the system's element parameters.
