@@ -11,7 +11,13 @@ ancat_module(assembly SOURCES assembly/system.cpp DEPENDS ancat::mesh ancat::lin
 ancat_module(statics SOURCES statics/newton_solver.cpp statics/modal_analysis.cpp statics/shape_finding.cpp
   statics/catenary_shape.cpp statics/elasticity.cpp
   DEPENDS ancat::assembly Spectra::Spectra)
-ancat_module(simulation SOURCES simulation/shaped_catenary.cpp DEPENDS ancat::statics)
+ancat_module(pantograph SOURCES pantograph/pantograph.cpp DEPENDS ancat::core)
+ancat_module(contact SOURCES contact/contact_wire.cpp DEPENDS ancat::assembly)
+ancat_module(damping SOURCES damping/rayleigh.cpp DEPENDS ancat::assembly)
+ancat_module(dynamics SOURCES dynamics/generalized_alpha.cpp DEPENDS ancat::core)
+ancat_module(simulation
+  SOURCES simulation/shaped_catenary.cpp simulation/interaction_problem.cpp simulation/interaction_run.cpp
+  DEPENDS ancat::statics ancat::pantograph ancat::contact ancat::damping ancat::dynamics fmt::fmt)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLATE)
 configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)
@@ -27,4 +33,5 @@ ancat_test(ancat_mesh_test SOURCES mesh/dof_map_test.cpp mesh/catenary_mesh_test
   LABEL unit)
 ancat_test(ancat_assembly_test SOURCES assembly/system_test.cpp DEPENDS ancat::assembly LABEL unit)
 ancat_test(ancat_statics_test SOURCES statics/newton_solver_test.cpp DEPENDS ancat::statics LABEL unit)
+ancat_test(ancat_dynamics_test SOURCES dynamics/generalized_alpha_test.cpp DEPENDS ancat::dynamics LABEL unit)
 ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp io/catenary_config_test.cpp DEPENDS ancat::io LABEL unit)

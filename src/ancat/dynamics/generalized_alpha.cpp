@@ -1,0 +1,75 @@
+#include "ancat/dynamics/generalized_alpha.hpp"
+
+#include <cmath>
+
+namespace ancat::dynamics {
+
+AlphaParameters AlphaParameters::newmark() { return {0.0, 0.0, 0.25, 0.5, "newmark"}; }
+
+AlphaParameters AlphaParameters::hht(double alpha) {
+  return {0.0, -alpha, 0.25 * (1.0 - alpha) * (1.0 - alpha), 0.5 - alpha, "hht"};
+}
+
+AlphaParameters AlphaParameters::generalized_alpha(double rho_infinity) {
+  const double alpha_m = (2.0 * rho_infinity - 1.0) / (rho_infinity + 1.0);
+  const double alpha_f = rho_infinity / (rho_infinity + 1.0);
+  const double gamma = 0.5 - alpha_m + alpha_f;
+  return {alpha_m, alpha_f, 0.25 * (1.0 - alpha_m + alpha_f) * (1.0 - alpha_m + alpha_f), gamma,
+          "generalized_alpha"};
+}
+
+GeneralizedAlpha::GeneralizedAlpha(AlphaParameters parameters, StepOptions options)
+    : parameters_(std::move(parameters)), options_(options) {}
+
+StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& state, double h, State& next) {
+  const double am = parameters_.alpha_m, af = parameters_.alpha_f;
+  const double beta = parameters_.beta, gamma = parameters_.gamma;
+  StepReport report;
+  const double c_M = (1.0 - am) / (beta * h * h);
+  const double c_C = (1.0 - af) * gamma / (beta * h);
+  const double c_K = 1.0 - af;
+  if (factorized_h_ != h) {
+    if (!problem.factorize(state.t + h, state.q, c_K, c_C, c_M)) return report;
+    factorized_h_ = h;
+    report.refactorized = true;
+  }
+  // Terms at t_n: αm·M·a₀ + αf·(C·v₀ + f(q₀, t₀)).
+  problem.mass_times(state.a, previous_part_);
+  previous_part_ *= am;
+  if (af != 0.0) {
+    problem.damping_times(state.v, work_);
+    problem.force(state.t, state.q, force_);
+    previous_part_ += af * (work_ + force_);
+  }
+  // Predictor: a₁ = 0 ⇒ q₁, v₁ from the Newmark formulas.
+  next.t = state.t + h;
+  next.a = VectorX::Zero(state.a.size());
+  const VectorX q_base = state.q + h * state.v + (h * h * (0.5 - beta)) * state.a;
+  const VectorX v_base = state.v + (h * (1.0 - gamma)) * state.a;
+  next.q = q_base;
+  next.v = v_base;
+  for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
+    problem.mass_times(next.a, residual_);
+    residual_ *= (1.0 - am);
+    problem.damping_times(next.v, work_);
+    problem.force(next.t, next.q, force_);
+    residual_ += (1.0 - af) * (work_ + force_) + previous_part_;
+    problem.constrain(residual_);
+    problem.solve(-residual_, correction_);
+    problem.constrain(correction_);
+    next.q += correction_;
+    next.a = (next.q - q_base) / (beta * h * h);
+    next.v = v_base + (gamma * h) * next.a;
+    report.iterations = iteration;
+    const double change = correction_.cwiseAbs().maxCoeff();
+    if (!std::isfinite(change)) return report;
+    if (change <= options_.tolerance) {
+      report.converged = true;
+      break;
+    }
+  }
+  if (report.iterations > options_.refactor_after) factorized_h_ = 0.0;
+  return report;
+}
+
+}  // namespace ancat::dynamics

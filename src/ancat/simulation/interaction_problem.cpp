@@ -1,0 +1,116 @@
+#include "ancat/simulation/interaction_problem.hpp"
+
+namespace ancat::simulation {
+
+InteractionProblem::InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
+                                       std::vector<PantographOnTrack> pantographs, linalg::SparseMatrix damping,
+                                       double speed)
+    : system_(system), wire_(wire), pantographs_(std::move(pantographs)), damping_(std::move(damping)),
+      speed_(speed) {
+  catenary_size_ = system.dof_count();
+  size_ = catenary_size_;
+  system.mass_matrix(mass_);
+  for (const PantographOnTrack& p : pantographs_) {
+    offsets_.push_back(size_);
+    size_ += p.spec.size();
+    panto_mass_.push_back(p.spec.mass_matrix());
+    panto_stiffness_.push_back(p.spec.stiffness_matrix());
+    panto_damping_.push_back(p.spec.damping_matrix());
+  }
+  panto_lu_.resize(pantographs_.size());
+  solver_ = linalg::make_linear_solver(linalg::SolverKind::automatic, linalg::MatrixSymmetry::symmetric_positive_definite);
+}
+
+double InteractionProblem::head_height(std::size_t p, const VectorX& q) const {
+  return pantographs_[p].reference_z_m + q(offsets_[p]);
+}
+
+double InteractionProblem::penetration(std::size_t p, double t, const VectorX& q) const {
+  const contact::WirePoint point = wire_.locate(contact_x(p, t));
+  return head_height(p, q) - wire_.height(point, q);
+}
+
+double InteractionProblem::contact_force(std::size_t p, double t, const VectorX& q) const {
+  return contact::penalty_force(pantographs_[p].spec.contact_stiffness_N_per_m, penetration(p, t, q));
+}
+
+void InteractionProblem::force(double t, const VectorX& q, VectorX& f) {
+  catenary_q_ = q.head(catenary_size_);
+  system_.residual(catenary_q_, 1.0, catenary_f_);
+  f.resize(size_);
+  f.head(catenary_size_) = catenary_f_;
+  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
+    const Index offset = offsets_[p];
+    const int n = pantographs_[p].spec.size();
+    f.segment(offset, n) = panto_stiffness_[p] * q.segment(offset, n);
+    f(offset + n - 1) -= pantographs_[p].uplift_force_N;
+    const contact::WirePoint point = wire_.locate(contact_x(p, t));
+    const double delta = head_height(p, q) - wire_.height(point, q);
+    const double fc = contact::penalty_force(pantographs_[p].spec.contact_stiffness_N_per_m, delta);
+    if (fc == 0.0) continue;
+    // The contact force pushes the wire up (an external load on it) and the head down.
+    for (std::size_t i = 0; i < 4; ++i)
+      if (!system_.fixed_mask()[static_cast<std::size_t>(point.z_dofs[i])]) f(point.z_dofs[i]) -= fc * point.shape[i];
+    f(offset) += fc;
+  }
+}
+
+void InteractionProblem::mass_times(const VectorX& x, VectorX& out) const {
+  out.resize(size_);
+  out.head(catenary_size_) = mass_ * x.head(catenary_size_);
+  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
+    const int n = pantographs_[p].spec.size();
+    out.segment(offsets_[p], n) = panto_mass_[p] * x.segment(offsets_[p], n);
+  }
+}
+
+void InteractionProblem::damping_times(const VectorX& x, VectorX& out) const {
+  out.resize(size_);
+  out.head(catenary_size_) = damping_ * x.head(catenary_size_);
+  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
+    const int n = pantographs_[p].spec.size();
+    out.segment(offsets_[p], n) = panto_damping_[p] * x.segment(offsets_[p], n);
+  }
+}
+
+bool InteractionProblem::factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) {
+  catenary_q_ = q.head(catenary_size_);
+  system_.combined_matrix(catenary_q_, c_K, c_M, matrix_);
+  if (damping_.nonZeros() == matrix_.nonZeros()) {
+    double* values = matrix_.valuePtr();
+    const double* c = damping_.valuePtr();
+    for (Index k = 0; k < matrix_.nonZeros(); ++k) values[k] += c_C * c[k];
+  } else {
+    matrix_ += c_C * damping_;
+  }
+  if (!analyzed_) {
+    solver_->analyze(matrix_);
+    analyzed_ = true;
+  }
+  if (solver_->factorize(matrix_) != linalg::SolverStatus::success) return false;
+  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
+    Eigen::MatrixXd a = c_K * panto_stiffness_[p] + c_C * panto_damping_[p] + c_M * panto_mass_[p];
+    if (penetration(p, t, q) > 0.0) a(0, 0) += c_K * pantographs_[p].spec.contact_stiffness_N_per_m;
+    panto_lu_[p].compute(a);
+  }
+  return true;
+}
+
+void InteractionProblem::solve(const VectorX& r, VectorX& dx) const {
+  dx.resize(size_);
+  VectorX head;
+  solver_->solve(r.head(catenary_size_), head);
+  dx.head(catenary_size_) = head;
+  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
+    const int n = pantographs_[p].spec.size();
+    dx.segment(offsets_[p], n) = panto_lu_[p].solve(r.segment(offsets_[p], n));
+  }
+}
+
+void InteractionProblem::constrain(VectorX& x) const {
+  const std::vector<char>& fixed = system_.fixed_mask();
+  for (Index i = 0; i < catenary_size_; ++i)
+    if (fixed[static_cast<std::size_t>(i)]) x(i) = 0.0;
+}
+
+}  // namespace ancat::simulation

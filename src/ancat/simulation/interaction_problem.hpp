@@ -1,0 +1,78 @@
+#pragma once
+/// \file
+/// Catenary + pantographs + moving penalty contact as one second-order system for the
+/// integrator. Unknowns: the catenary DOFs, then each pantograph's mass displacements (from its
+/// unloaded reference). The iteration matrix is block diagonal — the banded catenary matrix and a
+/// small dense block per pantograph; the contact coupling (k_s ≈ 5e4 N/m against inertia terms of
+/// 1e8–1e9 N/m) is left to the modified-Newton iteration (methods.md §3.2).
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "ancat/assembly/system.hpp"
+#include "ancat/contact/contact_wire.hpp"
+#include "ancat/dynamics/second_order_problem.hpp"
+#include "ancat/linalg/linear_solver.hpp"
+#include "ancat/pantograph/pantograph.hpp"
+
+namespace ancat::simulation {
+
+/// A pantograph on the train.
+struct PantographOnTrack {
+  pantograph::PantographSpec spec;  ///< model
+  double start_x_m = 0.0;           ///< contact position at t = 0 (m)
+  double uplift_force_N = 0.0;      ///< static + aerodynamic force at the run speed (N)
+  double reference_z_m = 0.0;       ///< height of the unloaded head reference (m)
+};
+
+/// The coupled system.
+class InteractionProblem final : public dynamics::SecondOrderProblem {
+ public:
+  /// `damping` on the system's pattern; speed in m/s.
+  InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
+                     std::vector<PantographOnTrack> pantographs, linalg::SparseMatrix damping, double speed);
+
+  Index size() const override { return size_; }
+  void force(double t, const VectorX& q, VectorX& f) override;
+  void mass_times(const VectorX& x, VectorX& out) const override;
+  void damping_times(const VectorX& x, VectorX& out) const override;
+  bool factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) override;
+  void solve(const VectorX& r, VectorX& dx) const override;
+  void constrain(VectorX& x) const override;
+
+  /// Track position of pantograph p at time t (m).
+  double contact_x(std::size_t p, double t) const { return pantographs_[p].start_x_m + speed_ * t; }
+  /// Penetration δ = z_head − z_wire (m) of pantograph p.
+  double penetration(std::size_t p, double t, const VectorX& q) const;
+  /// Contact force k_s·δ⁺ (N) of pantograph p.
+  double contact_force(std::size_t p, double t, const VectorX& q) const;
+  /// Head height (m) of pantograph p.
+  double head_height(std::size_t p, const VectorX& q) const;
+  /// First unknown of pantograph p.
+  Index pantograph_offset(std::size_t p) const { return offsets_[p]; }
+  /// Number of catenary unknowns.
+  Index catenary_size() const { return catenary_size_; }
+  /// The pantographs.
+  const std::vector<PantographOnTrack>& pantographs() const { return pantographs_; }
+
+ private:
+  const assembly::System& system_;
+  const contact::ContactWire& wire_;
+  std::vector<PantographOnTrack> pantographs_;
+  linalg::SparseMatrix damping_;
+  linalg::SparseMatrix mass_;
+  linalg::SparseMatrix matrix_;
+  std::unique_ptr<linalg::LinearSolver> solver_;
+  bool analyzed_ = false;
+  std::vector<Eigen::MatrixXd> panto_mass_, panto_stiffness_, panto_damping_;
+  std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> panto_lu_;
+  std::vector<Index> offsets_;
+  double speed_;
+  Index catenary_size_;
+  Index size_;
+  VectorX catenary_q_, catenary_f_;
+};
+
+}  // namespace ancat::simulation

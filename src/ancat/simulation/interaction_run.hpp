@@ -1,0 +1,68 @@
+#pragma once
+/// \file
+/// A dynamic run: pantographs lifted into contact on the shape-found catenary, then integrated at
+/// the train speed with a variable step that lands on every contact separation and re-attachment
+/// (|δ| < δ_critical, seed Fig. 5; methods.md §2.3).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ancat/dynamics/generalized_alpha.hpp"
+#include "ancat/pantograph/pantograph.hpp"
+#include "ancat/simulation/shaped_catenary.hpp"
+
+namespace ancat::simulation {
+
+/// A pantograph of the train and where it starts.
+struct PantographPlacement {
+  pantograph::PantographSpec spec;  ///< model
+  double start_x_m = 0.0;           ///< contact position at t = 0 (m)
+};
+
+/// Settings of a run.
+struct RunSpec {
+  double speed_kmh = 300.0;                       ///< train speed (km/h)
+  std::vector<PantographPlacement> pantographs;   ///< one or more
+  double distance_m = 0.0;                        ///< distance travelled (m)
+  double time_step_s = 5e-4;                      ///< nominal step (s)
+  dynamics::AlphaParameters integrator = dynamics::AlphaParameters::hht(-0.05);  ///< scheme
+  double rayleigh_alpha_per_s = 0.0125;           ///< α (1/s), EN 50318:2018
+  double rayleigh_beta_s = 1e-4;                  ///< β (s), EN 50318:2018
+  double contact_tolerance_m = 1e-6;              ///< δ_critical for event location (m)
+  dynamics::StepOptions step;                     ///< Newton settings per step
+};
+
+/// A contact separation or re-attachment.
+struct ContactEvent {
+  std::size_t pantograph = 0;  ///< which pantograph
+  double t_s = 0.0;            ///< time (s)
+  double x_m = 0.0;            ///< contact position (m)
+  bool separation = true;      ///< true: contact lost; false: regained
+  double penetration_m = 0.0;  ///< |δ| reached at the located instant (m)
+};
+
+/// Time series and events of a run (every accepted step).
+struct RunResult {
+  bool completed = false;                      ///< reached the distance
+  std::string message;                         ///< failure: where (time, position) and why
+  std::vector<double> t_s;                     ///< time of each step (s)
+  std::vector<std::vector<double>> x_m;        ///< [pantograph][step] contact position (m)
+  std::vector<std::vector<double>> force_N;    ///< [pantograph][step] contact force (N)
+  std::vector<std::vector<double>> head_z_m;   ///< [pantograph][step] head height (m)
+  std::vector<std::vector<double>> support_uplift_m;  ///< [support][step] registration uplift from the shape state (m)
+  std::vector<int> slack_droppers;             ///< slack droppers at each step
+  std::vector<ContactEvent> events;            ///< located contact events
+  long steps = 0;                              ///< accepted steps
+  long newton_iterations = 0;                  ///< total Newton iterations
+  long factorizations = 0;                     ///< iteration-matrix factorisations
+  double static_contact_force_N = 0.0;         ///< first pantograph's force at t = 0 (N)
+  double wall_time_s = 0.0;                    ///< run time without shape finding (s)
+};
+
+/// Runs the interaction on a shape-found catenary (its system is used and left unloaded).
+/// `progress` (may be empty) is called with the fraction done.
+RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
+                          const std::function<void(double)>& progress = {});
+
+}  // namespace ancat::simulation
