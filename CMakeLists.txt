@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(ancat VERSION 0.1.0 DESCRIPTION "Pantograph-catenary dynamic interaction simulator" LANGUAGES CXX)
+project(ancat VERSION 0.1.0 DESCRIPTION "Pantograph-catenary dynamic interaction simulator" LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,6 +22,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 # Warning and sanitizer flags shared by every ancat target.
 add_library(ancat_build_flags INTERFACE)

@@ -39,6 +39,8 @@ Command add_static_command(CLI::App& app);
 Command add_shape_command(CLI::App& app);
 /// `ancat elasticity`.
 Command add_elasticity_command(CLI::App& app);
+/// `ancat run`.
+Command add_run_command(CLI::App& app);
 /// `ancat config`.
 Command add_config_command(CLI::App& app);
 

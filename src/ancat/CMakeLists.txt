@@ -14,7 +14,7 @@ ancat_module(statics SOURCES statics/newton_solver.cpp statics/modal_analysis.cp
 ancat_module(pantograph SOURCES pantograph/pantograph.cpp DEPENDS ancat::core)
 ancat_module(contact SOURCES contact/contact_wire.cpp DEPENDS ancat::assembly)
 ancat_module(damping SOURCES damping/rayleigh.cpp DEPENDS ancat::assembly)
-ancat_module(dynamics SOURCES dynamics/generalized_alpha.cpp DEPENDS ancat::core)
+ancat_module(dynamics SOURCES dynamics/generalized_alpha.cpp dynamics/event_location.cpp DEPENDS ancat::core)
 ancat_module(simulation
   SOURCES simulation/shaped_catenary.cpp simulation/interaction_problem.cpp simulation/interaction_run.cpp
   DEPENDS ancat::statics ancat::pantograph ancat::contact ancat::damping ancat::dynamics fmt::fmt)
@@ -22,8 +22,8 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLAT
 configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)
 ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/json_output.cpp io/catenary_config.cpp
-  ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
-  DEPENDS ancat::statics tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  io/run_config.cpp io/series_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
+  DEPENDS ancat::simulation tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json HDF5::HDF5)
 
 ancat_test(ancat_linalg_test SOURCES linalg/linear_solver_test.cpp DEPENDS ancat::linalg LABEL unit)
 ancat_test(ancat_elements_test

@@ -41,7 +41,7 @@ struct State {
 
 /// Settings of the step solver.
 struct StepOptions {
-  double tolerance = 1e-10;      ///< ‖Δq‖∞ (m) ending the Newton iteration
+  double tolerance = 1e-8;       ///< ‖Δq‖∞ (m) ending the Newton iteration
   int max_iterations = 25;       ///< Newton iterations per step
   int refactor_after = 6;        ///< refactorise when a step needed more iterations than this
 };

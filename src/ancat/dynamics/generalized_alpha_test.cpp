@@ -128,3 +128,35 @@ TEST(GeneralizedAlpha, NumericalDampingRemovesUnresolvedModesOnly) {
 
 }  // namespace
 }  // namespace ancat::dynamics
+
+#include "ancat/dynamics/event_location.hpp"
+
+namespace ancat::dynamics {
+namespace {
+
+TEST(EventLocation, LandsOnTheAnalyticZeroCrossing) {
+  // q = cos(ωt) crosses zero at t* = π/(2ω); with h = 1e-4 s Newmark's phase error is 3e-8·t*.
+  const double omega = 2.0 * std::numbers::pi;
+  DenseOscillator problem(Eigen::MatrixXd::Identity(1, 1), Eigen::MatrixXd::Zero(1, 1),
+                          Eigen::MatrixXd::Constant(1, 1, omega * omega));
+  State state = initial_state(problem, VectorX::Ones(1), VectorX::Zero(1));
+  GeneralizedAlpha integrator(AlphaParameters::newmark());
+  const double h = 1e-3;  // coarse steps, so the event falls well inside one
+  const auto g = [](const State& s) { return s.q(0); };
+  State next, located;
+  for (;;) {
+    ASSERT_TRUE(integrator.step(problem, state, h, next).converged);
+    if (g(next) < 0.0) break;
+    state = next;
+  }
+  const EventSearch search = locate_event(integrator, problem, state, h, g(state), g(next), g, 1e-9, located);
+  ASSERT_TRUE(search.converged);
+  EXPECT_LT(search.trials, 8);
+  EXPECT_LT(std::abs(located.q(0)), 1e-9);
+  // Newmark's period error at ωh = 6.3e-3 is (ωh)²/12 = 3.3e-6 relative: 8e-7 s at t* = 0.25 s.
+  EXPECT_NEAR(located.t, 0.25, 1e-6);
+  EXPECT_NEAR(located.t, 0.25 * (1.0 + omega * omega * h * h / 12.0), 1e-7);
+}
+
+}  // namespace
+}  // namespace ancat::dynamics

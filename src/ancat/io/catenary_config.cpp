@@ -1,5 +1,7 @@
 #include "ancat/io/catenary_config.hpp"
 
+#include "ancat/io/run_config.hpp"
+
 #include <cmath>
 #include <map>
 #include <set>
@@ -126,7 +128,8 @@ std::size_t entry_index(const ConfigSection& entry, std::size_t count, const cha
 
 CatenaryCase read_catenary_case(const ConfigDocument& document) {
   const ConfigSection root = document.root();
-  root.reject_unknown_keys({"name",
+  std::set<std::string> known = run_section_keys();
+  known.insert({"name",
                             "gravity",
                             "layout.span_count",
                             "layout.span_length_m",

@@ -7,6 +7,7 @@
 
 #include "ancat/contact/contact_wire.hpp"
 #include "ancat/damping/rayleigh.hpp"
+#include "ancat/dynamics/event_location.hpp"
 #include "ancat/simulation/interaction_problem.hpp"
 #include "ancat/statics/newton_solver.hpp"
 
@@ -102,7 +103,15 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec, const std
   record(state);
   result.static_contact_force_N = result.force_N.empty() ? 0.0 : result.force_N[0].front();
 
-  auto in_contact = [&](const dynamics::State& s, std::size_t p) { return problem.penetration(p, s.t, s.q) > 0.0; };
+  // Contact state of each pantograph; it switches only at a located event, so a state landed on
+  // |δ| < tolerance does not count as a new change in the next step.
+  const double tolerance = spec.contact_tolerance_m;
+  std::vector<char> contact(pantographs);
+  for (std::size_t p = 0; p < pantographs; ++p) contact[p] = problem.penetration(p, state.t, state.q) > 0.0;
+  auto changed_in = [&](const dynamics::State& s, std::size_t p) {
+    const double delta = problem.penetration(p, s.t, s.q);
+    return std::abs(delta) > tolerance && (delta > 0.0) != static_cast<bool>(contact[p]);
+  };
   dynamics::State next, trial;
   double reported = 0.0;
   while (state.t < end_time - 1e-12) {
@@ -120,49 +129,33 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec, const std
       break;
     }
     // Contact events: land on the earliest change of contact state (Illinois on the step length).
-    double earliest = h;
     std::vector<std::size_t> changed;
     for (std::size_t p = 0; p < pantographs; ++p)
-      if (in_contact(state, p) != in_contact(next, p)) changed.push_back(p);
+      if (changed_in(next, p)) changed.push_back(p);
     if (!changed.empty()) {
+      double earliest = h;
       bool located_ok = true;
       for (std::size_t p : changed) {
-        double low = 0.0, high = h;
-        double g_low = problem.penetration(p, state.t, state.q), g_high = problem.penetration(p, next.t, next.q);
-        int side = 0;
-        double located = high;
-        for (int iteration = 0; iteration < 60; ++iteration) {
-          double s = (low * g_high - high * g_low) / (g_high - g_low);
-          if (!(s > low && s < high)) s = 0.5 * (low + high);
-          if (!attempt(s, trial)) {
-            located_ok = false;
-            break;
-          }
-          const double g = problem.penetration(p, trial.t, trial.q);
-          located = s;
-          if (std::abs(g) < spec.contact_tolerance_m) break;
-          if ((g > 0.0) == (g_low > 0.0)) {
-            low = s;
-            g_low = g;
-            if (side == 1) g_high *= 0.5;
-            side = 1;
-          } else {
-            high = s;
-            g_high = g;
-            if (side == -1) g_low *= 0.5;
-            side = -1;
-          }
-        }
-        earliest = std::min(earliest, located);
+        const auto g = [&](const dynamics::State& s) { return problem.penetration(p, s.t, s.q); };
+        // The bracket's start carries the current state's sign even when |δ| is at the tolerance.
+        const double g0 = contact[p] ? std::max(g(state), tolerance) : std::min(g(state), -tolerance);
+        const dynamics::EventSearch search =
+            dynamics::locate_event(integrator, problem, state, h, g0, g(next), g, tolerance, trial);
+        result.event_trials += search.trials;
+        located_ok = located_ok && search.converged;
+        earliest = std::min(earliest, search.step);
       }
       if (!located_ok || !attempt(earliest, next)) {
-        result.message = fmt::format("event location failed at t = {:.6f} s", state.t);
+        result.message = fmt::format("contact event location failed at t = {:.6f} s (x = {:.3f} m): no step "
+                                     "length met |delta| < {:g} m",
+                                     state.t, problem.contact_x(changed.front(), state.t), tolerance);
         break;
       }
       for (std::size_t p : changed) {
-        const double g = problem.penetration(p, next.t, next.q);
-        if (std::abs(g) < spec.contact_tolerance_m || in_contact(state, p) != in_contact(next, p))
-          result.events.push_back({p, next.t, problem.contact_x(p, next.t), in_contact(state, p), std::abs(g)});
+        const double delta = problem.penetration(p, next.t, next.q);
+        if (std::abs(delta) >= tolerance && !changed_in(next, p)) continue;  // another pantograph's event came first
+        result.events.push_back({p, next.t, problem.contact_x(p, next.t), static_cast<bool>(contact[p]), std::abs(delta)});
+        contact[p] = !contact[p];
       }
     }
     state = next;

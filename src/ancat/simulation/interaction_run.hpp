@@ -56,6 +56,7 @@ struct RunResult {
   long steps = 0;                              ///< accepted steps
   long newton_iterations = 0;                  ///< total Newton iterations
   long factorizations = 0;                     ///< iteration-matrix factorisations
+  long event_trials = 0;                       ///< re-solved steps spent locating events
   double static_contact_force_N = 0.0;         ///< first pantograph's force at t = 0 (N)
   double wall_time_s = 0.0;                    ///< run time without shape finding (s)
 };

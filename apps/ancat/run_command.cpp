@@ -1,0 +1,165 @@
+// `ancat run FILE [--speed KMH] [--out DIR] [--set key=value]...`: a dynamic run.
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "ancat/core/error.hpp"
+#include "ancat/core/version.hpp"
+#include "ancat/io/catenary_config.hpp"
+#include "ancat/io/json_output.hpp"
+#include "ancat/io/run_config.hpp"
+#include "ancat/io/series_output.hpp"
+#include "ancat/simulation/interaction_run.hpp"
+#include "command.hpp"
+
+namespace ancat::app {
+
+namespace {
+
+struct RunCommandOptions {
+  CommonOptions common;
+  double speed_kmh = 0.0;
+};
+
+/// Raw contact-force figures of one pantograph over [x0, x1] (time-weighted; the filtered EN 50367
+/// statistics come with the results module).
+struct RawStatistics {
+  double mean = 0.0, std = 0.0, max = -1e300, min = 1e300, loss_percent = 0.0;
+  int losses = 0;
+};
+
+RawStatistics raw_statistics(const simulation::RunResult& r, std::size_t p, double x0, double x1) {
+  RawStatistics s;
+  double weight = 0.0, sum = 0.0, squares = 0.0;
+  for (std::size_t i = 1; i < r.t_s.size(); ++i) {
+    const double xa = r.x_m[p][i - 1], xb = r.x_m[p][i];
+    if (xa < x0 || xb > x1) continue;
+    const double dt = r.t_s[i] - r.t_s[i - 1];
+    const double f = 0.5 * (r.force_N[p][i - 1] + r.force_N[p][i]);
+    weight += dt;
+    sum += f * dt;
+    squares += 0.5 * (r.force_N[p][i - 1] * r.force_N[p][i - 1] + r.force_N[p][i] * r.force_N[p][i]) * dt;
+    s.max = std::max(s.max, r.force_N[p][i]);
+    s.min = std::min(s.min, r.force_N[p][i]);
+  }
+  if (weight <= 0.0) return s;
+  s.mean = sum / weight;
+  s.std = std::sqrt(std::max(0.0, squares / weight - s.mean * s.mean));
+  double lost = 0.0, since = -1.0;
+  for (const auto& e : r.events) {
+    if (e.pantograph != p || e.x_m < x0 || e.x_m > x1) continue;
+    if (e.separation) {
+      since = e.t_s;
+      ++s.losses;
+    } else if (since >= 0.0) {
+      lost += e.t_s - since;
+      since = -1.0;
+    }
+  }
+  s.loss_percent = 100.0 * lost / weight;
+  return s;
+}
+
+int run_run_command(const RunCommandOptions& options) {
+  const io::ConfigDocument document = io::ConfigDocument::load(options.common.file, options.common.overrides);
+  const io::CatenaryCase input = io::read_catenary_case(document);
+  const io::RunCase run_case = io::read_run_case(document, input.spec, options.speed_kmh);
+  const simulation::RunSpec& run = run_case.run;
+  const std::filesystem::path out = results_folder(options.common, "run");
+  fmt::print("ancat {} run: {}, {:.0f} km/h, {} pantograph(s), {:.1f} m, dt {:g} s, {}\n", version_string,
+             input.spec.name, run.speed_kmh, run.pantographs.size(), run.distance_m, run.time_step_s,
+             run.integrator.name);
+  simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
+  if (!shaped.shape.converged) throw core::NumericalError(shaped.shape.message);
+  fmt::print("shape finding: {} ({} DOF, {:.2f} s)\n", shaped.shape.message, shaped.system.dof_count(),
+             shaped.wall_time_s);
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  const auto progress = [terminal](double fraction) {
+    if (!terminal) return;
+    const int filled = static_cast<int>(fraction * 40.0);
+    std::fprintf(stderr, "\r[%s%s] %3.0f %%", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(40 - filled), '.').c_str(), 100.0 * fraction);
+    std::fflush(stderr);
+  };
+  const simulation::RunResult result = simulation::run_interaction(shaped, run, progress);
+  if (terminal) std::fprintf(stderr, "\r%60s\r", "");
+
+  const double simulated = result.t_s.empty() ? 0.0 : result.t_s.back();
+  nlohmann::json pantographs = nlohmann::json::array();
+  const double x0 = input.spec.support_x(1), x1 = input.spec.support_x(input.spec.spans.size() - 1);
+  fmt::print("contact force, raw (unfiltered), positions {:.1f}-{:.1f} m:\n", x0, x1);
+  fmt::print("  pantograph  model          mean_N   std_N   max_N   min_N  losses  loss_%\n");
+  for (std::size_t p = 0; p < run.pantographs.size(); ++p) {
+    const RawStatistics s = raw_statistics(result, p, x0, x1);
+    fmt::print("  {:10d}  {:12s} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:7d} {:7.3f}\n", p, run.pantographs[p].spec.name,
+               s.mean, s.std, s.max, s.min, s.losses, s.loss_percent);
+    pantographs.push_back({{"model", run.pantographs[p].spec.name},
+                           {"start_m", run.pantographs[p].start_x_m},
+                           {"uplift_force_N", run.pantographs[p].spec.uplift_force(run.speed_kmh)},
+                           {"raw", {{"mean_N", s.mean}, {"std_N", s.std}, {"max_N", s.max}, {"min_N", s.min},
+                                    {"contact_losses", s.losses}, {"contact_loss_percent", s.loss_percent}}}});
+  }
+  nlohmann::json uplift = nlohmann::json::array();
+  for (const auto& series : result.support_uplift_m)
+    uplift.push_back(series.empty() ? 0.0 : *std::max_element(series.begin(), series.end()));
+  nlohmann::json summary{{"ancat_version", version_string},
+                         {"command", "run"},
+                         {"input", document.source_name()},
+                         {"overrides", document.overrides()},
+                         {"completed", result.completed},
+                         {"message", result.message},
+                         {"settings",
+                          {{"speed_kmh", run.speed_kmh},
+                           {"distance_m", run.distance_m},
+                           {"time_step_s", run.time_step_s},
+                           {"integrator", run.integrator.name},
+                           {"alpha_m", run.integrator.alpha_m},
+                           {"alpha_f", run.integrator.alpha_f},
+                           {"formulation", "nonlinear"},
+                           {"rayleigh_alpha_per_s", run.rayleigh_alpha_per_s},
+                           {"rayleigh_beta_s", run.rayleigh_beta_s},
+                           {"contact_tolerance_m", run.contact_tolerance_m},
+                           {"contact_element_length_m", input.spec.mesh.contact_element_length_m},
+                           {"element_length_m", input.spec.mesh.element_length_m}}},
+                         {"dof", shaped.system.dof_count()},
+                         {"shape_wall_time_s", shaped.wall_time_s},
+                         {"wall_time_s", result.wall_time_s},
+                         {"simulated_time_s", simulated},
+                         {"real_time_factor", result.wall_time_s > 0.0 ? simulated / result.wall_time_s : 0.0},
+                         {"steps", result.steps},
+                         {"newton_iterations", result.newton_iterations},
+                         {"factorizations", result.factorizations},
+                         {"event_trials", result.event_trials},
+                         {"contact_events", result.events.size()},
+                         {"pantographs", pantographs},
+                         {"uplift_max_m", uplift}};
+  io::write_series_hdf5(out / "series.h5", result, run.time_step_s);
+  if (run_case.output_csv) io::write_series_csv(out / "series.csv", result);
+  io::write_json(out / "summary.json", summary);
+  fmt::print("{} steps, {} events, wall {:.1f} s for {:.3f} s simulated (real-time factor {:.3f})\n", result.steps,
+             result.events.size(), result.wall_time_s, simulated,
+             result.wall_time_s > 0.0 ? simulated / result.wall_time_s : 0.0);
+  fmt::print("results in {}/ (summary.json, series.h5{})\n", out.string(), run_case.output_csv ? ", series.csv" : "");
+  if (!result.completed) throw core::NumericalError(result.message);
+  return 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto options = std::make_shared<RunCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "run", "Dynamic pantograph-catenary run: shape finding, pantographs lifted into contact, implicit "
+             "integration with located contact events; writes summary.json and series.h5");
+  add_common_options(*command, options->common, true);
+  command->add_option("--speed", options->speed_kmh, "train speed (km/h), overrides run.speed_kmh");
+  return {command, [options] { return run_run_command(*options); }};
+}
+
+}  // namespace ancat::app

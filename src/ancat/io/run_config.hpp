@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// Reads the `[run]`, `[[run.pantograph]]` and `[damping]` sections of a catenary file into a
+/// simulation::RunSpec. Keys (all optional):
+///   [run]     speed_kmh (300), distance_m (leading pantograph to the last span), time_step_s (5e-4),
+///             integrator ("hht" | "newmark" | "generalized_alpha"), hht_alpha (−0.05),
+///             rho_infinity (0.8), contact_tolerance_m (1e-6), newton_tolerance_m (1e-8),
+///             output_csv (false)
+///   [[run.pantograph]]  model (preset "en50318-2002" | "dsa380"), start_m (first: the second
+///             support; others required), and any of masses_kg, stiffness_N_per_m,
+///             damping_Ns_per_m, static_force_N, aero_a0_N, aero_a1_N_per_kmh, aero_a2_N_per_kmh2,
+///             contact_stiffness_N_per_m to change the preset
+///   [damping] model ("constant"), alpha_per_s (0.0125), beta_s (1e-4)
+
+#include "ancat/io/toml_config.hpp"
+#include "ancat/model/catenary_spec.hpp"
+#include "ancat/simulation/interaction_run.hpp"
+
+namespace ancat::io {
+
+/// Run settings and output choices.
+struct RunCase {
+  simulation::RunSpec run;  ///< the run
+  bool output_csv = false;  ///< also write series.csv
+};
+
+/// Reads and validates the run settings for `catenary`; `speed_override_kmh` > 0 replaces
+/// run.speed_kmh. Throws core::ConfigError naming file, line and key.
+RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec& catenary,
+                      double speed_override_kmh = 0.0);
+
+/// Keys of the run sections, for the catenary reader's unknown-key check.
+const std::set<std::string>& run_section_keys();
+
+}  // namespace ancat::io

@@ -1,0 +1,28 @@
+#pragma once
+/// \file
+/// Time series of a dynamic run: `series.h5` (HDF5, readable with h5py) and optionally
+/// `series.csv`. Layout of series.h5:
+///   /time_s                          every accepted step (s)
+///   /pantograph_<k>/x_m, contact_force_N, head_z_m     per step
+///   /pantograph_<k>/uniform_time_s, uniform_contact_force_N   linear resampling on the nominal step
+///   /support_uplift_m                [support][step] registration uplift from the shape state (m)
+///   /slack_droppers                  per step
+///   /events/pantograph, t_s, x_m, separation (1 lost, 0 regained), penetration_m
+
+#include <filesystem>
+
+#include "ancat/simulation/interaction_run.hpp"
+
+namespace ancat::io {
+
+/// Writes series.h5 (atomically: a temporary file renamed into place). Throws core::IoError.
+void write_series_hdf5(const std::filesystem::path& path, const simulation::RunResult& result, double uniform_step_s);
+
+/// Writes series.csv: t_s, then x_m_<k>, contact_force_N_<k> per pantograph, slack_droppers.
+void write_series_csv(const std::filesystem::path& path, const simulation::RunResult& result);
+
+/// Linear resampling of (t, y) on a uniform grid from t.front() with step dt.
+std::pair<std::vector<double>, std::vector<double>> resample_uniform(const std::vector<double>& t,
+                                                                     const std::vector<double>& y, double dt);
+
+}  // namespace ancat::io
