@@ -1,6 +1,6 @@
 # ancat — the user's entry points. Each target installs missing Debian packages first
 # (scripts/install-deps, idempotent), then configures and builds with the CMake presets.
-#   make run    build Release and run the main job on the built-in example
+#   make run    build Release and run the main job: the Gardermoen line, two pantographs at 220 km/h (40 m)
 #   make test   build and run every test (Release), then the unit and verification tests under ASan+UBSan
 #   make bench  build Release and run the benchmarks (one core)
 
@@ -22,7 +22,7 @@ asan: deps
 	@cmake --build --preset asan -j $(JOBS)
 
 run: release
-	$(ANCAT) shape examples/en50318-2002.toml
+	$(ANCAT) run examples/gardermoen-s25.toml --set run.distance_m=40
 
 test-release: release
 	ctest --preset release -j $(JOBS)

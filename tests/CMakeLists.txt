@@ -11,3 +11,7 @@ if(ANCAT_BUILD_APPS)
            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.behaviour PROPERTIES LABELS integration)
 endif()
+
+ancat_test(ancat_dynamics_verification_test SOURCES dynamics/interaction_test.cpp
+  DEPENDS ancat::simulation ancat::io LABEL verification)
+target_compile_definitions(ancat_dynamics_verification_test PRIVATE ANCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

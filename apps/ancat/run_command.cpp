@@ -6,8 +6,8 @@
 
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "ancat/core/error.hpp"
 #include "ancat/core/version.hpp"
@@ -97,55 +97,62 @@ int run_run_command(const RunCommandOptions& options) {
   fmt::print("  pantograph  model          mean_N   std_N   max_N   min_N  losses  loss_%\n");
   for (std::size_t p = 0; p < run.pantographs.size(); ++p) {
     const RawStatistics s = raw_statistics(result, p, x0, x1);
-    fmt::print("  {:10d}  {:12s} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:7d} {:7.3f}\n", p, run.pantographs[p].spec.name,
-               s.mean, s.std, s.max, s.min, s.losses, s.loss_percent);
+    fmt::print("  {:10d}  {:12s} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:7d} {:7.3f}\n", p,
+               run.pantographs[p].spec.name, s.mean, s.std, s.max, s.min, s.losses, s.loss_percent);
     pantographs.push_back({{"model", run.pantographs[p].spec.name},
                            {"start_m", run.pantographs[p].start_x_m},
                            {"uplift_force_N", run.pantographs[p].spec.uplift_force(run.speed_kmh)},
-                           {"raw", {{"mean_N", s.mean}, {"std_N", s.std}, {"max_N", s.max}, {"min_N", s.min},
-                                    {"contact_losses", s.losses}, {"contact_loss_percent", s.loss_percent}}}});
+                           {"raw",
+                            {{"mean_N", s.mean},
+                             {"std_N", s.std},
+                             {"max_N", s.max},
+                             {"min_N", s.min},
+                             {"contact_losses", s.losses},
+                             {"contact_loss_percent", s.loss_percent}}}});
   }
   nlohmann::json uplift = nlohmann::json::array();
   for (const auto& series : result.support_uplift_m)
     uplift.push_back(series.empty() ? 0.0 : *std::max_element(series.begin(), series.end()));
-  nlohmann::json summary{{"ancat_version", version_string},
-                         {"command", "run"},
-                         {"input", document.source_name()},
-                         {"overrides", document.overrides()},
-                         {"completed", result.completed},
-                         {"message", result.message},
-                         {"settings",
-                          {{"speed_kmh", run.speed_kmh},
-                           {"distance_m", run.distance_m},
-                           {"time_step_s", run.time_step_s},
-                           {"integrator", run.integrator.name},
-                           {"alpha_m", run.integrator.alpha_m},
-                           {"alpha_f", run.integrator.alpha_f},
-                           {"formulation", "nonlinear"},
-                           {"rayleigh_alpha_per_s", run.rayleigh_alpha_per_s},
-                           {"rayleigh_beta_s", run.rayleigh_beta_s},
-                           {"contact_tolerance_m", run.contact_tolerance_m},
-                           {"contact_element_length_m", input.spec.mesh.contact_element_length_m},
-                           {"element_length_m", input.spec.mesh.element_length_m}}},
-                         {"dof", shaped.system.dof_count()},
-                         {"shape_wall_time_s", shaped.wall_time_s},
-                         {"wall_time_s", result.wall_time_s},
-                         {"simulated_time_s", simulated},
-                         {"real_time_factor", result.wall_time_s > 0.0 ? simulated / result.wall_time_s : 0.0},
-                         {"steps", result.steps},
-                         {"newton_iterations", result.newton_iterations},
-                         {"factorizations", result.factorizations},
-                         {"event_trials", result.event_trials},
-                         {"contact_events", result.events.size()},
-                         {"pantographs", pantographs},
-                         {"uplift_max_m", uplift}};
+  nlohmann::json summary{
+      {"ancat_version", version_string},
+      {"command", "run"},
+      {"input", document.source_name()},
+      {"overrides", document.overrides()},
+      {"completed", result.completed},
+      {"message", result.message},
+      {"settings",
+       {{"speed_kmh", run.speed_kmh},
+        {"distance_m", run.distance_m},
+        {"time_step_s", run.time_step_s},
+        {"integrator", run.integrator.name},
+        {"alpha_m", run.integrator.alpha_m},
+        {"alpha_f", run.integrator.alpha_f},
+        {"formulation", "nonlinear"},
+        {"rayleigh_alpha_per_s", run.rayleigh_alpha_per_s},
+        {"rayleigh_beta_s", run.rayleigh_beta_s},
+        {"contact_tolerance_m", run.contact_tolerance_m},
+        {"contact_element_length_m", input.spec.mesh.contact_element_length_m},
+        {"element_length_m", input.spec.mesh.element_length_m}}},
+      {"dof", shaped.system.dof_count()},
+      {"shape_wall_time_s", shaped.wall_time_s},
+      {"wall_time_s", result.wall_time_s},
+      {"simulated_time_s", simulated},
+      {"real_time_factor", result.wall_time_s > 0.0 ? simulated / result.wall_time_s : 0.0},
+      {"steps", result.steps},
+      {"newton_iterations", result.newton_iterations},
+      {"factorizations", result.factorizations},
+      {"event_trials", result.event_trials},
+      {"contact_events", result.events.size()},
+      {"pantographs", pantographs},
+      {"uplift_max_m", uplift}};
   io::write_series_hdf5(out / "series.h5", result, run.time_step_s);
   if (run_case.output_csv) io::write_series_csv(out / "series.csv", result);
   io::write_json(out / "summary.json", summary);
-  fmt::print("{} steps, {} events, wall {:.1f} s for {:.3f} s simulated (real-time factor {:.3f})\n", result.steps,
-             result.events.size(), result.wall_time_s, simulated,
+  fmt::print("{} steps, {} events, wall {:.1f} s for {:.3f} s simulated (real-time factor {:.3f})\n",
+             result.steps, result.events.size(), result.wall_time_s, simulated,
              result.wall_time_s > 0.0 ? simulated / result.wall_time_s : 0.0);
-  fmt::print("results in {}/ (summary.json, series.h5{})\n", out.string(), run_case.output_csv ? ", series.csv" : "");
+  fmt::print("results in {}/ (summary.json, series.h5{})\n", out.string(),
+             run_case.output_csv ? ", series.csv" : "");
   if (!result.completed) throw core::NumericalError(result.message);
   return 0;
 }
@@ -155,8 +162,9 @@ int run_run_command(const RunCommandOptions& options) {
 Command add_run_command(CLI::App& app) {
   auto options = std::make_shared<RunCommandOptions>();
   CLI::App* command = app.add_subcommand(
-      "run", "Dynamic pantograph-catenary run: shape finding, pantographs lifted into contact, implicit "
-             "integration with located contact events; writes summary.json and series.h5");
+      "run",
+      "Dynamic pantograph-catenary run: shape finding, pantographs lifted into contact, implicit "
+      "integration with located contact events; writes summary.json and series.h5");
   add_common_options(*command, options->common, true);
   command->add_option("--speed", options->speed_kmh, "train speed (km/h), overrides run.speed_kmh");
   return {command, [options] { return run_run_command(*options); }};

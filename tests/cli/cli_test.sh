@@ -64,6 +64,24 @@ check elasticity 0 "$ANCAT" elasticity "$source_dir/examples/en50318-2002.toml" 
 expect_text elasticity "$work/el/elasticity.csv" "x_m,uplift_m,elasticity_mm_per_N"
 expect_text elasticity "$work/el/elasticity.json" "uniformity"
 
+check run 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/run" --speed 250 \
+  --set layout.span_count=3 --set mesh.element_length_m=1.0 --set run.distance_m=3 --set run.output_csv=true
+expect_text run "$work/out" "en50318-2002"
+expect_text run "$work/run/summary.json" '"real_time_factor"'
+expect_text run "$work/run/series.csv" "t_s,x_m_0,contact_force_N_0,slack_droppers"
+if /usr/bin/python3 -c "import h5py" 2>/dev/null; then
+  check run-h5py 0 /usr/bin/python3 -c "
+import h5py, sys
+f = h5py.File(sys.argv[1], 'r')
+n = f['time_s'].shape[0]
+assert n > 10 and f['pantograph_0/contact_force_N'].shape[0] == n, n
+assert f['support_uplift_m'].shape == (4, n)
+assert abs(f['pantograph_0/contact_force_N'][0] - 120.0) < 1e-6
+print('series.h5 ok', n)" "$work/run/series.h5"
+fi
+check run-bad-speed 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --speed 900 --out "$work/rb"
+expect_text run-bad-speed "$work/err" "--speed: speed: must be in (0, 600) km/h"
+
 bad_config() {  # bad_config NAME CODE EXPECTED_TEXT SED_EXPRESSION
   sed "$4" "$work/template.toml" >"$work/$1.toml"
   check "$1" "$2" "$ANCAT" shape "$work/$1.toml" --out "$work/$1" --set layout.span_count=2

@@ -216,6 +216,38 @@ void System::internal_force(const VectorX& q, VectorX& force) const {
   accumulate(q, &force, 0.0, 0.0, nullptr);
 }
 
+double System::potential_energy(const VectorX& q, double load_factor) const {
+  double energy = 0.0;
+  for (std::size_t k = 0; k < mesh_.beams.size(); ++k)
+    energy += mesh_.beams[k].element.strain_energy(gather<12>(q, &beam_dofs_[12 * k]));
+  auto bar_energy = [](const auto& bar, const auto& e) {
+    const double force = bar.axial_force(e);
+    const double stiffness = force != 0.0 ? force / bar.strain(e) : 0.0;  // EA, or r·EA when slack
+    const double strain = bar.strain(e);
+    return 0.5 * stiffness * strain * strain * bar.unstrained_length();
+  };
+  for (std::size_t k = 0; k < mesh_.cables.size(); ++k)
+    energy += bar_energy(mesh_.cables[k].element, gather<6>(q, &cable_dofs_[6 * k]));
+  for (std::size_t k = 0; k < mesh_.trusses.size(); ++k)
+    energy += bar_energy(mesh_.trusses[k].element, gather<6>(q, &truss_dofs_[6 * k]));
+  for (std::size_t k = 0; k < mesh_.ground_springs.size(); ++k) {
+    const auto& spring = mesh_.ground_springs[k].spring;
+    const double stretch = q(ground_spring_dofs_[k]) - spring.reference;
+    energy += 0.5 * spring.stiffness * stretch * stretch;
+  }
+  for (std::size_t k = 0; k < mesh_.coupled_springs.size(); ++k) {
+    const auto& spring = mesh_.coupled_springs[k].spring;
+    const double stretch =
+        q(coupled_spring_dofs_[2 * k]) - q(coupled_spring_dofs_[2 * k + 1]) - spring.offset;
+    energy += 0.5 * spring.stiffness * stretch * stretch;
+  }
+  VectorX load = constant_load_ + load_factor * ramped_load_;
+  if (additional_load_.size() == load.size()) load += additional_load_;
+  for (Index i = 0; i < dof_count(); ++i)
+    if (!fixed_[static_cast<std::size_t>(i)]) energy -= load(i) * q(i);
+  return energy;
+}
+
 void System::residual(const VectorX& q, double load_factor, VectorX& residual) const {
   internal_force(q, residual);
   subtract_loads(load_factor, residual);

@@ -42,6 +42,9 @@ class System {
 
   /// Internal (elastic and spring) force f_int(q) (N); zero on fixed DOFs.
   void internal_force(const VectorX& q, VectorX& force) const;
+  /// Total potential energy (J): strain energy of all elements and springs minus the work of the
+  /// external loads at load factor λ (gravity and nodal loads are dead loads).
+  double potential_energy(const VectorX& q, double load_factor) const;
   /// Residual R = f_int(q) − f_constant − λ·f_ramped (N); zero on fixed DOFs.
   void residual(const VectorX& q, double load_factor, VectorX& residual) const;
   /// Residual and tangent K = ∂f_int/∂q in one pass; `tangent` takes pattern() and is overwritten.

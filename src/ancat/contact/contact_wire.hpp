@@ -14,10 +14,10 @@ namespace ancat::contact {
 
 /// Where the contact point is on the wire.
 struct WirePoint {
-  Index beam = 0;                       ///< beam index in the mesh
-  double xi = 0.0;                      ///< local coordinate ξ ∈ [0, 1]
-  std::array<Index, 4> z_dofs{};        ///< z components of r_A, r'_A, r_B, r'_B
-  std::array<double, 4> shape{};        ///< S_1..S_4(ξ) (S_2, S_4 in m)
+  Index beam = 0;                 ///< beam index in the mesh
+  double xi = 0.0;                ///< local coordinate ξ ∈ [0, 1]
+  std::array<Index, 4> z_dofs{};  ///< z components of r_A, r'_A, r_B, r'_B
+  std::array<double, 4> shape{};  ///< S_1..S_4(ξ) (S_2, S_4 in m)
 };
 
 /// Lookup of contact-wire points by track position.

@@ -13,7 +13,8 @@ void RayleighDamping::assemble(const assembly::System& system, const VectorX& q_
   const std::vector<char>& fixed = system.fixed_mask();
   for (Index col = 0; col < C.outerSize(); ++col)
     for (linalg::SparseMatrix::InnerIterator it(C, col); it; ++it)
-      if (fixed[static_cast<std::size_t>(it.row())] || fixed[static_cast<std::size_t>(col)]) it.valueRef() = 0.0;
+      if (fixed[static_cast<std::size_t>(it.row())] || fixed[static_cast<std::size_t>(col)])
+        it.valueRef() = 0.0;
 }
 
 double RayleighDamping::damping_ratio(double frequency_hz) const {

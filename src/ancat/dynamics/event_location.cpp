@@ -4,9 +4,9 @@
 
 namespace ancat::dynamics {
 
-EventSearch locate_event(GeneralizedAlpha& integrator, SecondOrderProblem& problem, const State& state, double h,
-                         double g0, double g1, const std::function<double(const State&)>& g, double tolerance,
-                         State& located, int max_trials) {
+EventSearch locate_event(GeneralizedAlpha& integrator, SecondOrderProblem& problem, const State& state,
+                         double h, double g0, double g1, const std::function<double(const State&)>& g,
+                         double tolerance, State& located, int max_trials) {
   EventSearch search;
   double low = 0.0, high = h, g_low = g0, g_high = g1;
   int side = 0;

@@ -20,8 +20,8 @@ struct EventSearch {
 
 /// Finds h* ∈ (0, h) with |g(state after h*)| < tolerance, given that g changes sign between
 /// `state` (g0) and the state after h (g1). `located` receives the state after h*.
-EventSearch locate_event(GeneralizedAlpha& integrator, SecondOrderProblem& problem, const State& state, double h,
-                         double g0, double g1, const std::function<double(const State&)>& g, double tolerance,
-                         State& located, int max_trials = 60);
+EventSearch locate_event(GeneralizedAlpha& integrator, SecondOrderProblem& problem, const State& state,
+                         double h, double g0, double g1, const std::function<double(const State&)>& g,
+                         double tolerance, State& located, int max_trials = 60);
 
 }  // namespace ancat::dynamics

@@ -4,7 +4,9 @@
 
 namespace ancat::dynamics {
 
-AlphaParameters AlphaParameters::newmark() { return {0.0, 0.0, 0.25, 0.5, "newmark"}; }
+AlphaParameters AlphaParameters::newmark() {
+  return {0.0, 0.0, 0.25, 0.5, "newmark"};
+}
 
 AlphaParameters AlphaParameters::hht(double alpha) {
   return {0.0, -alpha, 0.25 * (1.0 - alpha) * (1.0 - alpha), 0.5 - alpha, "hht"};
@@ -41,13 +43,13 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     problem.force(state.t, state.q, force_);
     previous_part_ += af * (work_ + force_);
   }
-  // Predictor: a₁ = 0 ⇒ q₁, v₁ from the Newmark formulas.
+  // Predictor: a₁ = a₀ (constant acceleration), q₁ and v₁ from the Newmark formulas.
   next.t = state.t + h;
-  next.a = VectorX::Zero(state.a.size());
   const VectorX q_base = state.q + h * state.v + (h * h * (0.5 - beta)) * state.a;
   const VectorX v_base = state.v + (h * (1.0 - gamma)) * state.a;
-  next.q = q_base;
-  next.v = v_base;
+  next.a = state.a;
+  next.q = q_base + (beta * h * h) * next.a;
+  next.v = v_base + (gamma * h) * next.a;
   for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
     problem.mass_times(next.a, residual_);
     residual_ *= (1.0 - am);

@@ -17,10 +17,10 @@ namespace ancat::dynamics {
 
 /// Parameters of the family (Chung–Hulbert convention: x_{n+1−α} = (1 − α)·x_{n+1} + α·x_n).
 struct AlphaParameters {
-  double alpha_m = 0.0;  ///< inertia weight αm
-  double alpha_f = 0.0;  ///< force weight αf
-  double beta = 0.25;    ///< Newmark β
-  double gamma = 0.5;    ///< Newmark γ
+  double alpha_m = 0.0;          ///< inertia weight αm
+  double alpha_f = 0.0;          ///< force weight αf
+  double beta = 0.25;            ///< Newmark β
+  double gamma = 0.5;            ///< Newmark γ
   std::string name = "newmark";  ///< for reports
 
   /// Trapezoidal Newmark (β = ¼, γ = ½): second order, no numerical damping.
@@ -41,15 +41,15 @@ struct State {
 
 /// Settings of the step solver.
 struct StepOptions {
-  double tolerance = 1e-8;       ///< ‖Δq‖∞ (m) ending the Newton iteration
-  int max_iterations = 25;       ///< Newton iterations per step
-  int refactor_after = 6;        ///< refactorise when a step needed more iterations than this
+  double tolerance = 1e-7;  ///< ‖Δq‖∞ (m) ending the Newton iteration (k_s·1e-7 m = 5 mN)
+  int max_iterations = 25;  ///< Newton iterations per step
+  int refactor_after = 6;   ///< refactorise when a step needed more iterations than this
 };
 
 /// Outcome of one step.
 struct StepReport {
-  bool converged = false;   ///< Newton converged
-  int iterations = 0;       ///< Newton iterations
+  bool converged = false;     ///< Newton converged
+  int iterations = 0;         ///< Newton iterations
   bool refactorized = false;  ///< the iteration matrix was factorised for this step
 };
 

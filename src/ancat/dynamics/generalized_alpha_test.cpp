@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 namespace ancat::dynamics {
 namespace {
@@ -12,10 +12,13 @@ namespace {
 /// Dense test system M·a + C·v + K·q + κ·q³ = 0 (κ: element-wise cubic stiffening).
 class DenseOscillator final : public SecondOrderProblem {
  public:
-  DenseOscillator(Eigen::MatrixXd mass, Eigen::MatrixXd damping, Eigen::MatrixXd stiffness, double cubic = 0.0)
+  DenseOscillator(Eigen::MatrixXd mass, Eigen::MatrixXd damping, Eigen::MatrixXd stiffness,
+                  double cubic = 0.0)
       : m_(std::move(mass)), c_(std::move(damping)), k_(std::move(stiffness)), cubic_(cubic) {}
   Index size() const override { return m_.rows(); }
-  void force(double, const VectorX& q, VectorX& f) override { f = k_ * q + cubic_ * q.array().cube().matrix(); }
+  void force(double, const VectorX& q, VectorX& f) override {
+    f = k_ * q + cubic_ * q.array().cube().matrix();
+  }
   void mass_times(const VectorX& x, VectorX& out) const override { out = m_ * x; }
   void damping_times(const VectorX& x, VectorX& out) const override { out = c_ * x; }
   bool factorize(double, const VectorX& q, double c_K, double c_C, double c_M) override {

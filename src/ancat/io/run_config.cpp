@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "ancat/core/error.hpp"
+
 namespace ancat::io {
 
 namespace {
@@ -9,7 +11,8 @@ namespace {
 pantograph::PantographSpec read_pantograph(const ConfigSection& section) {
   const std::string model = section.string("model", "en50318-2002");
   pantograph::PantographSpec p = pantograph::preset(model);
-  if (p.name.empty()) section.fail("model", "unknown pantograph model '" + model + "' (en50318-2002, dsa380)");
+  if (p.name.empty())
+    section.fail("model", "unknown pantograph model '" + model + "' (en50318-2002, dsa380)");
   p.masses_kg = section.numbers("masses_kg", p.masses_kg);
   p.stiffness_N_per_m = section.numbers("stiffness_N_per_m", p.stiffness_N_per_m);
   p.damping_Ns_per_m = section.numbers("damping_Ns_per_m", p.damping_Ns_per_m);
@@ -29,21 +32,25 @@ pantograph::PantographSpec read_pantograph(const ConfigSection& section) {
 
 const std::set<std::string>& run_section_keys() {
   static const std::set<std::string> keys{
-      "run.speed_kmh",          "run.distance_m",         "run.time_step_s",       "run.integrator",
-      "run.hht_alpha",          "run.rho_infinity",       "run.contact_tolerance_m", "run.newton_tolerance_m",
-      "run.output_csv",         "run.pantograph",         "damping.model",         "damping.alpha_per_s",
+      "run.speed_kmh",  "run.distance_m",   "run.time_step_s",         "run.integrator",
+      "run.hht_alpha",  "run.rho_infinity", "run.contact_tolerance_m", "run.newton_tolerance_m",
+      "run.output_csv", "run.pantograph",   "damping.model",           "damping.alpha_per_s",
       "damping.beta_s"};
   return keys;
 }
 
-RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec& catenary, double speed_override_kmh) {
+RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec& catenary,
+                      double speed_override_kmh) {
   RunCase result;
   simulation::RunSpec& run = result.run;
   const ConfigSection section = document.root().section("run");
+  if (speed_override_kmh != 0.0 && !(speed_override_kmh > 0.0 && speed_override_kmh < 600.0))
+    throw core::ConfigError("--speed", 0, "speed", "must be in (0, 600) km/h");
   run.speed_kmh = speed_override_kmh > 0.0 ? speed_override_kmh : section.number("speed_kmh", 300.0);
   if (!(run.speed_kmh > 0.0 && run.speed_kmh < 600.0)) section.fail("speed_kmh", "must be in (0, 600) km/h");
   run.time_step_s = section.number("time_step_s", 5e-4);
-  if (!(run.time_step_s >= 1e-6 && run.time_step_s <= 1e-2)) section.fail("time_step_s", "must be in [1e-6, 1e-2] s");
+  if (!(run.time_step_s >= 1e-6 && run.time_step_s <= 1e-2))
+    section.fail("time_step_s", "must be in [1e-6, 1e-2] s");
   const std::string integrator = section.string("integrator", "hht");
   if (integrator == "hht") {
     const double alpha = section.number("hht_alpha", -0.05);
@@ -61,8 +68,9 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
   run.contact_tolerance_m = section.number("contact_tolerance_m", 1e-6);
   if (!(run.contact_tolerance_m > 0.0 && run.contact_tolerance_m <= 1e-3))
     section.fail("contact_tolerance_m", "must be in (0, 1e-3] m");
-  run.step.tolerance = section.number("newton_tolerance_m", run.step.tolerance);
-  if (!(run.step.tolerance > 0.0 && run.step.tolerance <= 1e-5)) section.fail("newton_tolerance_m", "must be in (0, 1e-5] m");
+  run.step.tolerance = section.number("newton_tolerance_m", run.step.tolerance);  // default 1e-7 m
+  if (!(run.step.tolerance > 0.0 && run.step.tolerance <= 1e-5))
+    section.fail("newton_tolerance_m", "must be in (0, 1e-5] m");
   result.output_csv = section.boolean("output_csv", false);
 
   const double first_span = catenary.support_x(1);
@@ -76,9 +84,11 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
       entry.reject_unknown_keys({"model", "start_m", "masses_kg", "stiffness_N_per_m", "damping_Ns_per_m",
                                  "static_force_N", "aero_a0_N", "aero_a1_N_per_kmh", "aero_a2_N_per_kmh2",
                                  "contact_stiffness_N_per_m"});
-      if (k > 0 && !entry.contains("start_m")) entry.fail("start_m", "required for every pantograph after the first");
+      if (k > 0 && !entry.contains("start_m"))
+        entry.fail("start_m", "required for every pantograph after the first");
       const double start = entry.number("start_m", first_span);
-      if (!(start >= 0.0 && start < wire_end)) entry.fail("start_m", "must lie on the contact wire [0, " + std::to_string(wire_end) + ") m");
+      if (!(start >= 0.0 && start < wire_end))
+        entry.fail("start_m", "must lie on the contact wire [0, " + std::to_string(wire_end) + ") m");
       run.pantographs.push_back({read_pantograph(entry), start});
     }
   }
@@ -87,11 +97,13 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
   const double room = catenary.support_x(catenary.spans.size() - 1) - leading;
   run.distance_m = section.number("distance_m", room);
   if (!(run.distance_m > 0.0 && leading + run.distance_m <= wire_end))
-    section.fail("distance_m", "the leading pantograph must stay on the wire: at most " + std::to_string(wire_end - leading) + " m");
+    section.fail("distance_m", "the leading pantograph must stay on the wire: at most " +
+                                   std::to_string(wire_end - leading) + " m");
 
   const ConfigSection damping = document.root().section("damping");
   const std::string model = damping.string("model", "constant");
-  if (model != "constant") damping.fail("model", "only \"constant\" Rayleigh damping is available in this version");
+  if (model != "constant")
+    damping.fail("model", "only \"constant\" Rayleigh damping is available in this version");
   run.rayleigh_alpha_per_s = damping.number("alpha_per_s", 0.0125);
   run.rayleigh_beta_s = damping.number("beta_s", 1e-4);
   if (!(run.rayleigh_alpha_per_s >= 0.0)) damping.fail("alpha_per_s", "must be >= 0");

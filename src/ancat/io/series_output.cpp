@@ -33,9 +33,11 @@ void write_dataset(hid_t parent, const std::string& name, const std::vector<doub
                    const std::filesystem::path& path) {
   const hsize_t size[1] = {values.size()};
   Handle space(H5Screate_simple(1, size, nullptr), H5Sclose);
-  Handle set(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-             H5Dclose);
-  if (set.get() < 0 || H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+  Handle set(
+      H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      H5Dclose);
+  if (set.get() < 0 ||
+      H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
     throw core::IoError("cannot write dataset " + name + " to " + path.string());
 }
 
@@ -47,8 +49,9 @@ void write_matrix(hid_t parent, const std::string& name, const std::vector<std::
   for (const auto& row : rows) flat.insert(flat.end(), row.begin(), row.end());
   const hsize_t size[2] = {rows.size(), columns};
   Handle space(H5Screate_simple(2, size, nullptr), H5Sclose);
-  Handle set(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-             H5Dclose);
+  Handle set(
+      H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      H5Dclose);
   if (set.get() < 0 || H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()) < 0)
     throw core::IoError("cannot write dataset " + name + " to " + path.string());
 }
@@ -56,7 +59,8 @@ void write_matrix(hid_t parent, const std::string& name, const std::vector<std::
 }  // namespace
 
 std::pair<std::vector<double>, std::vector<double>> resample_uniform(const std::vector<double>& t,
-                                                                     const std::vector<double>& y, double dt) {
+                                                                     const std::vector<double>& y,
+                                                                     double dt) {
   std::vector<double> grid, values;
   if (t.empty()) return {grid, values};
   const auto count = static_cast<std::size_t>(std::floor((t.back() - t.front()) / dt + 1e-9)) + 1;
@@ -72,7 +76,8 @@ std::pair<std::vector<double>, std::vector<double>> resample_uniform(const std::
   return {grid, values};
 }
 
-void write_series_hdf5(const std::filesystem::path& path, const simulation::RunResult& result, double uniform_step_s) {
+void write_series_hdf5(const std::filesystem::path& path, const simulation::RunResult& result,
+                       double uniform_step_s) {
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   std::filesystem::path temporary = path;
@@ -121,7 +126,8 @@ void write_series_csv(const std::filesystem::path& path, const simulation::RunRe
   out << ",slack_droppers\n";
   for (std::size_t i = 0; i < result.t_s.size(); ++i) {
     out << result.t_s[i];
-    for (std::size_t p = 0; p < result.force_N.size(); ++p) out << ',' << result.x_m[p][i] << ',' << result.force_N[p][i];
+    for (std::size_t p = 0; p < result.force_N.size(); ++p)
+      out << ',' << result.x_m[p][i] << ',' << result.force_N[p][i];
     out << ',' << result.slack_droppers[i] << '\n';
   }
   core::write_file_atomically(path, out.str());

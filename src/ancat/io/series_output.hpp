@@ -16,7 +16,8 @@
 namespace ancat::io {
 
 /// Writes series.h5 (atomically: a temporary file renamed into place). Throws core::IoError.
-void write_series_hdf5(const std::filesystem::path& path, const simulation::RunResult& result, double uniform_step_s);
+void write_series_hdf5(const std::filesystem::path& path, const simulation::RunResult& result,
+                       double uniform_step_s);
 
 /// Writes series.csv: t_s, then x_m_<k>, contact_force_N_<k> per pantograph, slack_droppers.
 void write_series_csv(const std::filesystem::path& path, const simulation::RunResult& result);

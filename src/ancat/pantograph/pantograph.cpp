@@ -5,7 +5,8 @@
 namespace ancat::pantograph {
 
 double PantographSpec::uplift_force(double speed_kmh) const {
-  return static_force_N + aero_a0_N + aero_a1_N_per_kmh * speed_kmh + aero_a2_N_per_kmh2 * speed_kmh * speed_kmh;
+  return static_force_N + aero_a0_N + aero_a1_N_per_kmh * speed_kmh +
+         aero_a2_N_per_kmh2 * speed_kmh * speed_kmh;
 }
 
 Eigen::MatrixXd PantographSpec::mass_matrix() const {
@@ -29,12 +30,17 @@ Eigen::MatrixXd chain(const std::vector<double>& values) {
 }
 }  // namespace
 
-Eigen::MatrixXd PantographSpec::stiffness_matrix() const { return chain(stiffness_N_per_m); }
-Eigen::MatrixXd PantographSpec::damping_matrix() const { return chain(damping_Ns_per_m); }
+Eigen::MatrixXd PantographSpec::stiffness_matrix() const {
+  return chain(stiffness_N_per_m);
+}
+Eigen::MatrixXd PantographSpec::damping_matrix() const {
+  return chain(damping_Ns_per_m);
+}
 
 Eigen::VectorXd PantographSpec::static_displacements(double force) const {
   Eigen::VectorXd u = Eigen::VectorXd::Zero(size());
-  for (int j = size() - 2; j >= 0; --j) u(j) = u(j + 1) - force / stiffness_N_per_m[static_cast<std::size_t>(j)];
+  for (int j = size() - 2; j >= 0; --j)
+    u(j) = u(j + 1) - force / stiffness_N_per_m[static_cast<std::size_t>(j)];
   return u;
 }
 

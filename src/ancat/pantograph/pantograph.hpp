@@ -13,15 +13,15 @@ namespace ancat::pantograph {
 
 /// Parameters of a lumped-mass pantograph.
 struct PantographSpec {
-  std::string name;                         ///< model name
-  std::vector<double> masses_kg;            ///< m_0 (head) … m_{n−1} (frame) (kg)
-  std::vector<double> stiffness_N_per_m;    ///< k_i: mass i to i + 1; the last to ground (N/m)
-  std::vector<double> damping_Ns_per_m;     ///< c_i, same layout (N·s/m)
-  double static_force_N = 0.0;              ///< static uplift force (N)
-  double aero_a0_N = 0.0;                   ///< F_aero constant term (N)
-  double aero_a1_N_per_kmh = 0.0;           ///< F_aero linear term (N per km/h)
-  double aero_a2_N_per_kmh2 = 0.0;          ///< F_aero quadratic term (N per (km/h)²)
-  double contact_stiffness_N_per_m = 5.0e4; ///< penalty stiffness k_s (seed Eqs. 10–11)
+  std::string name;                          ///< model name
+  std::vector<double> masses_kg;             ///< m_0 (head) … m_{n−1} (frame) (kg)
+  std::vector<double> stiffness_N_per_m;     ///< k_i: mass i to i + 1; the last to ground (N/m)
+  std::vector<double> damping_Ns_per_m;      ///< c_i, same layout (N·s/m)
+  double static_force_N = 0.0;               ///< static uplift force (N)
+  double aero_a0_N = 0.0;                    ///< F_aero constant term (N)
+  double aero_a1_N_per_kmh = 0.0;            ///< F_aero linear term (N per km/h)
+  double aero_a2_N_per_kmh2 = 0.0;           ///< F_aero quadratic term (N per (km/h)²)
+  double contact_stiffness_N_per_m = 5.0e4;  ///< penalty stiffness k_s (seed Eqs. 10–11)
 
   /// Number of masses.
   int size() const { return static_cast<int>(masses_kg.size()); }

@@ -3,9 +3,12 @@
 namespace ancat::simulation {
 
 InteractionProblem::InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
-                                       std::vector<PantographOnTrack> pantographs, linalg::SparseMatrix damping,
-                                       double speed)
-    : system_(system), wire_(wire), pantographs_(std::move(pantographs)), damping_(std::move(damping)),
+                                       std::vector<PantographOnTrack> pantographs,
+                                       linalg::SparseMatrix damping, double speed)
+    : system_(system),
+      wire_(wire),
+      pantographs_(std::move(pantographs)),
+      damping_(std::move(damping)),
       speed_(speed) {
   catenary_size_ = system.dof_count();
   size_ = catenary_size_;
@@ -18,7 +21,9 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
     panto_damping_.push_back(p.spec.damping_matrix());
   }
   panto_lu_.resize(pantographs_.size());
-  solver_ = linalg::make_linear_solver(linalg::SolverKind::automatic, linalg::MatrixSymmetry::symmetric_positive_definite);
+  coupling_.resize(pantographs_.size());
+  solver_ = linalg::make_linear_solver(linalg::SolverKind::automatic,
+                                       linalg::MatrixSymmetry::symmetric_positive_definite);
 }
 
 double InteractionProblem::head_height(std::size_t p, const VectorX& q) const {
@@ -47,10 +52,15 @@ void InteractionProblem::force(double t, const VectorX& q, VectorX& f) {
     const contact::WirePoint point = wire_.locate(contact_x(p, t));
     const double delta = head_height(p, q) - wire_.height(point, q);
     const double fc = contact::penalty_force(pantographs_[p].spec.contact_stiffness_N_per_m, delta);
+    Coupling& coupling = coupling_[p];
+    if (coupling.point.beam != point.beam || coupling.point.xi != point.xi) coupling.valid = false;
+    coupling.point = point;
+    coupling.active = fc > 0.0;
     if (fc == 0.0) continue;
     // The contact force pushes the wire up (an external load on it) and the head down.
     for (std::size_t i = 0; i < 4; ++i)
-      if (!system_.fixed_mask()[static_cast<std::size_t>(point.z_dofs[i])]) f(point.z_dofs[i]) -= fc * point.shape[i];
+      if (!system_.fixed_mask()[static_cast<std::size_t>(point.z_dofs[i])])
+        f(point.z_dofs[i]) -= fc * point.shape[i];
     f(offset) += fc;
   }
 }
@@ -89,14 +99,52 @@ bool InteractionProblem::factorize(double t, const VectorX& q, double c_K, doubl
   }
   if (solver_->factorize(matrix_) != linalg::SolverStatus::success) return false;
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
-    Eigen::MatrixXd a = c_K * panto_stiffness_[p] + c_C * panto_damping_[p] + c_M * panto_mass_[p];
-    if (penetration(p, t, q) > 0.0) a(0, 0) += c_K * pantographs_[p].spec.contact_stiffness_N_per_m;
-    panto_lu_[p].compute(a);
+    panto_lu_[p].compute(c_K * panto_stiffness_[p] + c_C * panto_damping_[p] + c_M * panto_mass_[p]);
+    coupling_[p].valid = false;
   }
+  stiffness_factor_ = c_K;
+  (void)t;
   return true;
 }
 
 void InteractionProblem::solve(const VectorX& r, VectorX& dx) const {
+  solve_blocks(r, dx);
+  // Woodbury: (A₀ + U·D·Uᵀ)⁻¹r = y − Z·(D⁻¹ + UᵀZ)⁻¹·Uᵀy, y = A₀⁻¹r, Z = A₀⁻¹U, D = c_K·k_s·I.
+  std::vector<std::size_t> active;
+  for (std::size_t p = 0; p < coupling_.size(); ++p)
+    if (coupling_[p].active) active.push_back(p);
+  if (active.empty()) return;
+  const auto m = static_cast<Index>(active.size());
+  auto u_dot = [&](std::size_t p, const VectorX& x) {
+    const Coupling& c = coupling_[p];
+    double value = -x(offsets_[p]);
+    for (std::size_t i = 0; i < 4; ++i) value += c.point.shape[i] * x(c.point.z_dofs[i]);
+    return value;
+  };
+  for (std::size_t p : active) {
+    Coupling& c = coupling_[p];
+    if (c.valid) continue;
+    VectorX u = VectorX::Zero(size_);
+    for (std::size_t i = 0; i < 4; ++i) u(c.point.z_dofs[i]) = c.point.shape[i];
+    u(offsets_[p]) = -1.0;
+    constrain(u);
+    solve_blocks(u, c.z);
+    c.valid = true;
+  }
+  Eigen::MatrixXd capacitance(m, m);
+  Eigen::VectorXd projected(m);
+  for (Index i = 0; i < m; ++i) {
+    const std::size_t p = active[static_cast<std::size_t>(i)];
+    projected(i) = u_dot(p, dx);
+    for (Index j = 0; j < m; ++j)
+      capacitance(i, j) = u_dot(p, coupling_[active[static_cast<std::size_t>(j)]].z);
+    capacitance(i, i) += 1.0 / (stiffness_factor_ * pantographs_[p].spec.contact_stiffness_N_per_m);
+  }
+  const Eigen::VectorXd weights = capacitance.partialPivLu().solve(projected);
+  for (Index i = 0; i < m; ++i) dx -= weights(i) * coupling_[active[static_cast<std::size_t>(i)]].z;
+}
+
+void InteractionProblem::solve_blocks(const VectorX& r, VectorX& dx) const {
   dx.resize(size_);
   VectorX head;
   solver_->solve(r.head(catenary_size_), head);

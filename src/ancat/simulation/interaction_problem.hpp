@@ -69,6 +69,18 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   std::vector<Eigen::MatrixXd> panto_mass_, panto_stiffness_, panto_damping_;
   std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> panto_lu_;
   std::vector<Index> offsets_;
+  // Contact coupling for the solve, cached by force(): the rank-one term c_K·k_s·u·uᵀ of each
+  // pantograph in contact (u = S(ξ) on the wire's z DOFs, −1 on the head) enters the solve by the
+  // Woodbury identity, with z = A₀⁻¹u recomputed when the contact point moves.
+  void solve_blocks(const VectorX& r, VectorX& dx) const;
+  struct Coupling {
+    contact::WirePoint point;
+    bool active = false;
+    bool valid = false;  // z matches point and the current factorisation
+    VectorX z;
+  };
+  mutable std::vector<Coupling> coupling_;
+  double stiffness_factor_ = 1.0;
   double speed_;
   Index catenary_size_;
   Index size_;

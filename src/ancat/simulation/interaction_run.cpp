@@ -16,8 +16,8 @@ namespace ancat::simulation {
 namespace {
 
 /// Static equilibrium of the catenary under the pantographs' uplift forces at their start points.
-VectorX preload(assembly::System& system, const contact::ContactWire& wire, const std::vector<PantographOnTrack>& list,
-                const VectorX& q_shape, std::string& failure) {
+VectorX preload(assembly::System& system, const contact::ContactWire& wire,
+                const std::vector<PantographOnTrack>& list, const VectorX& q_shape, std::string& failure) {
   VectorX load = VectorX::Zero(system.dof_count());
   for (const PantographOnTrack& p : list) {
     const contact::WirePoint point = wire.locate(p.start_x_m);
@@ -32,7 +32,8 @@ VectorX preload(assembly::System& system, const contact::ContactWire& wire, cons
 
 }  // namespace
 
-RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec, const std::function<void(double)>& progress) {
+RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
+                          const std::function<void(double)>& progress) {
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
   assembly::System& system = shaped.system;
@@ -64,7 +65,8 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec, const std
   }
 
   linalg::SparseMatrix damping;
-  damping::RayleighDamping(spec.rayleigh_alpha_per_s, spec.rayleigh_beta_s).assemble(system, shaped.shape.q, damping);
+  damping::RayleighDamping(spec.rayleigh_alpha_per_s, spec.rayleigh_beta_s)
+      .assemble(system, shaped.shape.q, damping);
   InteractionProblem problem(system, wire, list, std::move(damping), speed);
   dynamics::GeneralizedAlpha integrator(spec.integrator, spec.step);
 
@@ -123,9 +125,10 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec, const std
       return report.converged;
     };
     if (!attempt(h, next)) {
-      result.message = fmt::format("time integration failed at t = {:.6f} s (x = {:.3f} m): Newton did not converge "
-                                   "in {} iterations",
-                                   state.t, pantographs ? problem.contact_x(0, state.t) : 0.0, spec.step.max_iterations);
+      result.message = fmt::format(
+          "time integration failed at t = {:.6f} s (x = {:.3f} m): Newton did not converge "
+          "in {} iterations",
+          state.t, pantographs ? problem.contact_x(0, state.t) : 0.0, spec.step.max_iterations);
       break;
     }
     // Contact events: land on the earliest change of contact state (Illinois on the step length).
@@ -146,15 +149,18 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec, const std
         earliest = std::min(earliest, search.step);
       }
       if (!located_ok || !attempt(earliest, next)) {
-        result.message = fmt::format("contact event location failed at t = {:.6f} s (x = {:.3f} m): no step "
-                                     "length met |delta| < {:g} m",
-                                     state.t, problem.contact_x(changed.front(), state.t), tolerance);
+        result.message = fmt::format(
+            "contact event location failed at t = {:.6f} s (x = {:.3f} m): no step "
+            "length met |delta| < {:g} m",
+            state.t, problem.contact_x(changed.front(), state.t), tolerance);
         break;
       }
       for (std::size_t p : changed) {
         const double delta = problem.penetration(p, next.t, next.q);
-        if (std::abs(delta) >= tolerance && !changed_in(next, p)) continue;  // another pantograph's event came first
-        result.events.push_back({p, next.t, problem.contact_x(p, next.t), static_cast<bool>(contact[p]), std::abs(delta)});
+        if (std::abs(delta) >= tolerance && !changed_in(next, p))
+          continue;  // another pantograph's event came first
+        result.events.push_back(
+            {p, next.t, problem.contact_x(p, next.t), static_cast<bool>(contact[p]), std::abs(delta)});
         contact[p] = !contact[p];
       }
     }

@@ -22,15 +22,15 @@ struct PantographPlacement {
 
 /// Settings of a run.
 struct RunSpec {
-  double speed_kmh = 300.0;                       ///< train speed (km/h)
-  std::vector<PantographPlacement> pantographs;   ///< one or more
-  double distance_m = 0.0;                        ///< distance travelled (m)
-  double time_step_s = 5e-4;                      ///< nominal step (s)
+  double speed_kmh = 300.0;                                                      ///< train speed (km/h)
+  std::vector<PantographPlacement> pantographs;                                  ///< one or more
+  double distance_m = 0.0;                                                       ///< distance travelled (m)
+  double time_step_s = 5e-4;                                                     ///< nominal step (s)
   dynamics::AlphaParameters integrator = dynamics::AlphaParameters::hht(-0.05);  ///< scheme
-  double rayleigh_alpha_per_s = 0.0125;           ///< α (1/s), EN 50318:2018
-  double rayleigh_beta_s = 1e-4;                  ///< β (s), EN 50318:2018
-  double contact_tolerance_m = 1e-6;              ///< δ_critical for event location (m)
-  dynamics::StepOptions step;                     ///< Newton settings per step
+  double rayleigh_alpha_per_s = 0.0125;                                          ///< α (1/s), EN 50318:2018
+  double rayleigh_beta_s = 1e-4;                                                 ///< β (s), EN 50318:2018
+  double contact_tolerance_m = 1e-6;  ///< δ_critical for event location (m)
+  dynamics::StepOptions step;         ///< Newton settings per step
 };
 
 /// A contact separation or re-attachment.
@@ -44,21 +44,22 @@ struct ContactEvent {
 
 /// Time series and events of a run (every accepted step).
 struct RunResult {
-  bool completed = false;                      ///< reached the distance
-  std::string message;                         ///< failure: where (time, position) and why
-  std::vector<double> t_s;                     ///< time of each step (s)
-  std::vector<std::vector<double>> x_m;        ///< [pantograph][step] contact position (m)
-  std::vector<std::vector<double>> force_N;    ///< [pantograph][step] contact force (N)
-  std::vector<std::vector<double>> head_z_m;   ///< [pantograph][step] head height (m)
-  std::vector<std::vector<double>> support_uplift_m;  ///< [support][step] registration uplift from the shape state (m)
-  std::vector<int> slack_droppers;             ///< slack droppers at each step
-  std::vector<ContactEvent> events;            ///< located contact events
-  long steps = 0;                              ///< accepted steps
-  long newton_iterations = 0;                  ///< total Newton iterations
-  long factorizations = 0;                     ///< iteration-matrix factorisations
-  long event_trials = 0;                       ///< re-solved steps spent locating events
-  double static_contact_force_N = 0.0;         ///< first pantograph's force at t = 0 (N)
-  double wall_time_s = 0.0;                    ///< run time without shape finding (s)
+  bool completed = false;                     ///< reached the distance
+  std::string message;                        ///< failure: where (time, position) and why
+  std::vector<double> t_s;                    ///< time of each step (s)
+  std::vector<std::vector<double>> x_m;       ///< [pantograph][step] contact position (m)
+  std::vector<std::vector<double>> force_N;   ///< [pantograph][step] contact force (N)
+  std::vector<std::vector<double>> head_z_m;  ///< [pantograph][step] head height (m)
+  std::vector<std::vector<double>>
+      support_uplift_m;                 ///< [support][step] registration uplift from the shape state (m)
+  std::vector<int> slack_droppers;      ///< slack droppers at each step
+  std::vector<ContactEvent> events;     ///< located contact events
+  long steps = 0;                       ///< accepted steps
+  long newton_iterations = 0;           ///< total Newton iterations
+  long factorizations = 0;              ///< iteration-matrix factorisations
+  long event_trials = 0;                ///< re-solved steps spent locating events
+  double static_contact_force_N = 0.0;  ///< first pantograph's force at t = 0 (N)
+  double wall_time_s = 0.0;             ///< run time without shape finding (s)
 };
 
 /// Runs the interaction on a shape-found catenary (its system is used and left unloaded).

@@ -1,0 +1,106 @@
+// Dynamic interaction: energy conservation of the free catenary, the static start of a run,
+// located contact events, and determinism.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "ancat/damping/rayleigh.hpp"
+#include "ancat/io/catenary_config.hpp"
+#include "ancat/simulation/interaction_problem.hpp"
+#include "ancat/simulation/interaction_run.hpp"
+
+namespace ancat {
+namespace {
+
+/// The EN 50318 example cut to three spans and a coarse mesh, to keep the tests fast.
+simulation::ShapedCatenary short_line() {
+  const io::CatenaryCase input = io::read_catenary_case(io::ConfigDocument::load(
+      std::string(ANCAT_SOURCE_DIR) + "/examples/en50318-2002.toml",
+      {"layout.span_count=3", "mesh.element_length_m=1.0", "mesh.contact_element_length_m=0.5"}));
+  simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
+  EXPECT_TRUE(shaped.shape.converged);
+  return shaped;
+}
+
+TEST(Interaction, UndampedCatenaryWithoutContactConservesEnergy) {
+  simulation::ShapedCatenary shaped = short_line();
+  const assembly::System& system = shaped.system;
+  const contact::ContactWire wire(system, shaped.catenary.contact_nodes, shaped.catenary.contact_beams);
+  linalg::SparseMatrix no_damping;
+  damping::RayleighDamping(0.0, 0.0).assemble(system, shaped.shape.q, no_damping);
+  simulation::InteractionProblem problem(system, wire, {}, no_damping, 0.0);
+  // Kick the contact wire of the middle span upward (0.2 m/s), as a passing pantograph would.
+  dynamics::State state{0.0, shaped.shape.q, VectorX::Zero(system.dof_count()),
+                        VectorX::Zero(system.dof_count())};
+  for (Index node : shaped.catenary.contact_nodes) {
+    const double x = system.mesh().nodes[static_cast<std::size_t>(node)].position.x();
+    if (x > 80.0 && x < 100.0) state.v(system.dofs().dof(node, 2)) = 0.2;
+  }
+  problem.constrain(state.v);
+  linalg::SparseMatrix mass;
+  system.mass_matrix(mass);
+  auto energy = [&](const dynamics::State& s) {
+    return 0.5 * s.v.dot(mass * s.v) + system.potential_energy(s.q, 1.0);
+  };
+  const double e0 = energy(state);
+  const double kinetic0 = 0.5 * state.v.dot(mass * state.v);
+  dynamics::GeneralizedAlpha integrator(dynamics::AlphaParameters::newmark(), {1e-10, 25, 6});
+  dynamics::State next;
+  double worst = 0.0;
+  for (int i = 0; i < 400; ++i) {
+    ASSERT_TRUE(integrator.step(problem, state, 5e-4, next).converged) << "step " << i;
+    state = next;
+    worst = std::max(worst, std::abs(energy(state) - e0));
+  }
+  // Trapezoidal Newmark conserves energy up to the Newton tolerance and the slack droppers' kinks.
+  EXPECT_LT(worst, 1e-3 * kinetic0) << "kinetic energy " << kinetic0 << " J";
+}
+
+simulation::RunSpec short_run(double static_force) {
+  simulation::RunSpec run;
+  run.speed_kmh = 250.0;
+  pantograph::PantographSpec p = pantograph::en50318_2002();
+  p.static_force_N = static_force;
+  run.pantographs.push_back({p, 60.0});
+  run.distance_m = 25.0;
+  run.time_step_s = 5e-4;
+  return run;
+}
+
+TEST(Interaction, RunStartsInStaticContactAndIsDeterministic) {
+  simulation::ShapedCatenary first = short_line();
+  simulation::ShapedCatenary second = short_line();
+  const simulation::RunResult a = simulation::run_interaction(first, short_run(120.0));
+  const simulation::RunResult b = simulation::run_interaction(second, short_run(120.0));
+  ASSERT_TRUE(a.completed) << a.message;
+  EXPECT_NEAR(a.static_contact_force_N, 120.0, 1e-6);
+  EXPECT_NEAR(a.t_s.back(), 25.0 / (250.0 / 3.6), 1e-12);
+  EXPECT_EQ(a.force_N[0], b.force_N[0]);
+  EXPECT_EQ(a.t_s, b.t_s);
+  double sum = 0.0;
+  for (double f : a.force_N[0]) sum += f;
+  EXPECT_GT(sum / static_cast<double>(a.force_N[0].size()), 60.0);  // the pantograph keeps pushing
+}
+
+TEST(Interaction, ContactLossesAreLocatedWithinTolerance) {
+  simulation::ShapedCatenary shaped = short_line();
+  const simulation::RunResult r = simulation::run_interaction(shaped, short_run(25.0));
+  ASSERT_TRUE(r.completed) << r.message;
+  ASSERT_GE(r.events.size(), 2u) << "a 25 N uplift at 250 km/h should lose contact";
+  for (std::size_t i = 0; i < r.events.size(); ++i) {
+    EXPECT_LT(r.events[i].penetration_m, 1e-6);
+    EXPECT_EQ(r.events[i].separation, i % 2 == 0) << "events must alternate, starting with a separation";
+    if (i > 0) {
+      EXPECT_GT(r.events[i].t_s, r.events[i - 1].t_s);
+    }
+  }
+  // While separated the recorded force is zero.
+  for (std::size_t k = 0; k < r.t_s.size(); ++k)
+    if (r.t_s[k] > r.events[0].t_s + 1e-9 && r.t_s[k] < r.events[1].t_s - 1e-9) {
+      EXPECT_EQ(r.force_N[0][k], 0.0);
+    }
+}
+
+}  // namespace
+}  // namespace ancat
