@@ -127,7 +127,7 @@ int run_run_command(const RunCommandOptions& options) {
         {"integrator", run.integrator.name},
         {"alpha_m", run.integrator.alpha_m},
         {"alpha_f", run.integrator.alpha_f},
-        {"formulation", "nonlinear"},
+        {"formulation", run.formulation == simulation::Formulation::nonlinear ? "nonlinear" : "linearised"},
         {"rayleigh_alpha_per_s", run.rayleigh_alpha_per_s},
         {"rayleigh_beta_s", run.rayleigh_beta_s},
         {"contact_tolerance_m", run.contact_tolerance_m},

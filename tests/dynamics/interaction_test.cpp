@@ -104,3 +104,34 @@ TEST(Interaction, ContactLossesAreLocatedWithinTolerance) {
 
 }  // namespace
 }  // namespace ancat
+
+namespace ancat {
+namespace {
+
+TEST(Interaction, LinearisedFormulationAgreesWithNonlinear) {
+  // EN 50318 pantograph at 300 km/h over the middle span of the 3-span line.
+  std::vector<double> mean, deviation;
+  for (simulation::Formulation formulation : {simulation::Formulation::nonlinear, simulation::Formulation::linearised}) {
+    simulation::ShapedCatenary shaped = short_line();
+    simulation::RunSpec run = short_run(120.0);
+    run.speed_kmh = 300.0;
+    run.distance_m = 60.0;
+    run.formulation = formulation;
+    const simulation::RunResult r = simulation::run_interaction(shaped, run);
+    ASSERT_TRUE(r.completed) << r.message;
+    double sum = 0.0, squares = 0.0;
+    for (double f : r.force_N[0]) {
+      sum += f;
+      squares += f * f;
+    }
+    const double n = static_cast<double>(r.force_N[0].size());
+    mean.push_back(sum / n);
+    deviation.push_back(std::sqrt(squares / n - (sum / n) * (sum / n)));
+  }
+  EXPECT_NEAR(mean[1], mean[0], 0.01 * mean[0]);
+  EXPECT_NEAR(deviation[1], deviation[0], 0.01 * deviation[0]);
+  EXPECT_GT(deviation[0], 5.0);  // a real dynamic response, not a static one
+}
+
+}  // namespace
+}  // namespace ancat

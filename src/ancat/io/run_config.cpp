@@ -34,7 +34,7 @@ const std::set<std::string>& run_section_keys() {
   static const std::set<std::string> keys{
       "run.speed_kmh",  "run.distance_m",   "run.time_step_s",         "run.integrator",
       "run.hht_alpha",  "run.rho_infinity", "run.contact_tolerance_m", "run.newton_tolerance_m",
-      "run.output_csv", "run.pantograph",   "damping.model",           "damping.alpha_per_s",
+      "run.output_csv", "run.pantograph", "run.formulation",   "damping.model",           "damping.alpha_per_s",
       "damping.beta_s"};
   return keys;
 }
@@ -72,6 +72,13 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
   if (!(run.step.tolerance > 0.0 && run.step.tolerance <= 1e-5))
     section.fail("newton_tolerance_m", "must be in (0, 1e-5] m");
   result.output_csv = section.boolean("output_csv", false);
+  const std::string formulation = section.string("formulation", "nonlinear");
+  if (formulation == "nonlinear")
+    run.formulation = simulation::Formulation::nonlinear;
+  else if (formulation == "linearised")
+    run.formulation = simulation::Formulation::linearised;
+  else
+    section.fail("formulation", "must be \"nonlinear\" or \"linearised\"");
 
   const double first_span = catenary.support_x(1);
   const double wire_end = catenary.length();

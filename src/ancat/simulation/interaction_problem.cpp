@@ -4,12 +4,15 @@ namespace ancat::simulation {
 
 InteractionProblem::InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
                                        std::vector<PantographOnTrack> pantographs,
-                                       linalg::SparseMatrix damping, double speed)
+                                       linalg::SparseMatrix damping, double speed, Formulation formulation,
+                                       const VectorX& q_static)
     : system_(system),
       wire_(wire),
       pantographs_(std::move(pantographs)),
       damping_(std::move(damping)),
-      speed_(speed) {
+      speed_(speed),
+      formulation_(formulation),
+      q_static_(q_static) {
   catenary_size_ = system.dof_count();
   size_ = catenary_size_;
   system.mass_matrix(mass_);
@@ -22,6 +25,16 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
   }
   panto_lu_.resize(pantographs_.size());
   coupling_.resize(pantographs_.size());
+  if (formulation_ == Formulation::linearised) {
+    linalg::SparseMatrix droppers;
+    system.combined_matrix(q_static_, 1.0, 0.0, wire_stiffness_);
+    system.cable_tangent(q_static_, droppers);
+    wire_stiffness_ -= droppers;
+    for (Index i = 0; i < catenary_size_; ++i)  // the eliminated DOFs carry no stiffness here
+      if (system.fixed_mask()[static_cast<std::size_t>(i)]) wire_stiffness_.coeffRef(i, i) = 0.0;
+    system.residual(q_static_, 1.0, linear_offset_);
+    system.add_cable_forces(q_static_, -1.0, linear_offset_);
+  }
   solver_ = linalg::make_linear_solver(linalg::SolverKind::automatic,
                                        linalg::MatrixSymmetry::symmetric_positive_definite);
 }
@@ -41,7 +54,12 @@ double InteractionProblem::contact_force(std::size_t p, double t, const VectorX&
 
 void InteractionProblem::force(double t, const VectorX& q, VectorX& f) {
   catenary_q_ = q.head(catenary_size_);
-  system_.residual(catenary_q_, 1.0, catenary_f_);
+  if (formulation_ == Formulation::nonlinear) {
+    system_.residual(catenary_q_, 1.0, catenary_f_);
+  } else {
+    catenary_f_ = wire_stiffness_ * (catenary_q_ - q_static_) + linear_offset_;
+    system_.add_cable_forces(catenary_q_, 1.0, catenary_f_);
+  }
   f.resize(size_);
   f.head(catenary_size_) = catenary_f_;
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
@@ -84,7 +102,7 @@ void InteractionProblem::damping_times(const VectorX& x, VectorX& out) const {
 }
 
 bool InteractionProblem::factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) {
-  catenary_q_ = q.head(catenary_size_);
+  catenary_q_ = formulation_ == Formulation::nonlinear ? VectorX(q.head(catenary_size_)) : q_static_;
   system_.combined_matrix(catenary_q_, c_K, c_M, matrix_);
   if (damping_.nonZeros() == matrix_.nonZeros()) {
     double* values = matrix_.valuePtr();

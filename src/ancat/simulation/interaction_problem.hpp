@@ -19,6 +19,13 @@
 
 namespace ancat::simulation {
 
+/// How the catenary's internal force is evaluated.
+enum class Formulation {
+  nonlinear,   ///< full nonlinear ANCF model (the reference, as in the seed paper)
+  linearised,  ///< wires, steady arms and supports linear about the shape-found state; droppers
+               ///< (slack) and contact stay nonlinear (the fast path, methods.md §3.2)
+};
+
 /// A pantograph on the train.
 struct PantographOnTrack {
   pantograph::PantographSpec spec;  ///< model
@@ -30,9 +37,10 @@ struct PantographOnTrack {
 /// The coupled system.
 class InteractionProblem final : public dynamics::SecondOrderProblem {
  public:
-  /// `damping` on the system's pattern; speed in m/s.
+  /// `damping` on the system's pattern; speed in m/s; `q_static` the linearisation point.
   InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
-                     std::vector<PantographOnTrack> pantographs, linalg::SparseMatrix damping, double speed);
+                     std::vector<PantographOnTrack> pantographs, linalg::SparseMatrix damping, double speed,
+                     Formulation formulation = Formulation::nonlinear, const VectorX& q_static = VectorX());
 
   Index size() const override { return size_; }
   void force(double t, const VectorX& q, VectorX& f) override;
@@ -82,6 +90,10 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   mutable std::vector<Coupling> coupling_;
   double stiffness_factor_ = 1.0;
   double speed_;
+  Formulation formulation_;
+  VectorX q_static_;                    // linearisation point
+  linalg::SparseMatrix wire_stiffness_; // K(q_s) without the droppers
+  VectorX linear_offset_;               // R(q_s) − f_droppers(q_s)
   Index catenary_size_;
   Index size_;
   VectorX catenary_q_, catenary_f_;

@@ -10,6 +10,7 @@
 
 #include "ancat/dynamics/generalized_alpha.hpp"
 #include "ancat/pantograph/pantograph.hpp"
+#include "ancat/simulation/interaction_problem.hpp"
 #include "ancat/simulation/shaped_catenary.hpp"
 
 namespace ancat::simulation {
@@ -31,6 +32,7 @@ struct RunSpec {
   double rayleigh_beta_s = 1e-4;                                                 ///< β (s), EN 50318:2018
   double contact_tolerance_m = 1e-6;  ///< δ_critical for event location (m)
   dynamics::StepOptions step;         ///< Newton settings per step
+  Formulation formulation = Formulation::nonlinear;  ///< catenary model
 };
 
 /// A contact separation or re-attachment.
