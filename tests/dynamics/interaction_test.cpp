@@ -111,7 +111,8 @@ namespace {
 TEST(Interaction, LinearisedFormulationAgreesWithNonlinear) {
   // EN 50318 pantograph at 300 km/h over the middle span of the 3-span line.
   std::vector<double> mean, deviation;
-  for (simulation::Formulation formulation : {simulation::Formulation::nonlinear, simulation::Formulation::linearised}) {
+  for (simulation::Formulation formulation :
+       {simulation::Formulation::nonlinear, simulation::Formulation::linearised}) {
     simulation::ShapedCatenary shaped = short_line();
     simulation::RunSpec run = short_run(120.0);
     run.speed_kmh = 300.0;

@@ -224,8 +224,8 @@ void System::add_cable_forces(const VectorX& q, double factor, VectorX& force) c
 void System::cable_tangent(const VectorX& q, SparseMatrix& matrix) const {
   matrix = pattern_;
   for (std::size_t k = 0; k < mesh_.cables.size(); ++k)
-    scatter_matrix<6>(mesh_.cables[k].element.tangent(gather<6>(q, &cable_dofs_[6 * k])), &cable_map_[36 * k], 1.0,
-                      matrix.valuePtr());
+    scatter_matrix<6>(mesh_.cables[k].element.tangent(gather<6>(q, &cable_dofs_[6 * k])), &cable_map_[36 * k],
+                      1.0, matrix.valuePtr());
 }
 
 void System::internal_force(const VectorX& q, VectorX& force) const {

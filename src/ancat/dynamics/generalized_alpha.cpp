@@ -51,11 +51,8 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
   next.q = q_base + (beta * h * h) * next.a;
   next.v = v_base + (gamma * h) * next.a;
   for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
-    problem.mass_times(next.a, residual_);
-    residual_ *= (1.0 - am);
-    problem.damping_times(next.v, work_);
-    problem.force(next.t, next.q, force_);
-    residual_ += (1.0 - af) * (work_ + force_) + previous_part_;
+    problem.residual_terms(next.t, next.q, next.a, next.v, 1.0 - am, 1.0 - af, 1.0 - af, residual_);
+    residual_ += previous_part_;
     problem.constrain(residual_);
     problem.solve(-residual_, correction_);
     problem.constrain(correction_);

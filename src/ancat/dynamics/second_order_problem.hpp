@@ -21,6 +21,18 @@ class SecondOrderProblem {
   virtual void mass_times(const VectorX& x, VectorX& out) const = 0;
   /// out = C·x.
   virtual void damping_times(const VectorX& x, VectorX& out) const = 0;
+  /// out = c_a·M·a + c_v·C·v + c_f·f(q, t): the step residual's n+1 part. The default composes
+  /// the three calls; a problem may fuse them into one pass over its matrices.
+  virtual void residual_terms(double t, const VectorX& q, const VectorX& a, const VectorX& v, double c_a,
+                              double c_v, double c_f, VectorX& out) {
+    VectorX work;
+    mass_times(a, out);
+    out *= c_a;
+    damping_times(v, work);
+    out += c_v * work;
+    force(t, q, work);
+    out += c_f * work;
+  }
   /// Factorises the iteration matrix c_K·K + c_C·C + c_M·M about q (t for time-dependent parts);
   /// returns false if it is singular.
   virtual bool factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) = 0;

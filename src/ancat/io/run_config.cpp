@@ -32,10 +32,10 @@ pantograph::PantographSpec read_pantograph(const ConfigSection& section) {
 
 const std::set<std::string>& run_section_keys() {
   static const std::set<std::string> keys{
-      "run.speed_kmh",  "run.distance_m",   "run.time_step_s",         "run.integrator",
-      "run.hht_alpha",  "run.rho_infinity", "run.contact_tolerance_m", "run.newton_tolerance_m",
-      "run.output_csv", "run.pantograph", "run.formulation",   "damping.model",           "damping.alpha_per_s",
-      "damping.beta_s"};
+      "run.speed_kmh",       "run.distance_m",   "run.time_step_s",         "run.integrator",
+      "run.hht_alpha",       "run.rho_infinity", "run.contact_tolerance_m", "run.newton_tolerance_m",
+      "run.output_csv",      "run.pantograph",   "run.formulation",         "damping.model",
+      "damping.alpha_per_s", "damping.beta_s"};
   return keys;
 }
 

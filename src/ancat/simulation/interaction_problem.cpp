@@ -1,5 +1,7 @@
 #include "ancat/simulation/interaction_problem.hpp"
 
+#include <stdexcept>
+
 namespace ancat::simulation {
 
 InteractionProblem::InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
@@ -16,6 +18,9 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
   catenary_size_ = system.dof_count();
   size_ = catenary_size_;
   system.mass_matrix(mass_);
+  if (damping_.nonZeros() != mass_.nonZeros())
+    throw std::invalid_argument(
+        "InteractionProblem: the damping matrix must be assembled on the system's pattern");
   for (const PantographOnTrack& p : pantographs_) {
     offsets_.push_back(size_);
     size_ += p.spec.size();
@@ -29,9 +34,12 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
     linalg::SparseMatrix droppers;
     system.combined_matrix(q_static_, 1.0, 0.0, wire_stiffness_);
     system.cable_tangent(q_static_, droppers);
-    wire_stiffness_ -= droppers;
-    for (Index i = 0; i < catenary_size_; ++i)  // the eliminated DOFs carry no stiffness here
-      if (system.fixed_mask()[static_cast<std::size_t>(i)]) wire_stiffness_.coeffRef(i, i) = 0.0;
+    // Same pattern: subtract the droppers' values in place; eliminated DOFs carry no stiffness.
+    for (Index k = 0; k < wire_stiffness_.nonZeros(); ++k)
+      wire_stiffness_.valuePtr()[k] -= droppers.valuePtr()[k];
+    for (Index col = 0; col < wire_stiffness_.outerSize(); ++col)
+      for (linalg::SparseMatrix::InnerIterator it(wire_stiffness_, col); it; ++it)
+        if (system.fixed_mask()[static_cast<std::size_t>(col)]) it.valueRef() = 0.0;
     system.residual(q_static_, 1.0, linear_offset_);
     system.add_cable_forces(q_static_, -1.0, linear_offset_);
   }
@@ -62,11 +70,17 @@ void InteractionProblem::force(double t, const VectorX& q, VectorX& f) {
   }
   f.resize(size_);
   f.head(catenary_size_) = catenary_f_;
+  f.tail(size_ - catenary_size_).setZero();
+  add_pantograph_and_contact_forces(t, q, 1.0, f);
+}
+
+void InteractionProblem::add_pantograph_and_contact_forces(double t, const VectorX& q, double factor,
+                                                           VectorX& f) {
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
     const Index offset = offsets_[p];
     const int n = pantographs_[p].spec.size();
-    f.segment(offset, n) = panto_stiffness_[p] * q.segment(offset, n);
-    f(offset + n - 1) -= pantographs_[p].uplift_force_N;
+    f.segment(offset, n) += factor * (panto_stiffness_[p] * q.segment(offset, n));
+    f(offset + n - 1) -= factor * pantographs_[p].uplift_force_N;
     const contact::WirePoint point = wire_.locate(contact_x(p, t));
     const double delta = head_height(p, q) - wire_.height(point, q);
     const double fc = contact::penalty_force(pantographs_[p].spec.contact_stiffness_N_per_m, delta);
@@ -78,9 +92,47 @@ void InteractionProblem::force(double t, const VectorX& q, VectorX& f) {
     // The contact force pushes the wire up (an external load on it) and the head down.
     for (std::size_t i = 0; i < 4; ++i)
       if (!system_.fixed_mask()[static_cast<std::size_t>(point.z_dofs[i])])
-        f(point.z_dofs[i]) -= fc * point.shape[i];
-    f(offset) += fc;
+        f(point.z_dofs[i]) -= factor * fc * point.shape[i];
+    f(offset) += factor * fc;
   }
+}
+
+void InteractionProblem::residual_terms(double t, const VectorX& q, const VectorX& a, const VectorX& v,
+                                        double c_a, double c_v, double c_f, VectorX& out) {
+  out.setZero(size_);
+  const bool linear = formulation_ == Formulation::linearised;
+  if (linear) {
+    catenary_q_ = q.head(catenary_size_) - q_static_;
+    out.head(catenary_size_) = c_f * linear_offset_;
+  } else {
+    catenary_q_ = q.head(catenary_size_);
+    system_.residual(catenary_q_, 1.0, catenary_f_);
+    out.head(catenary_size_) = c_f * catenary_f_;
+  }
+  // Fused pass: M, C and (linearised) the wire stiffness share the system's pattern.
+  const int* outer = mass_.outerIndexPtr();
+  const int* inner = mass_.innerIndexPtr();
+  const double* m = mass_.valuePtr();
+  const double* c = damping_.valuePtr();
+  const double* k = linear ? wire_stiffness_.valuePtr() : nullptr;
+  double* o = out.data();
+  for (Index col = 0; col < catenary_size_; ++col) {
+    const double ac = c_a * a(col), vc = c_v * v(col), dc = linear ? c_f * catenary_q_(col) : 0.0;
+    for (int idx = outer[col]; idx < outer[col + 1]; ++idx)
+      o[inner[idx]] += m[idx] * ac + c[idx] * vc + (linear ? k[idx] * dc : 0.0);
+  }
+  if (linear) {
+    catenary_q_ = q.head(catenary_size_);
+    system_.add_cable_forces(catenary_q_, c_f, out);
+  }
+  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
+    const int n = pantographs_[p].spec.size();
+    const Index offset = offsets_[p];
+    out.segment(offset, n) +=
+        c_a * (panto_mass_[p] * a.segment(offset, n)) + c_v * (panto_damping_[p] * v.segment(offset, n));
+  }
+  add_pantograph_and_contact_forces(t, q, c_f, out);
+  constrain(out);
 }
 
 void InteractionProblem::mass_times(const VectorX& x, VectorX& out) const {

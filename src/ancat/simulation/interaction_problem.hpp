@@ -46,6 +46,9 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   void force(double t, const VectorX& q, VectorX& f) override;
   void mass_times(const VectorX& x, VectorX& out) const override;
   void damping_times(const VectorX& x, VectorX& out) const override;
+  /// One pass over the shared pattern of M, C (and the linear wire stiffness) for the catenary.
+  void residual_terms(double t, const VectorX& q, const VectorX& a, const VectorX& v, double c_a, double c_v,
+                      double c_f, VectorX& out) override;
   bool factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) override;
   void solve(const VectorX& r, VectorX& dx) const override;
   void constrain(VectorX& x) const override;
@@ -81,6 +84,7 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   // pantograph in contact (u = S(ξ) on the wire's z DOFs, −1 on the head) enters the solve by the
   // Woodbury identity, with z = A₀⁻¹u recomputed when the contact point moves.
   void solve_blocks(const VectorX& r, VectorX& dx) const;
+  void add_pantograph_and_contact_forces(double t, const VectorX& q, double factor, VectorX& f);
   struct Coupling {
     contact::WirePoint point;
     bool active = false;
@@ -91,9 +95,9 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   double stiffness_factor_ = 1.0;
   double speed_;
   Formulation formulation_;
-  VectorX q_static_;                    // linearisation point
-  linalg::SparseMatrix wire_stiffness_; // K(q_s) without the droppers
-  VectorX linear_offset_;               // R(q_s) − f_droppers(q_s)
+  VectorX q_static_;                     // linearisation point
+  linalg::SparseMatrix wire_stiffness_;  // K(q_s) without the droppers
+  VectorX linear_offset_;                // R(q_s) − f_droppers(q_s)
   Index catenary_size_;
   Index size_;
   VectorX catenary_q_, catenary_f_;

@@ -30,8 +30,8 @@ struct RunSpec {
   dynamics::AlphaParameters integrator = dynamics::AlphaParameters::hht(-0.05);  ///< scheme
   double rayleigh_alpha_per_s = 0.0125;                                          ///< α (1/s), EN 50318:2018
   double rayleigh_beta_s = 1e-4;                                                 ///< β (s), EN 50318:2018
-  double contact_tolerance_m = 1e-6;  ///< δ_critical for event location (m)
-  dynamics::StepOptions step;         ///< Newton settings per step
+  double contact_tolerance_m = 1e-6;                 ///< δ_critical for event location (m)
+  dynamics::StepOptions step;                        ///< Newton settings per step
   Formulation formulation = Formulation::nonlinear;  ///< catenary model
 };
 
