@@ -2,13 +2,14 @@
 # (scripts/install-deps, idempotent), then configures and builds with the CMake presets.
 #   make run    build Release and run the main job: the Gardermoen line, two pantographs at 220 km/h (40 m)
 #   make test   build and run every test (Release), then the unit and verification tests under ASan+UBSan
-#   make bench  build Release and run the benchmarks (one core)
+#   make bench  build Release and run the micro benchmarks (one core)
+#   make bench-runs [MODE=quick]  whole-run benchmarks of `ancat run` (wall time, real-time factor)
 
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 ANCAT := build/release/apps/ancat/ancat
 SKIP_ASAN ?= 0
 
-.PHONY: run test bench deps release asan test-release test-asan clean
+.PHONY: run test bench bench-runs deps release asan test-release test-asan clean
 
 deps:
 	@scripts/install-deps
@@ -37,6 +38,9 @@ endif
 
 bench: release
 	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 taskset -c 0 build/release/bench/ancat_bench --benchmark_counters_tabular=true
+
+bench-runs: release
+	bench/run_cases.sh $(MODE)
 
 clean:
 	rm -rf build results
