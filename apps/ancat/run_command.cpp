@@ -99,7 +99,15 @@ int run_run_command(const RunCommandOptions& options) {
     const RawStatistics s = raw_statistics(result, p, x0, x1);
     fmt::print("  {:10d}  {:12s} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:7d} {:7.3f}\n", p,
                run.pantographs[p].spec.name, s.mean, s.std, s.max, s.min, s.losses, s.loss_percent);
+    nlohmann::json events = nlohmann::json::array();
+    for (const auto& e : result.events)
+      if (e.pantograph == p)
+        events.push_back({{"t_s", e.t_s},
+                          {"x_m", e.x_m},
+                          {"type", e.separation ? "separation" : "reattachment"},
+                          {"penetration_m", e.penetration_m}});
     pantographs.push_back({{"model", run.pantographs[p].spec.name},
+                           {"contact_events", events},
                            {"start_m", run.pantographs[p].start_x_m},
                            {"uplift_force_N", run.pantographs[p].spec.uplift_force(run.speed_kmh)},
                            {"raw",

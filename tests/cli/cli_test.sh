@@ -65,7 +65,8 @@ expect_text elasticity "$work/el/elasticity.csv" "x_m,uplift_m,elasticity_mm_per
 expect_text elasticity "$work/el/elasticity.json" "uniformity"
 
 check run 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/run" --speed 250 \
-  --set layout.span_count=3 --set mesh.element_length_m=1.0 --set run.distance_m=3 --set run.output_csv=true
+  --set layout.span_count=3 --set mesh.element_length_m=1.0 --set run.distance_m=3 --set run.output_csv=true \
+  --set "run.uplift_points_m=[90.0, 95.0]"
 expect_text run "$work/out" "en50318-2002"
 expect_text run "$work/run/summary.json" '"real_time_factor"'
 expect_text run "$work/run/series.csv" "t_s,x_m_0,contact_force_N_0,slack_droppers"
@@ -77,6 +78,9 @@ n = f['time_s'].shape[0]
 assert n > 10 and f['pantograph_0/contact_force_N'].shape[0] == n, n
 assert f['support_uplift_m'].shape == (4, n)
 assert abs(f['pantograph_0/contact_force_N'][0] - 120.0) < 1e-6
+assert f['pantograph_0/displacement_m'].shape == (2, n)
+assert f['point_uplift_m'].shape == (2, n) and list(f['uplift_points_x_m'][:]) == [90.0, 95.0]
+assert f['pantograph_0/uniform_time_s'].shape[0] > 10
 print('series.h5 ok', n)" "$work/run/series.h5"
 fi
 check run-bad-speed 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --speed 900 --out "$work/rb"

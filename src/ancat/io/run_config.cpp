@@ -35,7 +35,7 @@ const std::set<std::string>& run_section_keys() {
       "run.speed_kmh",       "run.distance_m",   "run.time_step_s",         "run.integrator",
       "run.hht_alpha",       "run.rho_infinity", "run.contact_tolerance_m", "run.newton_tolerance_m",
       "run.output_csv",      "run.pantograph",   "run.formulation",         "damping.model",
-      "damping.alpha_per_s", "damping.beta_s"};
+      "damping.alpha_per_s", "damping.beta_s",   "run.uplift_points_m"};
   return keys;
 }
 
@@ -72,6 +72,10 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
   if (!(run.step.tolerance > 0.0 && run.step.tolerance <= 1e-5))
     section.fail("newton_tolerance_m", "must be in (0, 1e-5] m");
   result.output_csv = section.boolean("output_csv", false);
+  run.uplift_points_m = section.numbers("uplift_points_m", {});
+  for (double x : run.uplift_points_m)
+    if (!(x >= 0.0 && x <= catenary.length()))
+      section.fail("uplift_points_m", "point " + std::to_string(x) + " m is not on the contact wire");
   const std::string formulation = section.string("formulation", "nonlinear");
   if (formulation == "nonlinear")
     run.formulation = simulation::Formulation::nonlinear;

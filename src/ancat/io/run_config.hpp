@@ -5,7 +5,8 @@
 ///   [run]     speed_kmh (300), distance_m (leading pantograph to the last span), time_step_s (5e-4),
 ///             integrator ("hht" | "newmark" | "generalized_alpha"), hht_alpha (−0.05),
 ///             rho_infinity (0.8), contact_tolerance_m (1e-6), newton_tolerance_m (1e-7),
-///             formulation ("nonlinear" | "linearised"), output_csv (false)
+///             formulation ("nonlinear" | "linearised"), uplift_points_m ([]), output_csv (false);
+///             the mesh comes from [mesh]
 ///   [[run.pantograph]]  model (preset "en50318-2002" | "dsa380"), start_m (first: the second
 ///             support; others required), and any of masses_kg, stiffness_N_per_m,
 ///             damping_Ns_per_m, static_force_N, aero_a0_N, aero_a1_N_per_kmh, aero_a2_N_per_kmh2,

@@ -92,11 +92,14 @@ void write_series_hdf5(const std::filesystem::path& path, const simulation::RunR
       write_dataset(group.get(), "x_m", result.x_m[p], path);
       write_dataset(group.get(), "contact_force_N", result.force_N[p], path);
       write_dataset(group.get(), "head_z_m", result.head_z_m[p], path);
+      write_matrix(group.get(), "displacement_m", result.pantograph_displacement_m[p], path);
       const auto [grid, force] = resample_uniform(result.t_s, result.force_N[p], uniform_step_s);
       write_dataset(group.get(), "uniform_time_s", grid, path);
       write_dataset(group.get(), "uniform_contact_force_N", force, path);
     }
     write_matrix(file.get(), "support_uplift_m", result.support_uplift_m, path);
+    write_dataset(file.get(), "uplift_points_x_m", result.uplift_points_x_m, path);
+    write_matrix(file.get(), "point_uplift_m", result.point_uplift_m, path);
     write_dataset(file.get(), "slack_droppers",
                   std::vector<double>(result.slack_droppers.begin(), result.slack_droppers.end()), path);
     Handle events(H5Gcreate2(file.get(), "events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);

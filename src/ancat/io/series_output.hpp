@@ -4,8 +4,10 @@
 /// `series.csv`. Layout of series.h5:
 ///   /time_s                          every accepted step (s)
 ///   /pantograph_<k>/x_m, contact_force_N, head_z_m     per step
+///   /pantograph_<k>/displacement_m   [mass][step] from the unloaded reference, head first (m)
 ///   /pantograph_<k>/uniform_time_s, uniform_contact_force_N   linear resampling on the nominal step
 ///   /support_uplift_m                [support][step] registration uplift from the shape state (m)
+///   /uplift_points_x_m, /point_uplift_m   chosen contact-wire points and [point][step] uplift (m)
 ///   /slack_droppers                  per step
 ///   /events/pantograph, t_s, x_m, separation (1 lost, 0 regained), penetration_m
 

@@ -76,6 +76,17 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
   result.x_m.assign(pantographs, {});
   result.force_N.assign(pantographs, {});
   result.head_z_m.assign(pantographs, {});
+  result.pantograph_displacement_m.resize(pantographs);
+  for (std::size_t p = 0; p < pantographs; ++p)
+    result.pantograph_displacement_m[p].assign(static_cast<std::size_t>(list[p].spec.size()), {});
+  std::vector<contact::WirePoint> uplift_points;
+  std::vector<double> uplift_points_z0;
+  for (double x : spec.uplift_points_m) {
+    uplift_points.push_back(wire.locate(x));
+    uplift_points_z0.push_back(wire.height(uplift_points.back(), shaped.shape.q));
+  }
+  result.uplift_points_x_m = spec.uplift_points_m;
+  result.point_uplift_m.assign(uplift_points.size(), {});
   result.support_uplift_m.assign(shaped.catenary.supports.size(), {});
   std::vector<Index> registration_z;
   std::vector<double> registration_z0;
@@ -90,7 +101,12 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
       result.x_m[p].push_back(problem.contact_x(p, s.t));
       result.force_N[p].push_back(problem.contact_force(p, s.t, s.q));
       result.head_z_m[p].push_back(problem.head_height(p, s.q));
+      for (std::size_t m = 0; m < result.pantograph_displacement_m[p].size(); ++m)
+        result.pantograph_displacement_m[p][m].push_back(
+            s.q(problem.pantograph_offset(p) + static_cast<Index>(m)));
     }
+    for (std::size_t k = 0; k < uplift_points.size(); ++k)
+      result.point_uplift_m[k].push_back(wire.height(uplift_points[k], s.q) - uplift_points_z0[k]);
     for (std::size_t k = 0; k < registration_z.size(); ++k)
       result.support_uplift_m[k].push_back(s.q(registration_z[k]) - registration_z0[k]);
     int slack = 0;

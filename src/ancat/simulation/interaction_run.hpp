@@ -33,6 +33,7 @@ struct RunSpec {
   double contact_tolerance_m = 1e-6;                 ///< δ_critical for event location (m)
   dynamics::StepOptions step;                        ///< Newton settings per step
   Formulation formulation = Formulation::nonlinear;  ///< catenary model
+  std::vector<double> uplift_points_m;               ///< extra contact-wire points to record (m)
 };
 
 /// A contact separation or re-attachment.
@@ -52,6 +53,11 @@ struct RunResult {
   std::vector<std::vector<double>> x_m;       ///< [pantograph][step] contact position (m)
   std::vector<std::vector<double>> force_N;   ///< [pantograph][step] contact force (N)
   std::vector<std::vector<double>> head_z_m;  ///< [pantograph][step] head height (m)
+  /// [pantograph][mass][step] displacement of each mass from its unloaded reference (m)
+  std::vector<std::vector<std::vector<double>>> pantograph_displacement_m;
+  std::vector<double> uplift_points_x_m;  ///< the chosen points (m)
+  std::vector<std::vector<double>>
+      point_uplift_m;  ///< [point][step] contact-wire uplift from the shape state (m)
   std::vector<std::vector<double>>
       support_uplift_m;                 ///< [support][step] registration uplift from the shape state (m)
   std::vector<int> slack_droppers;      ///< slack droppers at each step
