@@ -79,9 +79,13 @@ TEST_P(AncfBeamTangent, LengthDerivativeMatchesCentralDifferences) {
 
 TEST_P(AncfBeamTangent, AxialForceDerivativesMatchCentralDifferences) {
   const AncfBeamSection section = GetParam();
-  if (section.axial_stiffness == 0.0) GTEST_SKIP() << "no axial force without EA";
   const AncfBeam beam(section, kLength);
   const AncfBeam::Vector e = curved_stretched_state(7);
+  if (section.axial_stiffness == 0.0) {  // no axial force, no derivative
+    EXPECT_EQ(beam.axial_force_gradient(e, 0.4).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(beam.axial_force_length_derivative(e, 0.4), 0.0);
+    return;
+  }
   for (double xi : {0.0, 0.37, 1.0}) {
     AncfBeam::Vector fd;
     for (int j = 0; j < 12; ++j) {
