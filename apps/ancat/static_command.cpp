@@ -95,11 +95,10 @@ int run_static_command(const CommonOptions& options) {
   const double parabola = (spec.gravity ? spec.mass_per_length_kg_per_m * standard_gravity : 0.0) * span *
                           span / (8.0 * spec.tension_N);
   double max_tension = 0.0;
-  for (const auto& beam : system.mesh().beams) {
-    elements::AncfBeam::Vector e;
-    for (int k = 0; k < 2; ++k)
-      for (int c = 0; c < 6; ++c) e(6 * k + c) = state.q(map.dof(beam.nodes[static_cast<std::size_t>(k)], c));
-    max_tension = std::max({max_tension, beam.element.axial_force(e, 0.0), beam.element.axial_force(e, 1.0)});
+  for (Index k = 0; k < static_cast<Index>(system.mesh().beams.size()); ++k) {
+    const auto& beam = system.mesh().beams[static_cast<std::size_t>(k)].element;
+    const auto e = system.beam_coordinates(k, state.q);
+    max_tension = std::max({max_tension, beam.axial_force(e, 0.0), beam.axial_force(e, 1.0)});
   }
   fmt::print("mid-span sag        {:.6f} m   parabola w·L²/(8T) {:.6f} m\n", sag, parabola);
   fmt::print("largest wire force  {:.1f} N (design tension {:.1f} N)\n", max_tension, spec.tension_N);

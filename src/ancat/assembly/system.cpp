@@ -232,6 +232,14 @@ void System::internal_force(const VectorX& q, VectorX& force) const {
   accumulate(q, &force, 0.0, 0.0, nullptr);
 }
 
+elements::AncfBeam::Vector System::beam_coordinates(Index k, const VectorX& q) const {
+  return gather<12>(q, beam_dofs(k));
+}
+
+elements::AxialBar::Vector System::cable_coordinates(Index k, const VectorX& q) const {
+  return gather<6>(q, cable_dofs(k));
+}
+
 double System::potential_energy(const VectorX& q, double load_factor) const {
   double energy = 0.0;
   for (std::size_t k = 0; k < mesh_.beams.size(); ++k)

@@ -76,6 +76,10 @@ class System {
   const Index* beam_dofs(Index k) const { return &beam_dofs_[static_cast<std::size_t>(12 * k)]; }
   /// Global DOFs of cable `k` (6: r_A, r_B).
   const Index* cable_dofs(Index k) const { return &cable_dofs_[static_cast<std::size_t>(6 * k)]; }
+  /// Element coordinates of beam `k` gathered from the global vector q.
+  elements::AncfBeam::Vector beam_coordinates(Index k, const VectorX& q) const;
+  /// Element coordinates of cable `k` gathered from q.
+  elements::AxialBar::Vector cable_coordinates(Index k, const VectorX& q) const;
   /// Global DOF of ground spring `k`.
   Index ground_spring_dof(Index k) const { return ground_spring_dofs_[static_cast<std::size_t>(k)]; }
 

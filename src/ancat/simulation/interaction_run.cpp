@@ -111,10 +111,10 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
       result.support_uplift_m[k].push_back(s.q(registration_z[k]) - registration_z0[k]);
     int slack = 0;
     for (Index c = 0; c < static_cast<Index>(system.mesh().cables.size()); ++c) {
-      elements::AxialBar::Vector e;
-      const Index* dofs = system.cable_dofs(c);
-      for (int i = 0; i < 6; ++i) e(i) = s.q(dofs[i]);
-      slack += system.mesh().cables[static_cast<std::size_t>(c)].element.is_slack(e) ? 1 : 0;
+      slack +=
+          system.mesh().cables[static_cast<std::size_t>(c)].element.is_slack(system.cable_coordinates(c, s.q))
+              ? 1
+              : 0;
     }
     result.slack_droppers.push_back(slack);
   };

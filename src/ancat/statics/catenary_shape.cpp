@@ -9,13 +9,6 @@ namespace {
 
 using mesh::Component;
 
-template <int N>
-Eigen::Matrix<double, N, 1> gather(const VectorX& q, const Index* dofs) {
-  Eigen::Matrix<double, N, 1> e;
-  for (int i = 0; i < N; ++i) e(i) = q(dofs[i]);
-  return e;
-}
-
 /// Wire element k ↔ x of its far node (the first node is anchored or pinned).
 void add_wire_conditions(const mesh::Mesh& mesh, const std::vector<Index>& nodes,
                          const std::vector<Index>& beams, bool last_node_pinned, ShapeProblem& problem) {
@@ -100,7 +93,7 @@ CatenaryShapeReport report_catenary_shape(const assembly::System& system, const 
   }
   for (const mesh::DropperInMesh& d : catenary.droppers) {
     const auto& cable = mesh.cables[static_cast<std::size_t>(d.cable)].element;
-    const auto e = gather<6>(q, system.cable_dofs(d.cable));
+    const auto e = system.cable_coordinates(d.cable, q);
     DropperResult row{
         d.span, d.index, d.x_m, cable.unstrained_length(), cable.current_length(e), cable.axial_force(e)};
     report.droppers.push_back(row);
@@ -149,7 +142,7 @@ CatenaryShapeReport report_catenary_shape(const assembly::System& system, const 
   // is the x-component of its nodal force at its far end.
   auto device_force = [&](const std::vector<Index>& beams) {
     const auto& element = mesh.beams[static_cast<std::size_t>(beams.back())].element;
-    return element.internal_force(gather<12>(q, system.beam_dofs(beams.back())))(6);
+    return element.internal_force(system.beam_coordinates(beams.back(), q))(6);
   };
   report.max_tension_error_rel = std::max(
       std::abs(device_force(catenary.contact_beams) - spec.contact.tension_N) / spec.contact.tension_N,
@@ -158,14 +151,14 @@ CatenaryShapeReport report_catenary_shape(const assembly::System& system, const 
     for (std::size_t k = 0; k < stitch.beams.size(); ++k)
       if (std::abs(x(stitch.nodes[k]) - catenary.supports[stitch.support].x_m) < 1e-6) {
         const auto& element = mesh.beams[static_cast<std::size_t>(stitch.beams[k])].element;
-        const double force = element.axial_force(gather<12>(q, system.beam_dofs(stitch.beams[k])), 0.0);
+        const double force = element.axial_force(system.beam_coordinates(stitch.beams[k], q), 0.0);
         report.max_tension_error_rel = std::max(
             report.max_tension_error_rel, std::abs(force - spec.stitch.tension_N) / spec.stitch.tension_N);
       }
   report.horizontal_tension_min_N = 1e300;
   for (Index beam : catenary.contact_beams) {
     const auto& element = mesh.beams[static_cast<std::size_t>(beam)].element;
-    const double horizontal = element.internal_force(gather<12>(q, system.beam_dofs(beam)))(6);
+    const double horizontal = element.internal_force(system.beam_coordinates(beam, q))(6);
     report.horizontal_tension_min_N = std::min(report.horizontal_tension_min_N, horizontal);
     report.horizontal_tension_max_N = std::max(report.horizontal_tension_max_N, horizontal);
   }

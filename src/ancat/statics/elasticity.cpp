@@ -22,10 +22,10 @@ std::pair<Index, double> locate_on_contact_wire(const assembly::System& system,
 }
 
 double height_at(const assembly::System& system, Index beam, double xi, const VectorX& q) {
-  elements::AncfBeam::Vector e;
-  const Index* dofs = system.beam_dofs(beam);
-  for (int i = 0; i < 12; ++i) e(i) = q(dofs[i]);
-  return system.mesh().beams[static_cast<std::size_t>(beam)].element.position(e, xi).z();
+  return system.mesh()
+      .beams[static_cast<std::size_t>(beam)]
+      .element.position(system.beam_coordinates(beam, q), xi)
+      .z();
 }
 
 }  // namespace

@@ -15,13 +15,6 @@ double infinity_norm(const VectorX& v) {
   return v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
 }
 
-template <int N>
-Eigen::Matrix<double, N, 1> gather(const VectorX& q, const Index* dofs) {
-  Eigen::Matrix<double, N, 1> e;
-  for (int i = 0; i < N; ++i) e(i) = q(dofs[i]);
-  return e;
-}
-
 double parameter_value(const assembly::System& system, const DesignUnknown& u) {
   const auto k = static_cast<std::size_t>(u.element);
   switch (u.kind) {
@@ -76,7 +69,7 @@ class AugmentedProblem {
         out(n_ + i) = kConditionScale * g;
       } else {
         const auto& beam = system_.mesh().beams[static_cast<std::size_t>(c.element)].element;
-        const double g = beam.axial_force(gather<12>(q, system_.beam_dofs(c.element)), c.xi) - c.target;
+        const double g = beam.axial_force(system_.beam_coordinates(c.element, q), c.xi) - c.target;
         worst_axial = std::max(worst_axial, std::abs(g));
         out(n_ + i) = g;
       }
@@ -110,14 +103,14 @@ class AugmentedProblem {
       if (u.kind == DesignUnknown::Kind::beam_length) {
         const auto& beam = system_.mesh().beams[e].element;
         const Index* dofs = system_.beam_dofs(u.element);
-        const auto local = gather<12>(q, dofs);
+        const auto local = system_.beam_coordinates(u.element, q);
         add_column(
             column, dofs,
             beam.internal_force_length_derivative(local) - beam.gravity_force_length_derivative(gravity));
       } else if (u.kind == DesignUnknown::Kind::cable_length) {
         const auto& cable = system_.mesh().cables[e].element;
         const Index* dofs = system_.cable_dofs(u.element);
-        const auto local = gather<6>(q, dofs);
+        const auto local = system_.cable_coordinates(u.element, q);
         add_column(
             column, dofs,
             cable.internal_force_length_derivative(local) - cable.gravity_force_length_derivative(gravity));
@@ -137,7 +130,7 @@ class AugmentedProblem {
       }
       const auto& beam = system_.mesh().beams[static_cast<std::size_t>(c.element)].element;
       const Index* dofs = system_.beam_dofs(c.element);
-      const auto local = gather<12>(q, dofs);
+      const auto local = system_.beam_coordinates(c.element, q);
       const auto gradient = beam.axial_force_gradient(local, c.xi);
       for (int j = 0; j < 12; ++j) entries.emplace_back(row, static_cast<int>(dofs[j]), gradient(j));
       for (Index k = 0; k < m_; ++k) {
