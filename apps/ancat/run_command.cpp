@@ -15,6 +15,8 @@
 #include "ancat/io/json_output.hpp"
 #include "ancat/io/run_config.hpp"
 #include "ancat/io/series_output.hpp"
+#include "ancat/postprocess/resample.hpp"
+#include "ancat/postprocess/statistics.hpp"
 #include "ancat/simulation/interaction_run.hpp"
 #include "command.hpp"
 
@@ -66,6 +68,45 @@ RawStatistics raw_statistics(const simulation::RunResult& r, std::size_t p, doub
   return s;
 }
 
+/// Filtered figures (issue #5 keys) of pantograph p in its analysis window [x0, x1] of track
+/// position, at each cut-off the sampling rate allows; the window used is returned too.
+nlohmann::json filtered_statistics(const simulation::RunResult& r, const simulation::RunSpec& run,
+                                   std::size_t p, double x0, double x1, std::vector<double>& used_window) {
+  const double dt = run.time_step_s, rate = 1.0 / dt, speed = run.speed_kmh / 3.6;
+  const double end_time = r.t_s.empty() ? 0.0 : r.t_s.back();
+  double ta = std::clamp((x0 - run.pantographs[p].start_x_m) / speed, 0.0, end_time);
+  double tb = std::clamp((x1 - run.pantographs[p].start_x_m) / speed, 0.0, end_time);
+  if (tb - ta < 10.0 * dt) {  // the pantograph never reaches the window in a short run: use it all
+    ta = 0.0;
+    tb = end_time;
+  }
+  used_window = {run.pantographs[p].start_x_m + speed * ta, run.pantographs[p].start_x_m + speed * tb};
+  const auto [grid, force] = postprocess::resample_uniform(r.t_s, r.force_N[p], dt);
+  const auto begin = static_cast<std::size_t>(std::ceil(ta / dt - 1e-9));
+  const auto end = std::min(force.size(), static_cast<std::size_t>(std::floor(tb / dt + 1e-9)) + 1);
+  std::vector<std::pair<double, bool>> events;
+  for (const auto& e : r.events)
+    if (e.pantograph == p) events.emplace_back(e.t_s, e.separation);
+  const postprocess::ContactLoss loss = postprocess::contact_loss(events, ta, tb);
+  nlohmann::json stats = nlohmann::json::object();
+  for (double cutoff : {20.0, 200.0}) {
+    if (cutoff >= 0.45 * rate || end <= begin) continue;
+    const postprocess::ForceStatistics s = postprocess::force_statistics(force, rate, cutoff, begin, end);
+    stats[fmt::format("{:.0f}Hz", cutoff)] = {{"mean_N", s.mean_N},
+                                              {"std_N", s.std_N},
+                                              {"max_N", s.max_N},
+                                              {"min_N", s.min_N},
+                                              {"stat_max_N", s.stat_max_N},
+                                              {"stat_min_N", s.stat_min_N},
+                                              {"std_0_5Hz_N", s.std_0_5Hz_N},
+                                              {"std_5_20Hz_N", s.std_5_20Hz_N},
+                                              {"contact_loss_percent", loss.percent},
+                                              {"contact_losses", loss.count},
+                                              {"longest_loss_s", loss.longest_s}};
+  }
+  return stats;
+}
+
 int run_run_command(const RunCommandOptions& options) {
   const io::ConfigDocument document = io::ConfigDocument::load(options.common.file, options.common.overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
@@ -106,7 +147,11 @@ int run_run_command(const RunCommandOptions& options) {
                           {"x_m", e.x_m},
                           {"type", e.separation ? "separation" : "reattachment"},
                           {"penetration_m", e.penetration_m}});
+    std::vector<double> window;
+    const nlohmann::json stats = filtered_statistics(result, run, p, x0, x1, window);
     pantographs.push_back({{"model", run.pantographs[p].spec.name},
+                           {"stats", stats},
+                           {"analysis_window_m", window},
                            {"contact_events", events},
                            {"start_m", run.pantographs[p].start_x_m},
                            {"uplift_force_N", run.pantographs[p].spec.uplift_force(run.speed_kmh)},
@@ -117,6 +162,18 @@ int run_run_command(const RunCommandOptions& options) {
                              {"min_N", s.min},
                              {"contact_losses", s.losses},
                              {"contact_loss_percent", s.loss_percent}}}});
+  }
+  fmt::print("contact force, 0-20 Hz (zero-phase Butterworth, order 4) in each analysis window:\n");
+  fmt::print("  pantograph  window_m          mean_N   std_N   max_N   min_N  Fm+3s_N  Fm-3s_N  loss_%\n");
+  for (std::size_t p = 0; p < pantographs.size(); ++p) {
+    const nlohmann::json& entry = pantographs[p];
+    if (!entry["stats"].contains("20Hz")) continue;
+    const nlohmann::json& s20 = entry["stats"]["20Hz"];
+    fmt::print("  {:10d}  {:6.1f}-{:<8.1f} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:8.1f} {:8.1f} {:7.3f}\n", p,
+               entry["analysis_window_m"][0].get<double>(), entry["analysis_window_m"][1].get<double>(),
+               s20["mean_N"].get<double>(), s20["std_N"].get<double>(), s20["max_N"].get<double>(),
+               s20["min_N"].get<double>(), s20["stat_max_N"].get<double>(), s20["stat_min_N"].get<double>(),
+               s20["contact_loss_percent"].get<double>());
   }
   nlohmann::json uplift = nlohmann::json::array();
   for (const auto& series : result.support_uplift_m)

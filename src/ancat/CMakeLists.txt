@@ -3,6 +3,8 @@ ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp DEPENDS Eigen3::Ei
 ancat_module(linalg
   SOURCES linalg/sparse_matrix.cpp linalg/linear_solver.cpp linalg/banded_solvers.cpp linalg/sparse_solvers.cpp
   DEPENDS ancat::core ${LAPACK_LIBRARIES})
+ancat_module(postprocess SOURCES postprocess/filters.cpp postprocess/statistics.cpp postprocess/resample.cpp
+  DEPENDS ancat::core)
 ancat_module(model SOURCES model/wire_spec.cpp model/catenary_spec.cpp DEPENDS ancat::core)
 ancat_module(elements SOURCES elements/ancf_beam.cpp elements/axial_bar.cpp DEPENDS ancat::core)
 ancat_module(mesh SOURCES mesh/dof_map.cpp mesh/wire_mesh.cpp mesh/catenary_mesh.cpp
@@ -23,7 +25,7 @@ configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)
 ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/json_output.cpp io/catenary_config.cpp
   io/run_config.cpp io/series_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
-  DEPENDS ancat::simulation tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json HDF5::HDF5)
+  DEPENDS ancat::simulation ancat::postprocess tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json HDF5::HDF5)
 
 ancat_test(ancat_linalg_test SOURCES linalg/linear_solver_test.cpp DEPENDS ancat::linalg LABEL unit)
 ancat_test(ancat_elements_test
@@ -34,4 +36,6 @@ ancat_test(ancat_mesh_test SOURCES mesh/dof_map_test.cpp mesh/catenary_mesh_test
 ancat_test(ancat_assembly_test SOURCES assembly/system_test.cpp DEPENDS ancat::assembly LABEL unit)
 ancat_test(ancat_statics_test SOURCES statics/newton_solver_test.cpp DEPENDS ancat::statics LABEL unit)
 ancat_test(ancat_dynamics_test SOURCES dynamics/generalized_alpha_test.cpp DEPENDS ancat::dynamics LABEL unit)
+ancat_test(ancat_postprocess_test SOURCES postprocess/filters_test.cpp postprocess/statistics_test.cpp
+  DEPENDS ancat::postprocess LABEL unit)
 ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp io/catenary_config_test.cpp DEPENDS ancat::io LABEL unit)

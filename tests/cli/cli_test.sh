@@ -69,6 +69,9 @@ check run 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/r
   --set "run.uplift_points_m=[90.0, 95.0]"
 expect_text run "$work/out" "en50318-2002"
 expect_text run "$work/run/summary.json" '"real_time_factor"'
+expect_text run "$work/run/summary.json" '"20Hz"'
+expect_text run "$work/run/summary.json" '"std_5_20Hz_N"'
+expect_text run "$work/out" "0-20 Hz"
 expect_text run "$work/run/series.csv" "t_s,x_m_0,contact_force_N_0,slack_droppers"
 if /usr/bin/python3 -c "import h5py" 2>/dev/null; then
   check run-h5py 0 /usr/bin/python3 -c "

@@ -8,6 +8,7 @@
 
 #include "ancat/core/atomic_file.hpp"
 #include "ancat/core/error.hpp"
+#include "ancat/postprocess/resample.hpp"
 
 namespace ancat::io {
 
@@ -58,24 +59,6 @@ void write_matrix(hid_t parent, const std::string& name, const std::vector<std::
 
 }  // namespace
 
-std::pair<std::vector<double>, std::vector<double>> resample_uniform(const std::vector<double>& t,
-                                                                     const std::vector<double>& y,
-                                                                     double dt) {
-  std::vector<double> grid, values;
-  if (t.empty()) return {grid, values};
-  const auto count = static_cast<std::size_t>(std::floor((t.back() - t.front()) / dt + 1e-9)) + 1;
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    const double ti = t.front() + static_cast<double>(i) * dt;
-    while (k + 2 < t.size() && t[k + 1] < ti) ++k;
-    const double span = t.size() > 1 ? t[k + 1] - t[k] : 1.0;
-    const double w = t.size() > 1 ? std::clamp((ti - t[k]) / span, 0.0, 1.0) : 0.0;
-    grid.push_back(ti);
-    values.push_back(t.size() > 1 ? (1.0 - w) * y[k] + w * y[k + 1] : y[0]);
-  }
-  return {grid, values};
-}
-
 void write_series_hdf5(const std::filesystem::path& path, const simulation::RunResult& result,
                        double uniform_step_s) {
   std::error_code ec;
@@ -93,7 +76,7 @@ void write_series_hdf5(const std::filesystem::path& path, const simulation::RunR
       write_dataset(group.get(), "contact_force_N", result.force_N[p], path);
       write_dataset(group.get(), "head_z_m", result.head_z_m[p], path);
       write_matrix(group.get(), "displacement_m", result.pantograph_displacement_m[p], path);
-      const auto [grid, force] = resample_uniform(result.t_s, result.force_N[p], uniform_step_s);
+      const auto [grid, force] = postprocess::resample_uniform(result.t_s, result.force_N[p], uniform_step_s);
       write_dataset(group.get(), "uniform_time_s", grid, path);
       write_dataset(group.get(), "uniform_contact_force_N", force, path);
     }

@@ -24,8 +24,4 @@ void write_series_hdf5(const std::filesystem::path& path, const simulation::RunR
 /// Writes series.csv: t_s, then x_m_<k>, contact_force_N_<k> per pantograph, slack_droppers.
 void write_series_csv(const std::filesystem::path& path, const simulation::RunResult& result);
 
-/// Linear resampling of (t, y) on a uniform grid from t.front() with step dt.
-std::pair<std::vector<double>, std::vector<double>> resample_uniform(const std::vector<double>& t,
-                                                                     const std::vector<double>& y, double dt);
-
 }  // namespace ancat::io

@@ -1,0 +1,69 @@
+#include "ancat/postprocess/statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "ancat/postprocess/filters.hpp"
+
+namespace ancat::postprocess {
+
+std::pair<double, double> mean_and_std(const std::vector<double>& x, std::size_t begin, std::size_t end) {
+  end = std::min(end, x.size());
+  if (begin >= end) return {0.0, 0.0};
+  const double n = static_cast<double>(end - begin);
+  double sum = 0.0;
+  for (std::size_t i = begin; i < end; ++i) sum += x[i];
+  const double mean = sum / n;
+  double squares = 0.0;
+  for (std::size_t i = begin; i < end; ++i) squares += (x[i] - mean) * (x[i] - mean);
+  return {mean, std::sqrt(squares / n)};
+}
+
+ForceStatistics force_statistics(const std::vector<double>& force, double sample_rate_hz, double cutoff_hz,
+                                 std::size_t begin, std::size_t end, int order) {
+  ForceStatistics s;
+  end = std::min(end, force.size());
+  if (begin >= end) return s;
+  const std::vector<double> filtered = lowpass_zero_phase(force, sample_rate_hz, cutoff_hz, order);
+  std::tie(s.mean_N, s.std_N) = mean_and_std(filtered, begin, end);
+  s.max_N = *std::max_element(filtered.begin() + static_cast<long>(begin),
+                              filtered.begin() + static_cast<long>(end));
+  s.min_N = *std::min_element(filtered.begin() + static_cast<long>(begin),
+                              filtered.begin() + static_cast<long>(end));
+  s.stat_max_N = s.mean_N + 3.0 * s.std_N;
+  s.stat_min_N = s.mean_N - 3.0 * s.std_N;
+  const std::vector<double> low5 = lowpass_zero_phase(force, sample_rate_hz, 5.0, order);
+  const std::vector<double> low20 = lowpass_zero_phase(force, sample_rate_hz, 20.0, order);
+  std::vector<double> band(force.size());
+  for (std::size_t i = 0; i < force.size(); ++i) band[i] = low20[i] - low5[i];
+  s.std_0_5Hz_N = mean_and_std(low5, begin, end).second;
+  s.std_5_20Hz_N = mean_and_std(band, begin, end).second;
+  return s;
+}
+
+ContactLoss contact_loss(const std::vector<std::pair<double, bool>>& events, double t0, double t1) {
+  ContactLoss loss;
+  if (!(t1 > t0)) return loss;
+  double since = -1.0;
+  auto close = [&](double end) {
+    const double a = std::max(since, t0), b = std::min(end, t1);
+    if (b > a) {
+      loss.total_s += b - a;
+      loss.longest_s = std::max(loss.longest_s, b - a);
+      ++loss.count;
+    }
+    since = -1.0;
+  };
+  for (const auto& [t, separation] : events) {
+    if (separation)
+      since = t;
+    else if (since >= 0.0)
+      close(t);
+  }
+  if (since >= 0.0) close(t1);
+  loss.percent = 100.0 * loss.total_s / (t1 - t0);
+  return loss;
+}
+
+}  // namespace ancat::postprocess

@@ -1,0 +1,75 @@
+#include "ancat/postprocess/statistics.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+namespace ancat::postprocess {
+namespace {
+
+TEST(ForceStatistics, SineAboveDcGivesAnalyticFigures) {
+  // F = 120 + 30·sin(2π·3 t) + 10·sin(2π·12 t) + 20·sin(2π·150 t) sampled at 2 kHz for 10 s:
+  // the 20 Hz figures see the first two components, the 150 Hz one is filtered out.
+  const double rate = 2000.0;
+  std::vector<double> f;
+  for (int i = 0; i < 20000; ++i) {
+    const double t = i / rate;
+    f.push_back(120.0 + 30.0 * std::sin(2 * std::numbers::pi * 3 * t) +
+                10.0 * std::sin(2 * std::numbers::pi * 12 * t) +
+                20.0 * std::sin(2 * std::numbers::pi * 150 * t));
+  }
+  const ForceStatistics s = force_statistics(f, rate, 20.0, 2000, 18000);
+  const double g3 =
+      1.0 /
+      (1.0 + std::pow(std::tan(std::numbers::pi * 3 / rate) / std::tan(std::numbers::pi * 20 / rate), 8));
+  const double g12 =
+      1.0 /
+      (1.0 + std::pow(std::tan(std::numbers::pi * 12 / rate) / std::tan(std::numbers::pi * 20 / rate), 8));
+  const double expected_std = std::sqrt(0.5 * (30 * g3) * (30 * g3) + 0.5 * (10 * g12) * (10 * g12));
+  EXPECT_NEAR(s.mean_N, 120.0, 1e-6);
+  EXPECT_NEAR(s.std_N, expected_std, 2e-3 * expected_std);
+  EXPECT_NEAR(s.stat_max_N, 120.0 + 3 * s.std_N, 1e-9);
+  EXPECT_NEAR(s.stat_min_N, 120.0 - 3 * s.std_N, 1e-9);
+  EXPECT_LT(s.max_N, 120.0 + 30.0 * g3 + 10.0 * g12 + 1e-6);
+  EXPECT_GT(s.max_N, 120.0 + 30.0 * g3);
+  // Bands: 3 Hz lives below 5 Hz, 12 Hz between 5 and 20 Hz (with the filters' overlap).
+  EXPECT_NEAR(s.std_0_5Hz_N, 30.0 / std::sqrt(2.0), 0.05 * 30.0 / std::sqrt(2.0));
+  EXPECT_NEAR(s.std_5_20Hz_N, 10.0 * g12 / std::sqrt(2.0), 0.06 * 10.0 / std::sqrt(2.0));
+}
+
+TEST(ContactLoss, ExactFromEventTimesAndClippedToTheWindow) {
+  const std::vector<std::pair<double, bool>> events{
+      {0.5, true}, {0.52, false}, {1.0, true}, {1.05, false}, {1.9, true}};
+  const ContactLoss all = contact_loss(events, 0.0, 2.0);
+  EXPECT_EQ(all.count, 3);
+  EXPECT_NEAR(all.total_s, 0.02 + 0.05 + 0.1, 1e-12);
+  EXPECT_NEAR(all.longest_s, 0.1, 1e-12);
+  EXPECT_NEAR(all.percent, 100.0 * 0.17 / 2.0, 1e-9);
+  const ContactLoss part = contact_loss(events, 1.02, 1.5);
+  EXPECT_EQ(part.count, 1);
+  EXPECT_NEAR(part.total_s, 0.03, 1e-12);
+}
+
+}  // namespace
+}  // namespace ancat::postprocess
+
+#include "ancat/postprocess/resample.hpp"
+
+namespace ancat::postprocess {
+namespace {
+
+TEST(Resample, LinearDataIsReproducedOnTheUniformGrid) {
+  const std::vector<double> t{0.0, 0.1, 0.13, 0.4, 0.5};
+  std::vector<double> y;
+  for (double v : t) y.push_back(3.0 * v - 1.0);
+  const auto [grid, values] = resample_uniform(t, y, 0.05);
+  ASSERT_EQ(grid.size(), 11u);
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    EXPECT_NEAR(grid[i], 0.05 * static_cast<double>(i), 1e-12);
+    EXPECT_NEAR(values[i], 3.0 * grid[i] - 1.0, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace ancat::postprocess
