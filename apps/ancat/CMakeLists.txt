@@ -1,3 +1,9 @@
-add_executable(ancat main.cpp command.cpp static_command.cpp shape_command.cpp elasticity_command.cpp run_command.cpp
+add_executable(ancat main.cpp command.cpp static_command.cpp shape_command.cpp elasticity_command.cpp run_command.cpp run_figures.cpp validate_command.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/en50318_case.cpp
                      config_command.cpp catenary_output.cpp)
-target_link_libraries(ancat PRIVATE ancat::io ancat::simulation CLI11::CLI11 fmt::fmt ancat_build_flags)
+target_link_libraries(ancat PRIVATE ancat::io ancat::simulation ancat::postprocess CLI11::CLI11 fmt::fmt ancat_build_flags)
+
+# The EN 50318:2002 case of `ancat validate`, built in from the example file.
+file(READ ${PROJECT_SOURCE_DIR}/examples/en50318-2002.toml EN50318_CASE)
+configure_file(en50318_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/en50318_case.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/en50318-2002.toml)

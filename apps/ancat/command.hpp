@@ -41,6 +41,8 @@ Command add_shape_command(CLI::App& app);
 Command add_elasticity_command(CLI::App& app);
 /// `ancat run`.
 Command add_run_command(CLI::App& app);
+/// `ancat validate`.
+Command add_validate_command(CLI::App& app);
 /// `ancat config`.
 Command add_config_command(CLI::App& app);
 

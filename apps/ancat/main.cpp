@@ -19,9 +19,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("ancat ") + ancat::version_string);
   app.require_subcommand(1);
   const std::vector<ancat::app::Command> commands{
-      ancat::app::add_run_command(app), ancat::app::add_shape_command(app),
+      ancat::app::add_run_command(app),        ancat::app::add_shape_command(app),
       ancat::app::add_elasticity_command(app), ancat::app::add_config_command(app),
-      ancat::app::add_static_command(app)};
+      ancat::app::add_validate_command(app),   ancat::app::add_static_command(app)};
 
   try {
     app.parse(argc, argv);

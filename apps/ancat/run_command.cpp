@@ -19,6 +19,7 @@
 #include "ancat/postprocess/statistics.hpp"
 #include "ancat/simulation/interaction_run.hpp"
 #include "command.hpp"
+#include "run_figures.hpp"
 
 namespace ancat::app {
 
@@ -66,45 +67,6 @@ RawStatistics raw_statistics(const simulation::RunResult& r, std::size_t p, doub
   }
   s.loss_percent = 100.0 * lost / weight;
   return s;
-}
-
-/// Filtered figures (issue #5 keys) of pantograph p in its analysis window [x0, x1] of track
-/// position, at each cut-off the sampling rate allows; the window used is returned too.
-nlohmann::json filtered_statistics(const simulation::RunResult& r, const simulation::RunSpec& run,
-                                   std::size_t p, double x0, double x1, std::vector<double>& used_window) {
-  const double dt = run.time_step_s, rate = 1.0 / dt, speed = run.speed_kmh / 3.6;
-  const double end_time = r.t_s.empty() ? 0.0 : r.t_s.back();
-  double ta = std::clamp((x0 - run.pantographs[p].start_x_m) / speed, 0.0, end_time);
-  double tb = std::clamp((x1 - run.pantographs[p].start_x_m) / speed, 0.0, end_time);
-  if (tb - ta < 10.0 * dt) {  // the pantograph never reaches the window in a short run: use it all
-    ta = 0.0;
-    tb = end_time;
-  }
-  used_window = {run.pantographs[p].start_x_m + speed * ta, run.pantographs[p].start_x_m + speed * tb};
-  const auto [grid, force] = postprocess::resample_uniform(r.t_s, r.force_N[p], dt);
-  const auto begin = static_cast<std::size_t>(std::ceil(ta / dt - 1e-9));
-  const auto end = std::min(force.size(), static_cast<std::size_t>(std::floor(tb / dt + 1e-9)) + 1);
-  std::vector<std::pair<double, bool>> events;
-  for (const auto& e : r.events)
-    if (e.pantograph == p) events.emplace_back(e.t_s, e.separation);
-  const postprocess::ContactLoss loss = postprocess::contact_loss(events, ta, tb);
-  nlohmann::json stats = nlohmann::json::object();
-  for (double cutoff : {20.0, 200.0}) {
-    if (cutoff >= 0.45 * rate || end <= begin) continue;
-    const postprocess::ForceStatistics s = postprocess::force_statistics(force, rate, cutoff, begin, end);
-    stats[fmt::format("{:.0f}Hz", cutoff)] = {{"mean_N", s.mean_N},
-                                              {"std_N", s.std_N},
-                                              {"max_N", s.max_N},
-                                              {"min_N", s.min_N},
-                                              {"stat_max_N", s.stat_max_N},
-                                              {"stat_min_N", s.stat_min_N},
-                                              {"std_0_5Hz_N", s.std_0_5Hz_N},
-                                              {"std_5_20Hz_N", s.std_5_20Hz_N},
-                                              {"contact_loss_percent", loss.percent},
-                                              {"contact_losses", loss.count},
-                                              {"longest_loss_s", loss.longest_s}};
-  }
-  return stats;
 }
 
 int run_run_command(const RunCommandOptions& options) {

@@ -89,6 +89,9 @@ fi
 check run-bad-speed 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --speed 900 --out "$work/rb"
 expect_text run-bad-speed "$work/err" "--speed: speed: must be in (0, 600) km/h"
 
+check validate-bad-case 2 "$ANCAT" validate --case nope --out "$work/val"
+expect_text validate-bad-case "$work/err" "--case: case: unknown case 'nope'"
+
 bad_config() {  # bad_config NAME CODE EXPECTED_TEXT SED_EXPRESSION
   sed "$4" "$work/template.toml" >"$work/$1.toml"
   check "$1" "$2" "$ANCAT" shape "$work/$1.toml" --out "$work/$1" --set layout.span_count=2

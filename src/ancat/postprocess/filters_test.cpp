@@ -1,5 +1,6 @@
 #include "ancat/postprocess/filters.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -58,6 +59,23 @@ TEST(Butterworth, NoPhaseShiftAndConstantsPassUnchangedToTheEdges) {
     }
   const std::vector<double> constant(300, 117.5);
   for (double v : lowpass_zero_phase(constant, kRate, 20.0, 4)) EXPECT_NEAR(v, 117.5, 1e-9);
+}
+
+TEST(Butterworth, SymmetricPulseStaysSymmetric) {
+  // A Gaussian pulse centred in the record: zero-phase filtering keeps it symmetric about its
+  // centre (a causal filter would delay and skew it).
+  std::vector<double> x(1001);
+  for (int i = 0; i <= 1000; ++i)
+    x[static_cast<std::size_t>(i)] = std::exp(-0.5 * std::pow((i - 500) / 8.0, 2));
+  const std::vector<double> y = lowpass_zero_phase(x, kRate, 20.0, 4);
+  double worst = 0.0;
+  for (int k = 1; k <= 400; ++k)
+    worst = std::max(worst,
+                     std::abs(y[static_cast<std::size_t>(500 - k)] - y[static_cast<std::size_t>(500 + k)]));
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_EQ(std::max_element(y.begin(), y.end()) - y.begin(), 500);
+  const std::vector<double> causal = filter(butterworth_lowpass(4, 20.0, kRate), x);
+  EXPECT_GT(std::max_element(causal.begin(), causal.end()) - causal.begin(), 505);  // the causal pass delays
 }
 
 TEST(Butterworth, RejectsCutOffAboveNyquist) {
