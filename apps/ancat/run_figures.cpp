@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "ancat/postprocess/en50367.hpp"
 #include "ancat/postprocess/resample.hpp"
 #include "ancat/postprocess/statistics.hpp"
 
@@ -43,6 +44,15 @@ nlohmann::json filtered_statistics(const simulation::RunResult& r, const simulat
                                               {"contact_loss_percent", loss.percent},
                                               {"contact_losses", loss.count},
                                               {"longest_loss_s", loss.longest_s}};
+    if (cutoff == 20.0) {
+      const postprocess::En50367Flags flags = postprocess::en50367_flags(s, run.speed_kmh);
+      stats["en50367"] = {
+          {"mean_target_N", flags.mean_target_N},
+          {"mean_within_target", flags.mean_within_target},
+          {"max_within_350N", flags.max_within_limit},
+          {"stat_min_positive", flags.stat_min_positive},
+          {"reference", "EN 50367 (AC): Fm <= 0.00097 v^2 + 70 N, max <= 350 N, Fm - 3 sigma > 0 (tag G)"}};
+    }
   }
   return stats;
 }

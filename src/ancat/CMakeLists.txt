@@ -4,7 +4,7 @@ ancat_module(linalg
   SOURCES linalg/sparse_matrix.cpp linalg/linear_solver.cpp linalg/banded_solvers.cpp linalg/sparse_solvers.cpp
   DEPENDS ancat::core ${LAPACK_LIBRARIES})
 ancat_module(postprocess SOURCES postprocess/filters.cpp postprocess/statistics.cpp postprocess/resample.cpp
-  postprocess/en50318_reference.cpp
+  postprocess/en50318_reference.cpp postprocess/en50367.cpp
   DEPENDS ancat::core)
 ancat_module(model SOURCES model/wire_spec.cpp model/catenary_spec.cpp DEPENDS ancat::core)
 ancat_module(elements SOURCES elements/ancf_beam.cpp elements/axial_bar.cpp DEPENDS ancat::core)

@@ -71,6 +71,7 @@ expect_text run "$work/out" "en50318-2002"
 expect_text run "$work/run/summary.json" '"real_time_factor"'
 expect_text run "$work/run/summary.json" '"20Hz"'
 expect_text run "$work/run/summary.json" '"std_5_20Hz_N"'
+expect_text run "$work/run/summary.json" '"mean_within_target"'
 expect_text run "$work/out" "0-20 Hz"
 expect_text run "$work/run/series.csv" "t_s,x_m_0,contact_force_N_0,slack_droppers"
 if /usr/bin/python3 -c "import h5py" 2>/dev/null; then

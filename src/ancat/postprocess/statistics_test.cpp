@@ -73,3 +73,29 @@ TEST(Resample, LinearDataIsReproducedOnTheUniformGrid) {
 
 }  // namespace
 }  // namespace ancat::postprocess
+
+#include "ancat/postprocess/en50367.hpp"
+
+namespace ancat::postprocess {
+namespace {
+
+TEST(En50367, FlagsCompareAgainstTheTargetCurveAndLimits) {
+  ForceStatistics s;
+  s.mean_N = 150.0;
+  s.max_N = 340.0;
+  s.stat_min_N = 5.0;
+  const En50367Flags at300 = en50367_flags(s, 300.0);  // target 0.00097·300² + 70 = 157.3 N
+  EXPECT_NEAR(at300.mean_target_N, 157.3, 1e-9);
+  EXPECT_TRUE(at300.mean_within_target);
+  EXPECT_TRUE(at300.max_within_limit);
+  EXPECT_TRUE(at300.stat_min_positive);
+  const En50367Flags at250 = en50367_flags(s, 250.0);  // target 130.6 N
+  EXPECT_FALSE(at250.mean_within_target);
+  s.max_N = 351.0;
+  s.stat_min_N = -1.0;
+  EXPECT_FALSE(en50367_flags(s, 300.0).max_within_limit);
+  EXPECT_FALSE(en50367_flags(s, 300.0).stat_min_positive);
+}
+
+}  // namespace
+}  // namespace ancat::postprocess
