@@ -35,14 +35,7 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     factorized_h_ = h;
     report.refactorized = true;
   }
-  // Terms at t_n: αm·M·a₀ + αf·(C·v₀ + f(q₀, t₀)).
-  problem.mass_times(state.a, previous_part_);
-  previous_part_ *= am;
-  if (af != 0.0) {
-    problem.damping_times(state.v, work_);
-    problem.force(state.t, state.q, force_);
-    previous_part_ += af * (work_ + force_);
-  }
+  bool previous_known = false;  // αm·M·a₀ + αf·(C·v₀ + f(q₀, t₀)), when the problem has no fused residual
   // Predictor: a₁ = a₀ (constant acceleration), q₁ and v₁ from the Newmark formulas.
   next.t = state.t + h;
   const VectorX q_base = state.q + h * state.v + (h * h * (0.5 - beta)) * state.a;
@@ -51,8 +44,14 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
   next.q = q_base + (beta * h * h) * next.a;
   next.v = v_base + (gamma * h) * next.a;
   for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
-    problem.residual_terms(next.t, next.q, next.a, next.v, 1.0 - am, 1.0 - af, 1.0 - af, residual_);
-    residual_ += previous_part_;
+    if (!problem.step_residual(state, next, am, af, residual_)) {
+      if (!previous_known) {
+        problem.residual_terms(state.t, state.q, state.a, state.v, am, af, af, previous_part_);
+        previous_known = true;
+      }
+      problem.residual_terms(next.t, next.q, next.a, next.v, 1.0 - am, 1.0 - af, 1.0 - af, residual_);
+      residual_ += previous_part_;
+    }
     problem.constrain(residual_);
     problem.solve(-residual_, correction_);
     problem.constrain(correction_);
@@ -62,7 +61,7 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     report.iterations = iteration;
     const double change = correction_.cwiseAbs().maxCoeff();
     if (!std::isfinite(change)) return report;
-    if (change <= options_.tolerance) {
+    if (change <= options_.tolerance || problem.correction_exact(next.t, next.q)) {
       report.converged = true;
       break;
     }

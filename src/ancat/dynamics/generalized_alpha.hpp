@@ -31,14 +31,6 @@ struct AlphaParameters {
   static AlphaParameters generalized_alpha(double rho_infinity);
 };
 
-/// State of a second-order system.
-struct State {
-  double t = 0.0;  ///< time (s)
-  VectorX q;       ///< positions
-  VectorX v;       ///< velocities
-  VectorX a;       ///< accelerations
-};
-
 /// Settings of the step solver.
 struct StepOptions {
   double tolerance = 1e-7;  ///< ‖Δq‖∞ (m) ending the Newton iteration (k_s·1e-7 m = 5 mN)
@@ -72,7 +64,7 @@ class GeneralizedAlpha {
   AlphaParameters parameters_;
   StepOptions options_;
   double factorized_h_ = 0.0;
-  VectorX previous_part_, work_, force_, residual_, correction_;
+  VectorX previous_part_, residual_, correction_;
 };
 
 }  // namespace ancat::dynamics

@@ -9,6 +9,14 @@
 
 namespace ancat::dynamics {
 
+/// State of a second-order system.
+struct State {
+  double t = 0.0;  ///< time (s)
+  VectorX q;       ///< positions
+  VectorX v;       ///< velocities
+  VectorX a;       ///< accelerations
+};
+
 /// A second-order system in time.
 class SecondOrderProblem {
  public:
@@ -40,6 +48,24 @@ class SecondOrderProblem {
   virtual void solve(const VectorX& r, VectorX& dx) const = 0;
   /// Zeroes the entries of constrained DOFs (fixed supports).
   virtual void constrain(VectorX& x) const = 0;
+
+  /// Optional fused residual of the family's step equation between s0 and s1 in one pass:
+  ///   out = M·(αm·a₀ + (1−αm)·a₁) + αf·(C·v₀ + f(q₀, t₀)) + (1−αf)·(C·v₁ + f(q₁, t₁)).
+  /// Returns false if the problem does not provide it (the integrator then composes
+  /// residual_terms, keeping the t₀ part between iterations).
+  virtual bool step_residual(const State& s0, const State& s1, double alpha_m, double alpha_f,
+                             VectorX& out) {
+    (void)s0, (void)s1, (void)alpha_m, (void)alpha_f, (void)out;
+    return false;
+  }
+  /// True when the matrix and corrections used by the last solve() are the exact Jacobian of the
+  /// residual all along the way from the point where it was last evaluated to (t, q): a
+  /// piecewise-linear problem whose pieces (slack droppers, contact) did not change. The last
+  /// Newton correction then solved the step equation exactly and the step is converged.
+  virtual bool correction_exact(double t, const VectorX& q) const {
+    (void)t, (void)q;
+    return false;
+  }
 };
 
 }  // namespace ancat::dynamics

@@ -29,19 +29,32 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
     panto_damping_.push_back(p.spec.damping_matrix());
   }
   panto_lu_.resize(pantographs_.size());
-  coupling_.resize(pantographs_.size());
+  head_columns_.resize(pantographs_.size());
+  contact_point_.resize(pantographs_.size());
+  in_contact_.assign(pantographs_.size(), 0);
+  const std::vector<char>& fixed = system.fixed_mask();
+  for (Index col = 0; col < catenary_size_; ++col) {
+    if (!fixed[static_cast<std::size_t>(col)]) continue;
+    for (int k = mass_.outerIndexPtr()[col]; k < mass_.outerIndexPtr()[col + 1]; ++k)
+      if (mass_.innerIndexPtr()[k] == col) fixed_diagonal_.push_back(k);
+  }
   if (formulation_ == Formulation::linearised) {
-    linalg::SparseMatrix droppers;
-    system.combined_matrix(q_static_, 1.0, 0.0, wire_stiffness_);
-    system.cable_tangent(q_static_, droppers);
-    // Same pattern: subtract the droppers' values in place; eliminated DOFs carry no stiffness.
-    for (Index k = 0; k < wire_stiffness_.nonZeros(); ++k)
-      wire_stiffness_.valuePtr()[k] -= droppers.valuePtr()[k];
-    for (Index col = 0; col < wire_stiffness_.outerSize(); ++col)
-      for (linalg::SparseMatrix::InnerIterator it(wire_stiffness_, col); it; ++it)
-        if (system.fixed_mask()[static_cast<std::size_t>(col)]) it.valueRef() = 0.0;
-    system.residual(q_static_, 1.0, linear_offset_);
-    system.add_cable_forces(q_static_, -1.0, linear_offset_);
+    linalg::SparseMatrix cables;
+    system.combined_matrix(q_static_, 1.0, 0.0, linear_stiffness_);
+    system.cable_tangent(q_static_, cables);
+    // Same pattern: replace the droppers' full tangent by their taut axial stiffness.
+    for (Index k = 0; k < linear_stiffness_.nonZeros(); ++k)
+      linear_stiffness_.valuePtr()[k] -= cables.valuePtr()[k];
+    droppers_ = std::make_unique<LinearDroppers>(system, q_static_);
+    droppers_->add_taut_stiffness(linear_stiffness_);
+    for (Index col = 0; col < linear_stiffness_.outerSize(); ++col)
+      for (linalg::SparseMatrix::InnerIterator it(linear_stiffness_, col); it; ++it)
+        if (fixed[static_cast<std::size_t>(col)]) it.valueRef() = 0.0;
+    if (linear_stiffness_.nonZeros() != mass_.nonZeros())
+      throw std::logic_error("InteractionProblem: linear stiffness off the system's pattern");
+    system.residual(q_static_, 1.0, static_residual_);
+    slack_.assign(droppers_->size(), 0);
+    dropper_columns_.resize(droppers_->size());
   }
   solver_ = linalg::make_linear_solver(linalg::SolverKind::automatic,
                                        linalg::MatrixSymmetry::symmetric_positive_definite);
@@ -65,8 +78,8 @@ void InteractionProblem::force(double t, const VectorX& q, VectorX& f) {
   if (formulation_ == Formulation::nonlinear) {
     system_.residual(catenary_q_, 1.0, catenary_f_);
   } else {
-    catenary_f_ = wire_stiffness_ * (catenary_q_ - q_static_) + linear_offset_;
-    system_.add_cable_forces(catenary_q_, 1.0, catenary_f_);
+    catenary_f_ = linear_stiffness_ * (catenary_q_ - q_static_) + static_residual_;
+    droppers_->add_slack_corrections(catenary_q_, 1.0, catenary_f_, slack_);
   }
   f.resize(size_);
   f.head(catenary_size_) = catenary_f_;
@@ -84,10 +97,8 @@ void InteractionProblem::add_pantograph_and_contact_forces(double t, const Vecto
     const contact::WirePoint point = wire_.locate(contact_x(p, t));
     const double delta = head_height(p, q) - wire_.height(point, q);
     const double fc = contact::penalty_force(pantographs_[p].spec.contact_stiffness_N_per_m, delta);
-    Coupling& coupling = coupling_[p];
-    if (coupling.point.beam != point.beam || coupling.point.xi != point.xi) coupling.valid = false;
-    coupling.point = point;
-    coupling.active = fc > 0.0;
+    contact_point_[p] = point;
+    in_contact_[p] = fc > 0.0;
     if (fc == 0.0) continue;
     // The contact force pushes the wire up (an external load on it) and the head down.
     for (std::size_t i = 0; i < 4; ++i)
@@ -97,33 +108,49 @@ void InteractionProblem::add_pantograph_and_contact_forces(double t, const Vecto
   }
 }
 
+namespace {
+
+/// out += M·a + C·v (+ K·d when k is given): one pass over the shared pattern.
+void fused_pass(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
+                const linalg::SparseMatrix* stiffness, const VectorX& a, const VectorX& v, const VectorX& d,
+                Index size, VectorX& out) {
+  const int* outer = mass.outerIndexPtr();
+  const int* inner = mass.innerIndexPtr();
+  const double* m = mass.valuePtr();
+  const double* c = damping.valuePtr();
+  double* o = out.data();
+  if (stiffness == nullptr) {
+    for (Index col = 0; col < size; ++col) {
+      const double ac = a(col), vc = v(col);
+      for (int idx = outer[col]; idx < outer[col + 1]; ++idx) o[inner[idx]] += m[idx] * ac + c[idx] * vc;
+    }
+    return;
+  }
+  const double* k = stiffness->valuePtr();
+  for (Index col = 0; col < size; ++col) {
+    const double ac = a(col), vc = v(col), dc = d(col);
+    for (int idx = outer[col]; idx < outer[col + 1]; ++idx)
+      o[inner[idx]] += m[idx] * ac + c[idx] * vc + k[idx] * dc;
+  }
+}
+
+}  // namespace
+
 void InteractionProblem::residual_terms(double t, const VectorX& q, const VectorX& a, const VectorX& v,
                                         double c_a, double c_v, double c_f, VectorX& out) {
   out.setZero(size_);
-  const bool linear = formulation_ == Formulation::linearised;
-  if (linear) {
-    catenary_q_ = q.head(catenary_size_) - q_static_;
-    out.head(catenary_size_) = c_f * linear_offset_;
+  blend_a_ = c_a * a.head(catenary_size_);
+  blend_v_ = c_v * v.head(catenary_size_);
+  catenary_q_ = q.head(catenary_size_);
+  if (formulation_ == Formulation::linearised) {
+    out.head(catenary_size_) = c_f * static_residual_;
+    blend_q_ = c_f * (catenary_q_ - q_static_);
+    fused_pass(mass_, damping_, &linear_stiffness_, blend_a_, blend_v_, blend_q_, catenary_size_, out);
+    droppers_->add_slack_corrections(catenary_q_, c_f, out, slack_);
   } else {
-    catenary_q_ = q.head(catenary_size_);
     system_.residual(catenary_q_, 1.0, catenary_f_);
     out.head(catenary_size_) = c_f * catenary_f_;
-  }
-  // Fused pass: M, C and (linearised) the wire stiffness share the system's pattern.
-  const int* outer = mass_.outerIndexPtr();
-  const int* inner = mass_.innerIndexPtr();
-  const double* m = mass_.valuePtr();
-  const double* c = damping_.valuePtr();
-  const double* k = linear ? wire_stiffness_.valuePtr() : nullptr;
-  double* o = out.data();
-  for (Index col = 0; col < catenary_size_; ++col) {
-    const double ac = c_a * a(col), vc = c_v * v(col), dc = linear ? c_f * catenary_q_(col) : 0.0;
-    for (int idx = outer[col]; idx < outer[col + 1]; ++idx)
-      o[inner[idx]] += m[idx] * ac + c[idx] * vc + (linear ? k[idx] * dc : 0.0);
-  }
-  if (linear) {
-    catenary_q_ = q.head(catenary_size_);
-    system_.add_cable_forces(catenary_q_, c_f, out);
+    fused_pass(mass_, damping_, nullptr, blend_a_, blend_v_, blend_q_, catenary_size_, out);
   }
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
     const int n = pantographs_[p].spec.size();
@@ -133,6 +160,42 @@ void InteractionProblem::residual_terms(double t, const VectorX& q, const Vector
   }
   add_pantograph_and_contact_forces(t, q, c_f, out);
   constrain(out);
+}
+
+bool InteractionProblem::step_residual(const dynamics::State& s0, const dynamics::State& s1, double alpha_m,
+                                       double alpha_f, VectorX& out) {
+  if (formulation_ != Formulation::linearised) return false;
+  // Linear parts with blended vectors in one pass; the pieces (droppers, contact) at both ends.
+  blend_a_ = alpha_m * s0.a + (1.0 - alpha_m) * s1.a;
+  blend_v_ = alpha_f * s0.v + (1.0 - alpha_f) * s1.v;
+  blend_q_ = alpha_f * s0.q.head(catenary_size_) + (1.0 - alpha_f) * s1.q.head(catenary_size_) - q_static_;
+  out.setZero(size_);
+  out.head(catenary_size_) = static_residual_;
+  fused_pass(mass_, damping_, &linear_stiffness_, blend_a_, blend_v_, blend_q_, catenary_size_, out);
+  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
+    const int n = pantographs_[p].spec.size();
+    const Index offset = offsets_[p];
+    out.segment(offset, n) +=
+        panto_mass_[p] * blend_a_.segment(offset, n) + panto_damping_[p] * blend_v_.segment(offset, n);
+  }
+  if (alpha_f != 0.0) {  // the t₀ pieces first: the t₁ ones set the state the solve uses
+    std::vector<char> slack_at_start;
+    droppers_->add_slack_corrections(s0.q, alpha_f, out, slack_at_start);
+    add_pantograph_and_contact_forces(s0.t, s0.q, alpha_f, out);
+  }
+  droppers_->add_slack_corrections(s1.q, 1.0 - alpha_f, out, slack_);
+  add_pantograph_and_contact_forces(s1.t, s1.q, 1.0 - alpha_f, out);
+  constrain(out);
+  return true;
+}
+
+bool InteractionProblem::correction_exact(double t, const VectorX& q) const {
+  if (formulation_ != Formulation::linearised) return false;
+  for (std::size_t p = 0; p < pantographs_.size(); ++p)
+    if ((penetration(p, t, q) > 0.0) != static_cast<bool>(in_contact_[p])) return false;
+  for (std::size_t d = 0; d < droppers_->size(); ++d)
+    if (droppers_->slack(d, q) != static_cast<bool>(slack_[d])) return false;
+  return true;
 }
 
 void InteractionProblem::mass_times(const VectorX& x, VectorX& out) const {
@@ -150,78 +213,6 @@ void InteractionProblem::damping_times(const VectorX& x, VectorX& out) const {
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
     const int n = pantographs_[p].spec.size();
     out.segment(offsets_[p], n) = panto_damping_[p] * x.segment(offsets_[p], n);
-  }
-}
-
-bool InteractionProblem::factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) {
-  catenary_q_ = formulation_ == Formulation::nonlinear ? VectorX(q.head(catenary_size_)) : q_static_;
-  system_.combined_matrix(catenary_q_, c_K, c_M, matrix_);
-  if (damping_.nonZeros() == matrix_.nonZeros()) {
-    double* values = matrix_.valuePtr();
-    const double* c = damping_.valuePtr();
-    for (Index k = 0; k < matrix_.nonZeros(); ++k) values[k] += c_C * c[k];
-  } else {
-    matrix_ += c_C * damping_;
-  }
-  if (!analyzed_) {
-    solver_->analyze(matrix_);
-    analyzed_ = true;
-  }
-  if (solver_->factorize(matrix_) != linalg::SolverStatus::success) return false;
-  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
-    panto_lu_[p].compute(c_K * panto_stiffness_[p] + c_C * panto_damping_[p] + c_M * panto_mass_[p]);
-    coupling_[p].valid = false;
-  }
-  stiffness_factor_ = c_K;
-  (void)t;
-  return true;
-}
-
-void InteractionProblem::solve(const VectorX& r, VectorX& dx) const {
-  solve_blocks(r, dx);
-  // Woodbury: (A₀ + U·D·Uᵀ)⁻¹r = y − Z·(D⁻¹ + UᵀZ)⁻¹·Uᵀy, y = A₀⁻¹r, Z = A₀⁻¹U, D = c_K·k_s·I.
-  std::vector<std::size_t> active;
-  for (std::size_t p = 0; p < coupling_.size(); ++p)
-    if (coupling_[p].active) active.push_back(p);
-  if (active.empty()) return;
-  const auto m = static_cast<Index>(active.size());
-  auto u_dot = [&](std::size_t p, const VectorX& x) {
-    const Coupling& c = coupling_[p];
-    double value = -x(offsets_[p]);
-    for (std::size_t i = 0; i < 4; ++i) value += c.point.shape[i] * x(c.point.z_dofs[i]);
-    return value;
-  };
-  for (std::size_t p : active) {
-    Coupling& c = coupling_[p];
-    if (c.valid) continue;
-    VectorX u = VectorX::Zero(size_);
-    for (std::size_t i = 0; i < 4; ++i) u(c.point.z_dofs[i]) = c.point.shape[i];
-    u(offsets_[p]) = -1.0;
-    constrain(u);
-    solve_blocks(u, c.z);
-    c.valid = true;
-  }
-  Eigen::MatrixXd capacitance(m, m);
-  Eigen::VectorXd projected(m);
-  for (Index i = 0; i < m; ++i) {
-    const std::size_t p = active[static_cast<std::size_t>(i)];
-    projected(i) = u_dot(p, dx);
-    for (Index j = 0; j < m; ++j)
-      capacitance(i, j) = u_dot(p, coupling_[active[static_cast<std::size_t>(j)]].z);
-    capacitance(i, i) += 1.0 / (stiffness_factor_ * pantographs_[p].spec.contact_stiffness_N_per_m);
-  }
-  const Eigen::VectorXd weights = capacitance.partialPivLu().solve(projected);
-  for (Index i = 0; i < m; ++i) dx -= weights(i) * coupling_[active[static_cast<std::size_t>(i)]].z;
-}
-
-void InteractionProblem::solve_blocks(const VectorX& r, VectorX& dx) const {
-  dx.resize(size_);
-  VectorX head;
-  solver_->solve(r.head(catenary_size_), head);
-  dx.head(catenary_size_) = head;
-  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
-    const int n = pantographs_[p].spec.size();
-    dx.segment(offsets_[p], n) = panto_lu_[p].solve(r.segment(offsets_[p], n));
   }
 }
 

@@ -2,11 +2,13 @@
 /// \file
 /// Catenary + pantographs + moving penalty contact as one second-order system for the
 /// integrator. Unknowns: the catenary DOFs, then each pantograph's mass displacements (from its
-/// unloaded reference). The iteration matrix is block diagonal — the banded catenary matrix and a
-/// small dense block per pantograph; the contact coupling (k_s ≈ 5e4 N/m against inertia terms of
-/// 1e8–1e9 N/m) is left to the modified-Newton iteration (methods.md §3.2).
+/// unloaded reference). The iteration matrix A₀ is block diagonal — the banded catenary matrix and
+/// a small dense block per pantograph. The contact springs (and, in the linearised formulation,
+/// the slack droppers) are rank-one changes of it, applied in the solve by the Woodbury identity
+/// with the columns A₀⁻¹·e_j cached per factorisation (methods.md §3.2).
 
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -15,7 +17,9 @@
 #include "ancat/contact/contact_wire.hpp"
 #include "ancat/dynamics/second_order_problem.hpp"
 #include "ancat/linalg/linear_solver.hpp"
+#include "ancat/linalg/windowed_vector.hpp"
 #include "ancat/pantograph/pantograph.hpp"
+#include "ancat/simulation/linear_droppers.hpp"
 
 namespace ancat::simulation {
 
@@ -23,7 +27,8 @@ namespace ancat::simulation {
 enum class Formulation {
   nonlinear,   ///< full nonlinear ANCF model (the reference, as in the seed paper)
   linearised,  ///< wires, steady arms and supports linear about the shape-found state; droppers
-               ///< (slack) and contact stay nonlinear (the fast path, methods.md §3.2)
+               ///< piecewise linear (slack) and contact nonlinear: a step is one linear solve
+               ///< unless a dropper or contact changes state in it (the fast path, methods.md §3.2)
 };
 
 /// A pantograph on the train.
@@ -52,6 +57,9 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   bool factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) override;
   void solve(const VectorX& r, VectorX& dx) const override;
   void constrain(VectorX& x) const override;
+  bool step_residual(const dynamics::State& s0, const dynamics::State& s1, double alpha_m, double alpha_f,
+                     VectorX& out) override;
+  bool correction_exact(double t, const VectorX& q) const override;
 
   /// Track position of pantograph p at time t (m).
   double contact_x(std::size_t p, double t) const { return pantographs_[p].start_x_m + speed_ * t; }
@@ -69,6 +77,19 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   const std::vector<PantographOnTrack>& pantographs() const { return pantographs_; }
 
  private:
+  /// Rank-one change d·u·uᵀ of the iteration matrix, with z = A₀⁻¹u as a sum of cached columns.
+  struct RankOne {
+    std::vector<std::pair<Index, double>> u;                     // nonzeros of u
+    double d = 0.0;                                              // weight (N/m, times c_K)
+    std::vector<std::pair<const linalg::WindowedVector*, double>> z;  // z = Σ c·column
+  };
+  void add_pantograph_and_contact_forces(double t, const VectorX& q, double factor, VectorX& f);
+  void add_pantograph_inertia(const VectorX& a, const VectorX& v, VectorX& out) const;
+  void solve_blocks(const VectorX& r, VectorX& dx) const;
+  const linalg::WindowedVector& dof_column(Index dof) const;
+  const linalg::WindowedVector& dropper_column(std::size_t d) const;
+  std::vector<RankOne> active_changes() const;
+
   const assembly::System& system_;
   const contact::ContactWire& wire_;
   std::vector<PantographOnTrack> pantographs_;
@@ -80,27 +101,30 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   std::vector<Eigen::MatrixXd> panto_mass_, panto_stiffness_, panto_damping_;
   std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> panto_lu_;
   std::vector<Index> offsets_;
-  // Contact coupling for the solve, cached by force(): the rank-one term c_K·k_s·u·uᵀ of each
-  // pantograph in contact (u = S(ξ) on the wire's z DOFs, −1 on the head) enters the solve by the
-  // Woodbury identity, with z = A₀⁻¹u recomputed when the contact point moves.
-  void solve_blocks(const VectorX& r, VectorX& dx) const;
-  void add_pantograph_and_contact_forces(double t, const VectorX& q, double factor, VectorX& f);
-  struct Coupling {
-    contact::WirePoint point;
-    bool active = false;
-    bool valid = false;  // z matches point and the current factorisation
-    VectorX z;
-  };
-  mutable std::vector<Coupling> coupling_;
+  // State of the pieces at the last residual evaluation (they select the rank-one changes).
+  std::vector<contact::WirePoint> contact_point_;
+  std::vector<char> in_contact_;
+  std::vector<char> slack_;
   double stiffness_factor_ = 1.0;
+  // Columns A₀⁻¹·e_j and A₀⁻¹·b_d of the current factorisation, and the pantograph blocks' A_p⁻¹·e_head.
+  struct CachedColumn {
+    linalg::WindowedVector column;
+    long used = 0;
+  };
+  mutable std::unordered_map<Index, CachedColumn> dof_columns_;
+  mutable std::vector<std::unique_ptr<linalg::WindowedVector>> dropper_columns_;
+  std::vector<linalg::WindowedVector> head_columns_;
+  mutable long solves_ = 0;
   double speed_;
   Formulation formulation_;
-  VectorX q_static_;                     // linearisation point
-  linalg::SparseMatrix wire_stiffness_;  // K(q_s) without the droppers
-  VectorX linear_offset_;                // R(q_s) − f_droppers(q_s)
+  VectorX q_static_;                        // linearisation point
+  linalg::SparseMatrix linear_stiffness_;   // K(q_s) with the droppers' taut axial stiffness only
+  VectorX static_residual_;                 // R(q_s)
+  std::unique_ptr<LinearDroppers> droppers_;
+  std::vector<Index> fixed_diagonal_;       // value index of each fixed DOF's diagonal
   Index catenary_size_;
   Index size_;
-  VectorX catenary_q_, catenary_f_;
+  VectorX catenary_q_, catenary_f_, blend_a_, blend_v_, blend_q_;
 };
 
 }  // namespace ancat::simulation

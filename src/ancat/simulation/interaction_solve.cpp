@@ -1,0 +1,153 @@
+// The iteration matrix of InteractionProblem: factorisation, the block solve and the rank-one
+// changes (contact springs, slack droppers) by the Woodbury identity.
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "ancat/simulation/interaction_problem.hpp"
+
+namespace ancat::simulation {
+
+namespace {
+constexpr std::size_t max_cached_columns = 48;  // A₀⁻¹·e_j kept for the DOFs under the pantographs
+}
+
+bool InteractionProblem::factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) {
+  (void)t;
+  if (formulation_ == Formulation::nonlinear) {
+    catenary_q_ = q.head(catenary_size_);
+    system_.combined_matrix(catenary_q_, c_K, c_M, matrix_);
+  } else {
+    // c_K·K_lin + c_M·M on the shared pattern; fixed DOFs keep a unit diagonal.
+    if (matrix_.nonZeros() != mass_.nonZeros()) matrix_ = mass_;
+    const double* k = linear_stiffness_.valuePtr();
+    const double* m = mass_.valuePtr();
+    double* values = matrix_.valuePtr();
+    for (Index i = 0; i < matrix_.nonZeros(); ++i) values[i] = c_K * k[i] + c_M * m[i];
+    for (Index i : fixed_diagonal_) values[i] = 1.0;
+  }
+  if (damping_.nonZeros() != matrix_.nonZeros())
+    throw std::logic_error("InteractionProblem: damping off the system's pattern");
+  double* values = matrix_.valuePtr();
+  const double* c = damping_.valuePtr();
+  for (Index k = 0; k < matrix_.nonZeros(); ++k) values[k] += c_C * c[k];
+  if (!analyzed_) {
+    solver_->analyze(matrix_);
+    analyzed_ = true;
+  }
+  if (solver_->factorize(matrix_) != linalg::SolverStatus::success) return false;
+  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
+    panto_lu_[p].compute(c_K * panto_stiffness_[p] + c_C * panto_damping_[p] + c_M * panto_mass_[p]);
+    const int n = pantographs_[p].spec.size();
+    head_columns_[p].begin = offsets_[p];
+    head_columns_[p].values = panto_lu_[p].solve(Eigen::VectorXd::Unit(n, 0));
+  }
+  dof_columns_.clear();
+  for (auto& column : dropper_columns_) column.reset();
+  stiffness_factor_ = c_K;
+  return true;
+}
+
+void InteractionProblem::solve_blocks(const VectorX& r, VectorX& dx) const {
+  dx.resize(size_);
+  VectorX head;
+  solver_->solve(r.head(catenary_size_), head);
+  dx.head(catenary_size_) = head;
+  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
+    const int n = pantographs_[p].spec.size();
+    dx.segment(offsets_[p], n) = panto_lu_[p].solve(r.segment(offsets_[p], n));
+  }
+}
+
+const linalg::WindowedVector& InteractionProblem::dof_column(Index dof) const {
+  ++solves_;
+  auto found = dof_columns_.find(dof);
+  if (found != dof_columns_.end()) {
+    found->second.used = solves_;
+    return found->second.column;
+  }
+  if (dof_columns_.size() >= max_cached_columns) {  // drop the least recently used half
+    std::vector<long> stamps;
+    for (const auto& [key, entry] : dof_columns_) stamps.push_back(entry.used);
+    std::nth_element(stamps.begin(), stamps.begin() + static_cast<long>(stamps.size() / 2), stamps.end());
+    const long cut = stamps[stamps.size() / 2];
+    std::erase_if(dof_columns_, [cut](const auto& entry) { return entry.second.used < cut; });
+  }
+  VectorX unit = VectorX::Zero(size_), column;
+  unit(dof) = 1.0;
+  solve_blocks(unit, column);
+  CachedColumn& entry = dof_columns_[dof];
+  entry.column = linalg::WindowedVector::trimmed(column);
+  entry.used = solves_;
+  return entry.column;
+}
+
+const linalg::WindowedVector& InteractionProblem::dropper_column(std::size_t d) const {
+  std::unique_ptr<linalg::WindowedVector>& slot = dropper_columns_[d];
+  if (!slot) {
+    VectorX b = VectorX::Zero(size_), column;
+    for (const auto& [dof, value] : droppers_->direction(d)) b(dof) = value;
+    solve_blocks(b, column);
+    slot = std::make_unique<linalg::WindowedVector>(linalg::WindowedVector::trimmed(column));
+  }
+  return *slot;
+}
+
+std::vector<InteractionProblem::RankOne> InteractionProblem::active_changes() const {
+  std::vector<RankOne> changes;
+  const std::vector<char>& fixed = system_.fixed_mask();
+  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
+    if (!in_contact_[p]) continue;
+    // Contact spring c_K·k_s·u·uᵀ, u = S(ξ) on the wire's z DOFs and −1 on the head.
+    RankOne change;
+    change.d = stiffness_factor_ * pantographs_[p].spec.contact_stiffness_N_per_m;
+    const contact::WirePoint& point = contact_point_[p];
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (fixed[static_cast<std::size_t>(point.z_dofs[i])] || point.shape[i] == 0.0) continue;
+      change.u.emplace_back(point.z_dofs[i], point.shape[i]);
+      change.z.emplace_back(&dof_column(point.z_dofs[i]), point.shape[i]);
+    }
+    change.u.emplace_back(offsets_[p], -1.0);
+    change.z.emplace_back(&head_columns_[p], -1.0);
+    changes.push_back(std::move(change));
+  }
+  for (std::size_t d = 0; d < slack_.size(); ++d) {
+    if (!slack_[d]) continue;
+    // A slack dropper removes (1 − r)·EA/L0·b·bᵀ.
+    changes.push_back({droppers_->direction(d), stiffness_factor_ * droppers_->slack_stiffness_change(d),
+                       {{&dropper_column(d), 1.0}}});
+  }
+  return changes;
+}
+
+void InteractionProblem::solve(const VectorX& r, VectorX& dx) const {
+  solve_blocks(r, dx);
+  // Woodbury: (A₀ + U·D·Uᵀ)⁻¹r = y − Z·(D⁻¹ + UᵀZ)⁻¹·Uᵀy, y = A₀⁻¹r, Z = A₀⁻¹U.
+  const std::vector<RankOne> changes = active_changes();
+  if (changes.empty()) return;
+  const auto m = static_cast<Index>(changes.size());
+  auto z_at = [](const RankOne& change, Index i) {
+    double value = 0.0;
+    for (const auto& [column, c] : change.z) value += c * column->at(i);
+    return value;
+  };
+  Eigen::MatrixXd capacitance(m, m);
+  Eigen::VectorXd projected(m);
+  for (Index i = 0; i < m; ++i) {
+    const RankOne& row = changes[static_cast<std::size_t>(i)];
+    projected(i) = 0.0;
+    for (const auto& [dof, u] : row.u) projected(i) += u * dx(dof);
+    for (Index j = 0; j < m; ++j) {
+      double value = 0.0;
+      for (const auto& [dof, u] : row.u) value += u * z_at(changes[static_cast<std::size_t>(j)], dof);
+      capacitance(i, j) = value;
+    }
+    capacitance(i, i) += 1.0 / row.d;
+  }
+  const Eigen::VectorXd weights = capacitance.partialPivLu().solve(projected);
+  for (Index j = 0; j < m; ++j)
+    for (const auto& [column, c] : changes[static_cast<std::size_t>(j)].z)
+      column->add_scaled_to(-weights(j) * c, dx);
+}
+
+}  // namespace ancat::simulation
