@@ -8,6 +8,7 @@
 
 #include "ancat/linalg/banded_solvers.hpp"
 #include "ancat/linalg/linear_solver.hpp"
+#include "ancat/simulation/fused_matrices.hpp"
 #include "two_wire_line.hpp"
 
 namespace {
@@ -58,8 +59,37 @@ void BM_LineResidual(benchmark::State& state) {
 }
 BENCHMARK(BM_LineResidual)->Unit(benchmark::kMillisecond);
 
+// The linearised step residual's pass M·a + C·v + K·d: three Eigen products (arg 0), fused over
+// all entries (1), fused over the lower triangle (2).
+void BM_LineStepResidualPass(benchmark::State& state) {
+  LineFixture& f = line();
+  linalg::SparseMatrix mass, stiffness = f.system.pattern();
+  f.system.mass_matrix(mass);
+  f.system.combined_matrix(f.q, 1.0, 0.0, stiffness);
+  const linalg::SparseMatrix damping = 0.0125 * mass + 1e-4 * stiffness;
+  const Index n = f.system.dof_count();
+  const VectorX a = VectorX::LinSpaced(n, -1.0, 1.0), v = VectorX::LinSpaced(n, 2.0, 0.5),
+                d = VectorX::LinSpaced(n, 0.1, -0.3);
+  VectorX out = VectorX::Zero(n);
+  const simulation::FusedMatrices fused(mass, damping, &stiffness, state.range(0) == 2);
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      out.noalias() = mass * a;
+      out.noalias() += damping * v;
+      out.noalias() += stiffness * d;
+    } else {
+      out.setZero();
+      fused.multiply_add(a, v, d, out);
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetLabel(state.range(0) == 0 ? "three products" : fused.symmetric() ? "fused, lower" : "fused, all");
+}
+BENCHMARK(BM_LineStepResidualPass)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
 linalg::MatrixSymmetry symmetry_of(linalg::SolverKind kind) {
-  return (kind == linalg::SolverKind::banded_cholesky || kind == linalg::SolverKind::sparse_ldlt)
+  return (kind == linalg::SolverKind::banded_cholesky || kind == linalg::SolverKind::skyline_cholesky ||
+          kind == linalg::SolverKind::sparse_ldlt)
              ? linalg::MatrixSymmetry::symmetric_positive_definite
              : linalg::MatrixSymmetry::general;
 }
@@ -77,6 +107,7 @@ void BM_LineFactorize(benchmark::State& state) {
 }
 BENCHMARK(BM_LineFactorize)
     ->Arg(static_cast<int>(linalg::SolverKind::banded_cholesky))
+    ->Arg(static_cast<int>(linalg::SolverKind::skyline_cholesky))
     ->Arg(static_cast<int>(linalg::SolverKind::banded_lu))
     ->Arg(static_cast<int>(linalg::SolverKind::sparse_ldlt))
     ->Arg(static_cast<int>(linalg::SolverKind::sparse_lu))
@@ -98,6 +129,7 @@ void BM_LineSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_LineSolve)
     ->Arg(static_cast<int>(linalg::SolverKind::banded_cholesky))
+    ->Arg(static_cast<int>(linalg::SolverKind::skyline_cholesky))
     ->Arg(static_cast<int>(linalg::SolverKind::banded_lu))
     ->Arg(static_cast<int>(linalg::SolverKind::sparse_ldlt))
     ->Arg(static_cast<int>(linalg::SolverKind::sparse_lu))
@@ -113,6 +145,7 @@ void BM_LineAnalyze(benchmark::State& state) {
 }
 BENCHMARK(BM_LineAnalyze)
     ->Arg(static_cast<int>(linalg::SolverKind::banded_cholesky))
+    ->Arg(static_cast<int>(linalg::SolverKind::skyline_cholesky))
     ->Arg(static_cast<int>(linalg::SolverKind::sparse_ldlt))
     ->Arg(static_cast<int>(linalg::SolverKind::sparse_lu))
     ->Unit(benchmark::kMillisecond);

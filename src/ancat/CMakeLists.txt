@@ -2,7 +2,7 @@
 ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp DEPENDS Eigen3::Eigen)
 ancat_module(linalg
   SOURCES linalg/sparse_matrix.cpp linalg/linear_solver.cpp linalg/banded_solvers.cpp linalg/sparse_solvers.cpp
-    linalg/windowed_vector.cpp
+    linalg/skyline_cholesky.cpp linalg/windowed_vector.cpp
   DEPENDS ancat::core ${LAPACK_LIBRARIES})
 ancat_module(postprocess SOURCES postprocess/filters.cpp postprocess/statistics.cpp postprocess/resample.cpp
   postprocess/en50318_reference.cpp postprocess/en50367.cpp
@@ -20,7 +20,8 @@ ancat_module(contact SOURCES contact/contact_wire.cpp DEPENDS ancat::assembly)
 ancat_module(damping SOURCES damping/rayleigh.cpp DEPENDS ancat::assembly)
 ancat_module(dynamics SOURCES dynamics/generalized_alpha.cpp dynamics/event_location.cpp DEPENDS ancat::core)
 ancat_module(simulation
-  SOURCES simulation/shaped_catenary.cpp simulation/linear_droppers.cpp simulation/interaction_problem.cpp
+  SOURCES simulation/shaped_catenary.cpp simulation/linear_droppers.cpp simulation/fused_matrices.cpp
+    simulation/interaction_problem.cpp
     simulation/interaction_solve.cpp simulation/interaction_run.cpp
   DEPENDS ancat::statics ancat::pantograph ancat::contact ancat::damping ancat::dynamics fmt::fmt)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLATE)

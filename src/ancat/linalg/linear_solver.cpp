@@ -2,6 +2,7 @@
 
 #include "ancat/core/error.hpp"
 #include "ancat/linalg/banded_solvers.hpp"
+#include "ancat/linalg/skyline_cholesky.hpp"
 #include "ancat/linalg/sparse_solvers.hpp"
 
 namespace ancat::linalg {
@@ -26,6 +27,8 @@ std::string_view to_string(SolverKind kind) {
   switch (kind) {
     case SolverKind::banded_cholesky:
       return "banded_cholesky";
+    case SolverKind::skyline_cholesky:
+      return "skyline_cholesky";
     case SolverKind::banded_lu:
       return "banded_lu";
     case SolverKind::sparse_ldlt:
@@ -43,11 +46,13 @@ std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, MatrixSymmetry
   if (kind == SolverKind::automatic)
     // Benchmark result (docs/adr/0003-linear-solvers.md): banded factorisation wins on
     // along-track numbered catenary matrices for both symmetric and general matrices.
-    kind = symmetric ? SolverKind::banded_cholesky : SolverKind::banded_lu;
+    kind = symmetric ? SolverKind::skyline_cholesky : SolverKind::banded_lu;
   ANCAT_ASSERT(symmetric || kind == SolverKind::banded_lu || kind == SolverKind::sparse_lu);
   switch (kind) {
     case SolverKind::banded_cholesky:
       return std::make_unique<BandedCholeskySolver>();
+    case SolverKind::skyline_cholesky:
+      return std::make_unique<SkylineCholeskySolver>();
     case SolverKind::banded_lu:
       return std::make_unique<BandedLuSolver>();
     case SolverKind::sparse_ldlt:

@@ -32,7 +32,8 @@ enum class MatrixSymmetry {
 
 /// Available factorisations.
 enum class SolverKind {
-  banded_cholesky,  ///< LAPACK dpbtrf/dpbtrs on band storage (SPD only)
+  banded_cholesky,   ///< LAPACK dpbtrf/dpbtrs on band storage (SPD only)
+  skyline_cholesky,  ///< own envelope Cholesky (SPD only)
   banded_lu,        ///< LAPACK dgbtrf/dgbtrs with partial pivoting (general)
   sparse_ldlt,      ///< Eigen SimplicialLDLT with AMD ordering (symmetric)
   sparse_lu,        ///< Eigen SparseLU with COLAMD ordering (general)

@@ -2,9 +2,11 @@
 
 #include <random>
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include "ancat/linalg/banded_solvers.hpp"
+#include "ancat/linalg/skyline_cholesky.hpp"
 
 namespace ancat::linalg {
 namespace {
@@ -57,12 +59,41 @@ TEST_P(LinearSolverTest, SolvesToRoundOffAndRefactorises) {
 INSTANTIATE_TEST_SUITE_P(
     Kinds, LinearSolverTest,
     ::testing::Values(Case{SolverKind::banded_cholesky, MatrixSymmetry::symmetric_positive_definite},
+                      Case{SolverKind::skyline_cholesky, MatrixSymmetry::symmetric_positive_definite},
                       Case{SolverKind::sparse_ldlt, MatrixSymmetry::symmetric_positive_definite},
                       Case{SolverKind::banded_lu, MatrixSymmetry::symmetric_positive_definite},
                       Case{SolverKind::banded_lu, MatrixSymmetry::general},
                       Case{SolverKind::sparse_lu, MatrixSymmetry::general},
                       Case{SolverKind::automatic, MatrixSymmetry::general},
                       Case{SolverKind::automatic, MatrixSymmetry::symmetric_positive_definite}));
+
+TEST(SkylineCholesky, VariableProfileMatchesDenseCholesky) {
+  // Rows of random widths 0..12 (the envelope, not a band), SPD by diagonal dominance.
+  const Index n = 200;
+  std::mt19937 generator(11);
+  std::uniform_int_distribution<int> width(0, 12);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (Index i = 0; i < n; ++i)
+    for (Index j = std::max<Index>(0, i - width(generator)); j < i; ++j) dense(i, j) = dense(j, i) = unit(generator);
+  for (Index i = 0; i < n; ++i) dense(i, i) = dense.row(i).cwiseAbs().sum() + 1.0;
+  const SparseMatrix matrix = dense.sparseView();
+  SkylineCholeskySolver solver;
+  ASSERT_EQ(solver.analyze(matrix), SolverStatus::success);
+  ASSERT_EQ(solver.factorize(matrix), SolverStatus::success);
+  EXPECT_LT(solver.envelope_size(), n * 13);
+  const VectorX rhs = VectorX::LinSpaced(n, 1.0, -3.0);
+  VectorX solution;
+  ASSERT_EQ(solver.solve(rhs, solution), SolverStatus::success);
+  const VectorX expected = dense.llt().solve(rhs);
+  EXPECT_LT((solution - expected).cwiseAbs().maxCoeff(), 1e-13);
+  // An indefinite matrix is reported, not factorised.
+  dense(n / 2, n / 2) = -1.0;
+  const SparseMatrix indefinite = dense.sparseView();
+  ASSERT_EQ(solver.analyze(indefinite), SolverStatus::success);
+  EXPECT_EQ(solver.factorize(indefinite), SolverStatus::not_positive_definite);
+  EXPECT_EQ(solver.solve(rhs, solution), SolverStatus::not_analyzed);
+}
 
 TEST(BandedSolvers, ReportTheBandwidthOfThePattern) {
   const SparseMatrix matrix = random_banded(50, 5, false, 1);

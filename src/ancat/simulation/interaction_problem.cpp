@@ -56,6 +56,8 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
     slack_.assign(droppers_->size(), 0);
     dropper_columns_.resize(droppers_->size());
   }
+  fused_ = FusedMatrices(mass_, damping_,
+                         formulation_ == Formulation::linearised ? &linear_stiffness_ : nullptr);
   solver_ = linalg::make_linear_solver(linalg::SolverKind::automatic,
                                        linalg::MatrixSymmetry::symmetric_positive_definite);
 }
@@ -108,34 +110,6 @@ void InteractionProblem::add_pantograph_and_contact_forces(double t, const Vecto
   }
 }
 
-namespace {
-
-/// out += M·a + C·v (+ K·d when k is given): one pass over the shared pattern.
-void fused_pass(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
-                const linalg::SparseMatrix* stiffness, const VectorX& a, const VectorX& v, const VectorX& d,
-                Index size, VectorX& out) {
-  const int* outer = mass.outerIndexPtr();
-  const int* inner = mass.innerIndexPtr();
-  const double* m = mass.valuePtr();
-  const double* c = damping.valuePtr();
-  double* o = out.data();
-  if (stiffness == nullptr) {
-    for (Index col = 0; col < size; ++col) {
-      const double ac = a(col), vc = v(col);
-      for (int idx = outer[col]; idx < outer[col + 1]; ++idx) o[inner[idx]] += m[idx] * ac + c[idx] * vc;
-    }
-    return;
-  }
-  const double* k = stiffness->valuePtr();
-  for (Index col = 0; col < size; ++col) {
-    const double ac = a(col), vc = v(col), dc = d(col);
-    for (int idx = outer[col]; idx < outer[col + 1]; ++idx)
-      o[inner[idx]] += m[idx] * ac + c[idx] * vc + k[idx] * dc;
-  }
-}
-
-}  // namespace
-
 void InteractionProblem::residual_terms(double t, const VectorX& q, const VectorX& a, const VectorX& v,
                                         double c_a, double c_v, double c_f, VectorX& out) {
   out.setZero(size_);
@@ -145,12 +119,12 @@ void InteractionProblem::residual_terms(double t, const VectorX& q, const Vector
   if (formulation_ == Formulation::linearised) {
     out.head(catenary_size_) = c_f * static_residual_;
     blend_q_ = c_f * (catenary_q_ - q_static_);
-    fused_pass(mass_, damping_, &linear_stiffness_, blend_a_, blend_v_, blend_q_, catenary_size_, out);
+    fused_.multiply_add(blend_a_, blend_v_, blend_q_, out);
     droppers_->add_slack_corrections(catenary_q_, c_f, out, slack_);
   } else {
     system_.residual(catenary_q_, 1.0, catenary_f_);
     out.head(catenary_size_) = c_f * catenary_f_;
-    fused_pass(mass_, damping_, nullptr, blend_a_, blend_v_, blend_q_, catenary_size_, out);
+    fused_.multiply_add(blend_a_, blend_v_, blend_q_, out);
   }
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
     const int n = pantographs_[p].spec.size();
@@ -171,7 +145,7 @@ bool InteractionProblem::step_residual(const dynamics::State& s0, const dynamics
   blend_q_ = alpha_f * s0.q.head(catenary_size_) + (1.0 - alpha_f) * s1.q.head(catenary_size_) - q_static_;
   out.setZero(size_);
   out.head(catenary_size_) = static_residual_;
-  fused_pass(mass_, damping_, &linear_stiffness_, blend_a_, blend_v_, blend_q_, catenary_size_, out);
+  fused_.multiply_add(blend_a_, blend_v_, blend_q_, out);
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
     const int n = pantographs_[p].spec.size();
     const Index offset = offsets_[p];

@@ -19,6 +19,7 @@
 #include "ancat/linalg/linear_solver.hpp"
 #include "ancat/linalg/windowed_vector.hpp"
 #include "ancat/pantograph/pantograph.hpp"
+#include "ancat/simulation/fused_matrices.hpp"
 #include "ancat/simulation/linear_droppers.hpp"
 
 namespace ancat::simulation {
@@ -96,6 +97,7 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   linalg::SparseMatrix damping_;
   linalg::SparseMatrix mass_;
   linalg::SparseMatrix matrix_;
+  FusedMatrices fused_;  // M, C (and K_lin) for the residual pass
   std::unique_ptr<linalg::LinearSolver> solver_;
   bool analyzed_ = false;
   std::vector<Eigen::MatrixXd> panto_mass_, panto_stiffness_, panto_damping_;

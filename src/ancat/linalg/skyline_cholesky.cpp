@@ -1,0 +1,112 @@
+#include "ancat/linalg/skyline_cholesky.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ancat::linalg {
+
+namespace {
+
+/// Σ a[k]·b[k], k < n, with four partial sums so that the loop vectorises without reassociation
+/// flags.
+double dot(const double* a, const double* b, Index n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  Index k = 0;
+  for (; k + 4 <= n; k += 4) {
+    s0 += a[k] * b[k];
+    s1 += a[k + 1] * b[k + 1];
+    s2 += a[k + 2] * b[k + 2];
+    s3 += a[k + 3] * b[k + 3];
+  }
+  for (; k < n; ++k) s0 += a[k] * b[k];
+  return (s0 + s1) + (s2 + s3);
+}
+
+}  // namespace
+
+SolverStatus SkylineCholeskySolver::analyze(const SparseMatrix& matrix) {
+  factorized_ = false;
+  if (matrix.rows() != matrix.cols() || !matrix.isCompressed())
+    return status_ = SolverStatus::pattern_mismatch;
+  n_ = matrix.rows();
+  nonzeros_ = matrix.nonZeros();
+  first_.resize(static_cast<std::size_t>(n_));
+  for (Index i = 0; i < n_; ++i) first_[static_cast<std::size_t>(i)] = i;
+  const int* outer = matrix.outerIndexPtr();
+  const int* inner = matrix.innerIndexPtr();
+  for (Index col = 0; col < n_; ++col)
+    for (int k = outer[col]; k < outer[col + 1]; ++k) {
+      const Index row = inner[k];
+      if (row > col) first_[static_cast<std::size_t>(row)] = std::min(first_[static_cast<std::size_t>(row)], col);
+    }
+  row_start_.resize(static_cast<std::size_t>(n_) + 1);
+  Index offset = 0;
+  for (Index i = 0; i < n_; ++i) {
+    row_start_[static_cast<std::size_t>(i)] = offset - first_[static_cast<std::size_t>(i)];
+    offset += i - first_[static_cast<std::size_t>(i)] + 1;
+  }
+  row_start_[static_cast<std::size_t>(n_)] = offset;
+  value_to_envelope_.assign(static_cast<std::size_t>(nonzeros_), -1);
+  for (Index col = 0; col < n_; ++col)
+    for (int k = outer[col]; k < outer[col + 1]; ++k) {
+      const Index row = inner[k];
+      if (row >= col) value_to_envelope_[static_cast<std::size_t>(k)] = row_start_[static_cast<std::size_t>(row)] + col;
+    }
+  values_.assign(static_cast<std::size_t>(offset), 0.0);
+  inverse_diagonal_.assign(static_cast<std::size_t>(n_), 0.0);
+  return status_ = SolverStatus::success;
+}
+
+SolverStatus SkylineCholeskySolver::factorize(const SparseMatrix& matrix) {
+  factorized_ = false;
+  if (values_.empty() && n_ > 0) return status_ = SolverStatus::not_analyzed;
+  if (matrix.rows() != n_ || matrix.cols() != n_ || matrix.nonZeros() != nonzeros_)
+    return status_ = SolverStatus::pattern_mismatch;
+  std::fill(values_.begin(), values_.end(), 0.0);
+  const double* a = matrix.valuePtr();
+  for (std::size_t k = 0; k < value_to_envelope_.size(); ++k)
+    if (value_to_envelope_[k] >= 0) values_[static_cast<std::size_t>(value_to_envelope_[k])] += a[k];
+  // Row-by-row Crout form: L(i, j) = (A(i, j) − Σ_k L(i, k)·L(j, k)) / L(j, j) over the shared part.
+  double* l = values_.data();
+  for (Index i = 0; i < n_; ++i) {
+    const Index fi = first_[static_cast<std::size_t>(i)];
+    double* row_i = l + row_start_[static_cast<std::size_t>(i)];  // row_i[j] = L(i, j)
+    for (Index j = fi; j < i; ++j) {
+      const Index start = std::max(fi, first_[static_cast<std::size_t>(j)]);
+      const double* row_j = l + row_start_[static_cast<std::size_t>(j)];
+      row_i[j] = (row_i[j] - dot(row_i + start, row_j + start, j - start)) *
+                 inverse_diagonal_[static_cast<std::size_t>(j)];
+    }
+    const double pivot = row_i[i] - dot(row_i + fi, row_i + fi, i - fi);
+    if (!(pivot > 0.0)) return status_ = SolverStatus::not_positive_definite;
+    row_i[i] = std::sqrt(pivot);
+    inverse_diagonal_[static_cast<std::size_t>(i)] = 1.0 / row_i[i];
+  }
+  factorized_ = true;
+  return status_ = SolverStatus::success;
+}
+
+SolverStatus SkylineCholeskySolver::solve(const VectorX& rhs, VectorX& solution) const {
+  if (!factorized_) return SolverStatus::not_analyzed;
+  if (rhs.size() != n_) return SolverStatus::pattern_mismatch;
+  solution = rhs;
+  double* x = solution.data();
+  const double* l = values_.data();
+  // L·y = b, row by row (dot products along the stored rows).
+  for (Index i = 0; i < n_; ++i) {
+    const Index fi = first_[static_cast<std::size_t>(i)];
+    const double* row_i = l + row_start_[static_cast<std::size_t>(i)];
+    x[i] = (x[i] - dot(row_i + fi, x + fi, i - fi)) * inverse_diagonal_[static_cast<std::size_t>(i)];
+  }
+  // Lᵀ·x = y, column by column of Lᵀ (axpy along the same rows).
+  for (Index i = n_ - 1; i >= 0; --i) {
+    const Index fi = first_[static_cast<std::size_t>(i)];
+    const double* row_i = l + row_start_[static_cast<std::size_t>(i)];
+    const double xi = x[i] * inverse_diagonal_[static_cast<std::size_t>(i)];
+    x[i] = xi;
+    for (Index k = fi; k < i; ++k) x[k] -= row_i[k] * xi;
+  }
+  return SolverStatus::success;
+}
+
+}  // namespace ancat::linalg

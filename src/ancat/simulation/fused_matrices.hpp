@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// Mass, damping and stiffness on one sparsity pattern, multiplied in one pass:
+/// out += M·a + C·v (+ K·d). The three values of an entry sit side by side, and when all three
+/// matrices are symmetric only the lower triangle is stored and each entry updates two rows, so a
+/// step residual reads a quarter of the memory of three separate products (the pass is memory
+/// bound at 10⁵ DOFs).
+
+#include <vector>
+
+#include "ancat/linalg/sparse_matrix.hpp"
+
+namespace ancat::simulation {
+
+/// M, C and optionally K (same compressed pattern) for fused products.
+class FusedMatrices {
+ public:
+  FusedMatrices() = default;
+  /// Packs the matrices; `stiffness` may be null. Symmetric storage is chosen when every matrix is
+  /// symmetric to 1e-12 of its largest entry, unless `allow_symmetric` is false.
+  FusedMatrices(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
+                const linalg::SparseMatrix* stiffness, bool allow_symmetric = true);
+  /// out += M·a + C·v + K·d (d is ignored without K); the vectors may be longer than the matrices.
+  void multiply_add(const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const;
+  /// True when only the lower triangle is stored.
+  bool symmetric() const { return symmetric_; }
+
+ private:
+  bool symmetric_ = true;
+  bool has_stiffness_ = false;
+  Index size_ = 0;
+  std::vector<double> diagonal_;  // (m, c, k) of each diagonal entry
+  std::vector<int> outer_;        // column starts of the stored off-diagonal entries
+  std::vector<int> inner_;        // their rows
+  std::vector<double> values_;    // (m, c, k) of each stored off-diagonal entry
+};
+
+}  // namespace ancat::simulation
