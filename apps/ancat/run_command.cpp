@@ -155,6 +155,7 @@ int run_run_command(const RunCommandOptions& options) {
         {"alpha_m", run.integrator.alpha_m},
         {"alpha_f", run.integrator.alpha_f},
         {"formulation", run.formulation == simulation::Formulation::nonlinear ? "nonlinear" : "linearised"},
+        {"planar", run.planar},
         {"rayleigh_alpha_per_s", run.rayleigh_alpha_per_s},
         {"rayleigh_beta_s", run.rayleigh_beta_s},
         {"contact_tolerance_m", run.contact_tolerance_m},

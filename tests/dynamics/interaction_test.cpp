@@ -136,3 +136,72 @@ TEST(Interaction, LinearisedFormulationAgreesWithNonlinear) {
 
 }  // namespace
 }  // namespace ancat
+
+namespace ancat {
+namespace {
+
+TEST(Interaction, PlanarReductionIsExactWithoutStagger) {
+  // The 3-span EN 50318 line has no stagger: holding the lateral DOFs changes nothing.
+  for (simulation::Formulation formulation :
+       {simulation::Formulation::linearised, simulation::Formulation::nonlinear}) {
+    std::vector<std::vector<double>> forces;
+    for (bool planar : {false, true}) {
+      simulation::ShapedCatenary shaped = short_line();
+      simulation::RunSpec run = short_run(120.0);
+      run.distance_m = 15.0;
+      run.formulation = formulation;
+      run.planar = planar;
+      const simulation::RunResult r = simulation::run_interaction(shaped, run);
+      ASSERT_TRUE(r.completed) << r.message;
+      forces.push_back(r.force_N[0]);
+    }
+    ASSERT_EQ(forces[0].size(), forces[1].size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < forces[0].size(); ++k)
+      worst = std::max(worst, std::abs(forces[0][k] - forces[1][k]));
+    EXPECT_LT(worst, 1e-6) << (formulation == simulation::Formulation::linearised ? "linearised"
+                                                                                  : "nonlinear");
+  }
+}
+
+TEST(Interaction, LinearisedStepSolvesTheStepEquationInOneSolve) {
+  // A hard upward kick of the middle span slackens droppers; every step must still satisfy the
+  // step equation after its single correction, through the slack set changing step by step.
+  simulation::ShapedCatenary shaped = short_line();
+  const assembly::System& system = shaped.system;
+  const contact::ContactWire wire(system, shaped.catenary.contact_nodes, shaped.catenary.contact_beams);
+  linalg::SparseMatrix damping;
+  damping::RayleighDamping(0.0125, 1e-4).assemble(system, shaped.shape.q, damping);
+  simulation::InteractionProblem problem(system, wire, {}, damping, 0.0, simulation::Formulation::linearised,
+                                         shaped.shape.q);
+  dynamics::State state{0.0, shaped.shape.q, VectorX::Zero(system.dof_count()),
+                        VectorX::Zero(system.dof_count())};
+  for (Index node : shaped.catenary.contact_nodes) {
+    const double x = system.mesh().nodes[static_cast<std::size_t>(node)].position.x();
+    if (x > 70.0 && x < 110.0) state.v(system.dofs().dof(node, 2)) = 2.0;
+  }
+  problem.constrain(state.v);
+  const dynamics::AlphaParameters scheme = dynamics::AlphaParameters::hht(-0.05);
+  dynamics::GeneralizedAlpha integrator(scheme);
+  dynamics::State next;
+  VectorX residual, force;
+  int one_solve_steps = 0, most_slack = 0;
+  for (int i = 0; i < 200; ++i) {
+    const dynamics::StepReport report = integrator.step(problem, state, 5e-4, next);
+    ASSERT_TRUE(report.converged) << "step " << i;
+    one_solve_steps += report.iterations == 1 ? 1 : 0;
+    ASSERT_TRUE(problem.step_residual(state, next, scheme.alpha_m, scheme.alpha_f, residual));
+    problem.force(next.t, next.q, force);
+    EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-6 * force.cwiseAbs().maxCoeff() + 1e-6) << "step " << i;
+    simulation::LinearDroppers droppers(system, shaped.shape.q);
+    int slack = 0;
+    for (std::size_t d = 0; d < droppers.size(); ++d) slack += droppers.slack(d, next.q) ? 1 : 0;
+    most_slack = std::max(most_slack, slack);
+    state = next;
+  }
+  EXPECT_GT(most_slack, 2);         // the case exercises the slack corrections
+  EXPECT_GT(one_solve_steps, 150);  // most steps need one solve
+}
+
+}  // namespace
+}  // namespace ancat

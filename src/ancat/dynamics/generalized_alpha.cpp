@@ -38,8 +38,10 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
   bool previous_known = false;  // αm·M·a₀ + αf·(C·v₀ + f(q₀, t₀)), when the problem has no fused residual
   // Predictor: a₁ = a₀ (constant acceleration), q₁ and v₁ from the Newmark formulas.
   next.t = state.t + h;
-  const VectorX q_base = state.q + h * state.v + (h * h * (0.5 - beta)) * state.a;
-  const VectorX v_base = state.v + (h * (1.0 - gamma)) * state.a;
+  q_base_ = state.q + h * state.v + (h * h * (0.5 - beta)) * state.a;
+  v_base_ = state.v + (h * (1.0 - gamma)) * state.a;
+  const VectorX& q_base = q_base_;
+  const VectorX& v_base = v_base_;
   next.a = state.a;
   next.q = q_base + (beta * h * h) * next.a;
   next.v = v_base + (gamma * h) * next.a;
@@ -53,10 +55,11 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
       residual_ += previous_part_;
     }
     problem.constrain(residual_);
-    problem.solve(-residual_, correction_);
+    residual_ *= -1.0;
+    problem.solve(residual_, correction_);
     problem.constrain(correction_);
     next.q += correction_;
-    next.a = (next.q - q_base) / (beta * h * h);
+    next.a = (next.q - q_base) * (1.0 / (beta * h * h));
     next.v = v_base + (gamma * h) * next.a;
     report.iterations = iteration;
     const double change = correction_.cwiseAbs().maxCoeff();

@@ -53,8 +53,7 @@ class SecondOrderProblem {
   ///   out = M·(αm·a₀ + (1−αm)·a₁) + αf·(C·v₀ + f(q₀, t₀)) + (1−αf)·(C·v₁ + f(q₁, t₁)).
   /// Returns false if the problem does not provide it (the integrator then composes
   /// residual_terms, keeping the t₀ part between iterations).
-  virtual bool step_residual(const State& s0, const State& s1, double alpha_m, double alpha_f,
-                             VectorX& out) {
+  virtual bool step_residual(const State& s0, const State& s1, double alpha_m, double alpha_f, VectorX& out) {
     (void)s0, (void)s1, (void)alpha_m, (void)alpha_f, (void)out;
     return false;
   }

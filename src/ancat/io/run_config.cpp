@@ -35,7 +35,7 @@ const std::set<std::string>& run_section_keys() {
       "run.speed_kmh",       "run.distance_m",   "run.time_step_s",         "run.integrator",
       "run.hht_alpha",       "run.rho_infinity", "run.contact_tolerance_m", "run.newton_tolerance_m",
       "run.output_csv",      "run.pantograph",   "run.formulation",         "damping.model",
-      "damping.alpha_per_s", "damping.beta_s",   "run.uplift_points_m"};
+      "damping.alpha_per_s", "damping.beta_s",   "run.uplift_points_m",     "run.planar"};
   return keys;
 }
 
@@ -83,6 +83,7 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
     run.formulation = simulation::Formulation::linearised;
   else
     section.fail("formulation", "must be \"nonlinear\" or \"linearised\"");
+  run.planar = section.boolean("planar", false);
 
   const double first_span = catenary.support_x(1);
   const double wire_end = catenary.length();

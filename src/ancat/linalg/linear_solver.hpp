@@ -34,10 +34,10 @@ enum class MatrixSymmetry {
 enum class SolverKind {
   banded_cholesky,   ///< LAPACK dpbtrf/dpbtrs on band storage (SPD only)
   skyline_cholesky,  ///< own envelope Cholesky (SPD only)
-  banded_lu,        ///< LAPACK dgbtrf/dgbtrs with partial pivoting (general)
-  sparse_ldlt,      ///< Eigen SimplicialLDLT with AMD ordering (symmetric)
-  sparse_lu,        ///< Eigen SparseLU with COLAMD ordering (general)
-  automatic,        ///< the benchmark winner for the given symmetry (docs/adr/0003)
+  banded_lu,         ///< LAPACK dgbtrf/dgbtrs with partial pivoting (general)
+  sparse_ldlt,       ///< Eigen SimplicialLDLT with AMD ordering (symmetric)
+  sparse_lu,         ///< Eigen SparseLU with COLAMD ordering (general)
+  automatic,         ///< the benchmark winner for the given symmetry (docs/adr/0003)
 };
 
 /// Name of a solver kind as used in configuration files ("banded_cholesky", ...).

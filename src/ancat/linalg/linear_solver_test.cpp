@@ -2,8 +2,8 @@
 
 #include <random>
 
-#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 
 #include "ancat/linalg/banded_solvers.hpp"
 #include "ancat/linalg/skyline_cholesky.hpp"
@@ -75,7 +75,8 @@ TEST(SkylineCholesky, VariableProfileMatchesDenseCholesky) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
   for (Index i = 0; i < n; ++i)
-    for (Index j = std::max<Index>(0, i - width(generator)); j < i; ++j) dense(i, j) = dense(j, i) = unit(generator);
+    for (Index j = std::max<Index>(0, i - width(generator)); j < i; ++j)
+      dense(i, j) = dense(j, i) = unit(generator);
   for (Index i = 0; i < n; ++i) dense(i, i) = dense.row(i).cwiseAbs().sum() + 1.0;
   const SparseMatrix matrix = dense.sparseView();
   SkylineCholeskySolver solver;

@@ -37,7 +37,8 @@ SolverStatus SkylineCholeskySolver::analyze(const SparseMatrix& matrix) {
   for (Index col = 0; col < n_; ++col)
     for (int k = outer[col]; k < outer[col + 1]; ++k) {
       const Index row = inner[k];
-      if (row > col) first_[static_cast<std::size_t>(row)] = std::min(first_[static_cast<std::size_t>(row)], col);
+      if (row > col)
+        first_[static_cast<std::size_t>(row)] = std::min(first_[static_cast<std::size_t>(row)], col);
     }
   row_start_.resize(static_cast<std::size_t>(n_) + 1);
   Index offset = 0;
@@ -50,7 +51,8 @@ SolverStatus SkylineCholeskySolver::analyze(const SparseMatrix& matrix) {
   for (Index col = 0; col < n_; ++col)
     for (int k = outer[col]; k < outer[col + 1]; ++k) {
       const Index row = inner[k];
-      if (row >= col) value_to_envelope_[static_cast<std::size_t>(k)] = row_start_[static_cast<std::size_t>(row)] + col;
+      if (row >= col)
+        value_to_envelope_[static_cast<std::size_t>(k)] = row_start_[static_cast<std::size_t>(row)] + col;
     }
   values_.assign(static_cast<std::size_t>(offset), 0.0);
   inverse_diagonal_.assign(static_cast<std::size_t>(n_), 0.0);

@@ -30,8 +30,8 @@ class SkylineCholeskySolver final : public LinearSolver {
   bool factorized_ = false;
   Index n_ = 0;
   Index nonzeros_ = 0;
-  std::vector<Index> first_;      // first column of row i
-  std::vector<Index> row_start_;  // offset of L(i, first_[i]) in values_
+  std::vector<Index> first_;             // first column of row i
+  std::vector<Index> row_start_;         // offset of L(i, first_[i]) in values_
   std::vector<long> value_to_envelope_;  // CSC value index → envelope index, −1 above the diagonal
   std::vector<double> values_;
   std::vector<double> inverse_diagonal_;

@@ -19,7 +19,8 @@ FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::Spa
     : has_stiffness_(stiffness != nullptr), size_(mass.cols()) {
   if (damping.nonZeros() != mass.nonZeros() || (stiffness && stiffness->nonZeros() != mass.nonZeros()))
     throw std::logic_error("FusedMatrices: the matrices must share one pattern");
-  symmetric_ = allow_symmetric && is_symmetric(mass) && is_symmetric(damping) && (!stiffness || is_symmetric(*stiffness));
+  symmetric_ = allow_symmetric && is_symmetric(mass) && is_symmetric(damping) &&
+               (!stiffness || is_symmetric(*stiffness));
   const int* outer = mass.outerIndexPtr();
   const int* inner = mass.innerIndexPtr();
   const double* m = mass.valuePtr();
@@ -32,7 +33,8 @@ FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::Spa
       const int row = inner[idx];
       const double entry[3] = {m[idx], c[idx], k ? k[idx] : 0.0};
       if (row == col) {
-        for (int i = 0; i < 3; ++i) diagonal_[3 * static_cast<std::size_t>(col) + static_cast<std::size_t>(i)] = entry[i];
+        for (int i = 0; i < 3; ++i)
+          diagonal_[3 * static_cast<std::size_t>(col) + static_cast<std::size_t>(i)] = entry[i];
       } else if (!symmetric_ || row > col) {
         inner_.push_back(row);
         values_.insert(values_.end(), entry, entry + 3);

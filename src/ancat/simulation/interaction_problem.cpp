@@ -7,7 +7,7 @@ namespace ancat::simulation {
 InteractionProblem::InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
                                        std::vector<PantographOnTrack> pantographs,
                                        linalg::SparseMatrix damping, double speed, Formulation formulation,
-                                       const VectorX& q_static)
+                                       const VectorX& q_static, bool planar, const VectorX& held_state)
     : system_(system),
       wire_(wire),
       pantographs_(std::move(pantographs)),
@@ -33,11 +33,15 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
   contact_point_.resize(pantographs_.size());
   in_contact_.assign(pantographs_.size(), 0);
   const std::vector<char>& fixed = system.fixed_mask();
-  for (Index col = 0; col < catenary_size_; ++col) {
-    if (!fixed[static_cast<std::size_t>(col)]) continue;
-    for (int k = mass_.outerIndexPtr()[col]; k < mass_.outerIndexPtr()[col + 1]; ++k)
-      if (mass_.innerIndexPtr()[k] == col) fixed_diagonal_.push_back(k);
-  }
+  held_.assign(fixed.begin(), fixed.end());
+  if (planar)
+    for (Index node = 0; node < system.dofs().node_count(); ++node)
+      for (int component : {1, 4})
+        if (const Index dof = system.dofs().dof(node, component); dof >= 0)
+          held_[static_cast<std::size_t>(dof)] = 1;
+  for (Index i = 0; i < catenary_size_; ++i)
+    if (held_[static_cast<std::size_t>(i)]) held_list_.push_back(i);
+  build_moving_pattern();
   if (formulation_ == Formulation::linearised) {
     linalg::SparseMatrix cables;
     system.combined_matrix(q_static_, 1.0, 0.0, linear_stiffness_);
@@ -53,11 +57,27 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
     if (linear_stiffness_.nonZeros() != mass_.nonZeros())
       throw std::logic_error("InteractionProblem: linear stiffness off the system's pattern");
     system.residual(q_static_, 1.0, static_residual_);
+    if (planar && held_state.size() == catenary_size_) {
+      // Held lateral DOFs sit at held_state: their constant share of K_lin·(q − q_s).
+      VectorX shift = VectorX::Zero(catenary_size_);
+      for (Index i = 0; i < catenary_size_; ++i)
+        if (held_[static_cast<std::size_t>(i)] && !fixed[static_cast<std::size_t>(i)])
+          shift(i) = held_state(i) - q_static_(i);
+      static_residual_ += linear_stiffness_ * shift;
+    }
     slack_.assign(droppers_->size(), 0);
     dropper_columns_.resize(droppers_->size());
   }
-  fused_ = FusedMatrices(mass_, damping_,
-                         formulation_ == Formulation::linearised ? &linear_stiffness_ : nullptr);
+  // The residual pass skips the held DOFs' rows and columns.
+  const auto moving_only = [this](const Index& row, const Index& col, const double&) {
+    return !held_[static_cast<std::size_t>(row)] && !held_[static_cast<std::size_t>(col)];
+  };
+  linalg::SparseMatrix moving_mass = mass_, moving_damping = damping_, stiffness = linear_stiffness_;
+  moving_mass.prune(moving_only);
+  moving_damping.prune(moving_only);
+  if (formulation_ == Formulation::linearised) stiffness.prune(moving_only);
+  fused_ = FusedMatrices(moving_mass, moving_damping,
+                         formulation_ == Formulation::linearised ? &stiffness : nullptr);
   solver_ = linalg::make_linear_solver(linalg::SolverKind::automatic,
                                        linalg::MatrixSymmetry::symmetric_positive_definite);
 }
@@ -191,9 +211,7 @@ void InteractionProblem::damping_times(const VectorX& x, VectorX& out) const {
 }
 
 void InteractionProblem::constrain(VectorX& x) const {
-  const std::vector<char>& fixed = system_.fixed_mask();
-  for (Index i = 0; i < catenary_size_; ++i)
-    if (fixed[static_cast<std::size_t>(i)]) x(i) = 0.0;
+  for (Index i : held_list_) x(i) = 0.0;
 }
 
 }  // namespace ancat::simulation

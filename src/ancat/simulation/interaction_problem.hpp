@@ -43,10 +43,13 @@ struct PantographOnTrack {
 /// The coupled system.
 class InteractionProblem final : public dynamics::SecondOrderProblem {
  public:
-  /// `damping` on the system's pattern; speed in m/s; `q_static` the linearisation point.
+  /// `damping` on the system's pattern; speed in m/s; `q_static` the linearisation point. With
+  /// `planar`, the lateral DOFs (y and y' of every node) are held at their values in `held_state`
+  /// (default q_static) — the (x, z) reduction, exact for a line without stagger.
   InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
                      std::vector<PantographOnTrack> pantographs, linalg::SparseMatrix damping, double speed,
-                     Formulation formulation = Formulation::nonlinear, const VectorX& q_static = VectorX());
+                     Formulation formulation = Formulation::nonlinear, const VectorX& q_static = VectorX(),
+                     bool planar = false, const VectorX& held_state = VectorX());
 
   Index size() const override { return size_; }
   void force(double t, const VectorX& q, VectorX& f) override;
@@ -74,19 +77,22 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   Index pantograph_offset(std::size_t p) const { return offsets_[p]; }
   /// Number of catenary unknowns.
   Index catenary_size() const { return catenary_size_; }
+  /// Number of catenary unknowns the solver works on (neither fixed nor held).
+  Index moving_size() const { return static_cast<Index>(moving_.size()); }
   /// The pantographs.
   const std::vector<PantographOnTrack>& pantographs() const { return pantographs_; }
 
  private:
   /// Rank-one change d·u·uᵀ of the iteration matrix, with z = A₀⁻¹u as a sum of cached columns.
   struct RankOne {
-    std::vector<std::pair<Index, double>> u;                     // nonzeros of u
-    double d = 0.0;                                              // weight (N/m, times c_K)
+    std::vector<std::pair<Index, double>> u;                          // nonzeros of u
+    double d = 0.0;                                                   // weight (N/m, times c_K)
     std::vector<std::pair<const linalg::WindowedVector*, double>> z;  // z = Σ c·column
   };
   void add_pantograph_and_contact_forces(double t, const VectorX& q, double factor, VectorX& f);
   void add_pantograph_inertia(const VectorX& a, const VectorX& v, VectorX& out) const;
   void solve_blocks(const VectorX& r, VectorX& dx) const;
+  void build_moving_pattern();
   const linalg::WindowedVector& dof_column(Index dof) const;
   const linalg::WindowedVector& dropper_column(std::size_t d) const;
   std::vector<RankOne> active_changes() const;
@@ -119,11 +125,16 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   mutable long solves_ = 0;
   double speed_;
   Formulation formulation_;
-  VectorX q_static_;                        // linearisation point
-  linalg::SparseMatrix linear_stiffness_;   // K(q_s) with the droppers' taut axial stiffness only
-  VectorX static_residual_;                 // R(q_s)
+  VectorX q_static_;                       // linearisation point
+  linalg::SparseMatrix linear_stiffness_;  // K(q_s) with the droppers' taut axial stiffness only
+  VectorX static_residual_;                // R(q_s)
   std::unique_ptr<LinearDroppers> droppers_;
-  std::vector<Index> fixed_diagonal_;       // value index of each fixed DOF's diagonal
+  std::vector<char> held_;              // fixed, or lateral under `planar`
+  std::vector<Index> held_list_;        // their indices
+  std::vector<Index> moving_;           // the other catenary DOFs: the solver's unknowns
+  linalg::SparseMatrix moving_matrix_;  // iteration matrix on the moving DOFs
+  std::vector<int> to_moving_value_;    // value index in moving_matrix_ of each pattern entry, or −1
+  mutable VectorX moving_rhs_, moving_solution_;
   Index catenary_size_;
   Index size_;
   VectorX catenary_q_, catenary_f_, blend_a_, blend_v_, blend_q_;

@@ -67,7 +67,8 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
   linalg::SparseMatrix damping;
   damping::RayleighDamping(spec.rayleigh_alpha_per_s, spec.rayleigh_beta_s)
       .assemble(system, shaped.shape.q, damping);
-  InteractionProblem problem(system, wire, list, std::move(damping), speed, spec.formulation, shaped.shape.q);
+  InteractionProblem problem(system, wire, list, std::move(damping), speed, spec.formulation, shaped.shape.q,
+                             spec.planar, q_static);
   dynamics::GeneralizedAlpha integrator(spec.integrator, spec.step);
 
   dynamics::State state{0.0, q0, VectorX::Zero(total), VectorX::Zero(total)};  // static equilibrium: a₀ = 0

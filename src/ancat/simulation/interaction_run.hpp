@@ -33,7 +33,8 @@ struct RunSpec {
   double contact_tolerance_m = 1e-6;                 ///< δ_critical for event location (m)
   dynamics::StepOptions step;                        ///< Newton settings per step
   Formulation formulation = Formulation::nonlinear;  ///< catenary model
-  std::vector<double> uplift_points_m;               ///< extra contact-wire points to record (m)
+  bool planar = false;                  ///< hold lateral DOFs at the lifted static state ((x, z) reduction)
+  std::vector<double> uplift_points_m;  ///< extra contact-wire points to record (m)
 };
 
 /// A contact separation or re-attachment.

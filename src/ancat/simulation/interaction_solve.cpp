@@ -12,30 +12,58 @@ namespace {
 constexpr std::size_t max_cached_columns = 48;  // A₀⁻¹·e_j kept for the DOFs under the pantographs
 }
 
+void InteractionProblem::build_moving_pattern() {
+  moving_.clear();
+  std::vector<int> position(static_cast<std::size_t>(catenary_size_), -1);
+  for (Index i = 0; i < catenary_size_; ++i)
+    if (!held_[static_cast<std::size_t>(i)]) {
+      position[static_cast<std::size_t>(i)] = static_cast<int>(moving_.size());
+      moving_.push_back(i);
+    }
+  // The pattern restricted to the moving DOFs; rows stay sorted since the map is monotone.
+  const int* outer = mass_.outerIndexPtr();
+  const int* inner = mass_.innerIndexPtr();
+  to_moving_value_.assign(static_cast<std::size_t>(mass_.nonZeros()), -1);
+  std::vector<int> moving_outer(moving_.size() + 1, 0), moving_inner;
+  for (std::size_t c = 0; c < moving_.size(); ++c) {
+    for (int k = outer[moving_[c]]; k < outer[moving_[c] + 1]; ++k) {
+      const int row = position[static_cast<std::size_t>(inner[k])];
+      if (row < 0) continue;
+      to_moving_value_[static_cast<std::size_t>(k)] = static_cast<int>(moving_inner.size());
+      moving_inner.push_back(row);
+    }
+    moving_outer[c + 1] = static_cast<int>(moving_inner.size());
+  }
+  const auto m = static_cast<Index>(moving_.size());
+  std::vector<double> zeros(moving_inner.size(), 0.0);
+  moving_matrix_ = Eigen::Map<const linalg::SparseMatrix>(
+      m, m, static_cast<Index>(moving_inner.size()), moving_outer.data(), moving_inner.data(), zeros.data());
+}
+
 bool InteractionProblem::factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) {
   (void)t;
-  if (formulation_ == Formulation::nonlinear) {
+  const bool nonlinear = formulation_ == Formulation::nonlinear;
+  if (nonlinear) {
     catenary_q_ = q.head(catenary_size_);
     system_.combined_matrix(catenary_q_, c_K, c_M, matrix_);
-  } else {
-    // c_K·K_lin + c_M·M on the shared pattern; fixed DOFs keep a unit diagonal.
-    if (matrix_.nonZeros() != mass_.nonZeros()) matrix_ = mass_;
-    const double* k = linear_stiffness_.valuePtr();
-    const double* m = mass_.valuePtr();
-    double* values = matrix_.valuePtr();
-    for (Index i = 0; i < matrix_.nonZeros(); ++i) values[i] = c_K * k[i] + c_M * m[i];
-    for (Index i : fixed_diagonal_) values[i] = 1.0;
+    if (matrix_.nonZeros() != mass_.nonZeros())
+      throw std::logic_error("InteractionProblem: iteration matrix off the system's pattern");
   }
-  if (damping_.nonZeros() != matrix_.nonZeros())
-    throw std::logic_error("InteractionProblem: damping off the system's pattern");
-  double* values = matrix_.valuePtr();
+  // c_K·K + c_C·C + c_M·M on the moving DOFs.
+  const double* k = nonlinear ? matrix_.valuePtr() : linear_stiffness_.valuePtr();
+  const double* m = mass_.valuePtr();
   const double* c = damping_.valuePtr();
-  for (Index k = 0; k < matrix_.nonZeros(); ++k) values[k] += c_C * c[k];
+  double* values = moving_matrix_.valuePtr();
+  for (std::size_t g = 0; g < to_moving_value_.size(); ++g) {
+    const int index = to_moving_value_[g];
+    if (index < 0) continue;
+    values[index] = (nonlinear ? k[g] : c_K * k[g] + c_M * m[g]) + c_C * c[g];
+  }
   if (!analyzed_) {
-    solver_->analyze(matrix_);
+    solver_->analyze(moving_matrix_);
     analyzed_ = true;
   }
-  if (solver_->factorize(matrix_) != linalg::SolverStatus::success) return false;
+  if (solver_->factorize(moving_matrix_) != linalg::SolverStatus::success) return false;
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
     panto_lu_[p].compute(c_K * panto_stiffness_[p] + c_C * panto_damping_[p] + c_M * panto_mass_[p]);
     const int n = pantographs_[p].spec.size();
@@ -49,10 +77,12 @@ bool InteractionProblem::factorize(double t, const VectorX& q, double c_K, doubl
 }
 
 void InteractionProblem::solve_blocks(const VectorX& r, VectorX& dx) const {
-  dx.resize(size_);
-  VectorX head;
-  solver_->solve(r.head(catenary_size_), head);
-  dx.head(catenary_size_) = head;
+  const auto m = static_cast<Index>(moving_.size());
+  moving_rhs_.resize(m);
+  for (Index i = 0; i < m; ++i) moving_rhs_(i) = r(moving_[static_cast<std::size_t>(i)]);
+  solver_->solve(moving_rhs_, moving_solution_);
+  dx.setZero(size_);
+  for (Index i = 0; i < m; ++i) dx(moving_[static_cast<std::size_t>(i)]) = moving_solution_(i);
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
     const int n = pantographs_[p].spec.size();
     dx.segment(offsets_[p], n) = panto_lu_[p].solve(r.segment(offsets_[p], n));
@@ -114,7 +144,8 @@ std::vector<InteractionProblem::RankOne> InteractionProblem::active_changes() co
   for (std::size_t d = 0; d < slack_.size(); ++d) {
     if (!slack_[d]) continue;
     // A slack dropper removes (1 − r)·EA/L0·b·bᵀ.
-    changes.push_back({droppers_->direction(d), stiffness_factor_ * droppers_->slack_stiffness_change(d),
+    changes.push_back({droppers_->direction(d),
+                       stiffness_factor_ * droppers_->slack_stiffness_change(d),
                        {{&dropper_column(d), 1.0}}});
   }
   return changes;

@@ -48,7 +48,7 @@ class LinearDroppers {
     std::array<double, 6> q_static{};
     std::vector<std::pair<Index, double>> direction;  // free entries of b
     double strain_static = 0.0;
-    double inverse_length = 0.0;  // 1/L0 (1/m)
+    double inverse_length = 0.0;   // 1/L0 (1/m)
     double axial_stiffness = 0.0;  // EA (N)
     double slack_ratio = 0.0;
     double slack_change = 0.0;
