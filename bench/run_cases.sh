@@ -21,17 +21,34 @@ print(f'{sys.argv[1]:58s} dof {s["dof"]:6d}  steps {s["steps"]:6d}  wall {s["wal
 PY
 }
 
-for formulation in nonlinear linearised; do
-  taskset -c 0 "$ancat" run examples/en50318-2002.toml --out "$out/en-$formulation" \
-    --set run.distance_m=$distance_en --set run.formulation=$formulation > /dev/null
-  report "EN 50318:2002, 300 km/h, 0.25 m, dt 5e-4 s, $formulation, ${distance_en} m" "$out/en-$formulation/summary.json"
+for variant in nonlinear linearised linearised-planar; do
+  formulation=${variant%-planar}
+  planar=false; [ "$variant" != "$formulation" ] && planar=true
+  taskset -c 0 "$ancat" run examples/en50318-2002.toml --out "$out/en-$variant" \
+    --set run.distance_m=$distance_en --set run.formulation=$formulation --set run.planar=$planar > /dev/null
+  report "EN 50318:2002, 300 km/h, 0.25 m, dt 5e-4 s, $variant, ${distance_en} m" "$out/en-$variant/summary.json"
 done
 
 # Gardermoen, 2 pantographs, 220 km/h, 0-200 Hz settings (contact wire 0.1 m, dt 1e-4 s): a short
 # stretch; the per-step cost scales the full run (≈ 719 m, 118 000 steps).
-for formulation in nonlinear linearised; do
-  taskset -c 0 "$ancat" run examples/gardermoen-s25.toml --out "$out/gm-$formulation" \
-    --set run.distance_m=2 --set run.time_step_s=1e-4 --set mesh.contact_element_length_m=0.1 \
-    --set mesh.element_length_m=0.25 --set run.formulation=$formulation > /dev/null
-  report "Gardermoen, 2 x DSA380, 220 km/h, 0.1 m, dt 1e-4 s, $formulation, 2 m" "$out/gm-$formulation/summary.json"
+# The per-step cost is the difference of two distances, so that the start-up (static lift,
+# factorisation) drops out.
+distance_gm=20
+[ "${1:-}" = quick ] && distance_gm=6
+for variant in nonlinear linearised linearised-planar; do
+  formulation=${variant%-planar}
+  planar=false; [ "$variant" != "$formulation" ] && planar=true
+  for d in 1 $distance_gm; do
+    taskset -c 0 "$ancat" run examples/gardermoen-s25.toml --out "$out/gm-$variant-$d" \
+      --set run.distance_m=$d --set run.time_step_s=1e-4 --set mesh.contact_element_length_m=0.1 \
+      --set mesh.element_length_m=0.25 --set run.formulation=$formulation --set run.planar=$planar > /dev/null
+  done
+  report "Gardermoen, 2 x DSA380, 220 km/h, 0.1 m, dt 1e-4 s, $variant, $distance_gm m" "$out/gm-$variant-$distance_gm/summary.json"
+  python3 - "$out/gm-$variant-1/summary.json" "$out/gm-$variant-$distance_gm/summary.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+per_step = (b["wall_time_s"] - a["wall_time_s"]) / (b["steps"] - a["steps"])
+steps = 719.0 / (220 / 3.6) / 1e-4
+print(f'{"":58s} marginal {1e3 * per_step:6.2f} ms/step -> full run (719 m, {steps:.0f} steps) {per_step * steps / 60:5.1f} min')
+PY
 done

@@ -95,7 +95,8 @@ int run_run_command(const RunCommandOptions& options) {
 
   const double simulated = result.t_s.empty() ? 0.0 : result.t_s.back();
   nlohmann::json pantographs = nlohmann::json::array();
-  const double x0 = input.spec.support_x(1), x1 = input.spec.support_x(input.spec.spans.size() - 1);
+  const io::AnalysisSpec& analysis = run_case.analysis;
+  const double x0 = analysis.start_m, x1 = analysis.end_m;
   fmt::print("contact force, raw (unfiltered), positions {:.1f}-{:.1f} m:\n", x0, x1);
   fmt::print("  pantograph  model          mean_N   std_N   max_N   min_N  losses  loss_%\n");
   for (std::size_t p = 0; p < run.pantographs.size(); ++p) {
@@ -110,7 +111,8 @@ int run_run_command(const RunCommandOptions& options) {
                           {"type", e.separation ? "separation" : "reattachment"},
                           {"penetration_m", e.penetration_m}});
     std::vector<double> window;
-    const nlohmann::json stats = filtered_statistics(result, run, p, x0, x1, window);
+    const nlohmann::json stats =
+        filtered_statistics(result, run, p, x0, x1, window, analysis.cutoffs_hz, analysis.filter_order);
     pantographs.push_back({{"model", run.pantographs[p].spec.name},
                            {"stats", stats},
                            {"analysis_window_m", window},
@@ -125,21 +127,33 @@ int run_run_command(const RunCommandOptions& options) {
                              {"contact_losses", s.losses},
                              {"contact_loss_percent", s.loss_percent}}}});
   }
-  fmt::print("contact force, 0-20 Hz (zero-phase Butterworth, order 4) in each analysis window:\n");
-  fmt::print("  pantograph  window_m          mean_N   std_N   max_N   min_N  Fm+3s_N  Fm-3s_N  loss_%\n");
-  for (std::size_t p = 0; p < pantographs.size(); ++p) {
-    const nlohmann::json& entry = pantographs[p];
-    if (!entry["stats"].contains("20Hz")) continue;
-    const nlohmann::json& s20 = entry["stats"]["20Hz"];
-    fmt::print("  {:10d}  {:6.1f}-{:<8.1f} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:8.1f} {:8.1f} {:7.3f}\n", p,
-               entry["analysis_window_m"][0].get<double>(), entry["analysis_window_m"][1].get<double>(),
-               s20["mean_N"].get<double>(), s20["std_N"].get<double>(), s20["max_N"].get<double>(),
-               s20["min_N"].get<double>(), s20["stat_max_N"].get<double>(), s20["stat_min_N"].get<double>(),
-               s20["contact_loss_percent"].get<double>());
+  for (double cutoff : analysis.cutoffs_hz) {
+    const std::string key = fmt::format("{:g}Hz", cutoff);
+    if (pantographs.empty() || !pantographs[0]["stats"].contains(key)) continue;
+    fmt::print("contact force, 0-{:g} Hz (zero-phase Butterworth, order {}) in each analysis window:\n", cutoff,
+               analysis.filter_order);
+    fmt::print("  pantograph  window_m          mean_N   std_N   max_N   min_N  Fm+3s_N  Fm-3s_N  loss_%  dz_mm\n");
+    for (std::size_t p = 0; p < pantographs.size(); ++p) {
+      const nlohmann::json& entry = pantographs[p];
+      if (!entry["stats"].contains(key)) continue;
+      const nlohmann::json& s = entry["stats"][key];
+      fmt::print("  {:10d}  {:6.1f}-{:<8.1f} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:8.1f} {:8.1f} {:7.3f} {:6.1f}\n", p,
+                 entry["analysis_window_m"][0].get<double>(), entry["analysis_window_m"][1].get<double>(),
+                 s["mean_N"].get<double>(), s["std_N"].get<double>(), s["max_N"].get<double>(),
+                 s["min_N"].get<double>(), s["stat_max_N"].get<double>(), s["stat_min_N"].get<double>(),
+                 s["contact_loss_percent"].get<double>(), 1e3 * s["height_range_m"].get<double>());
+    }
   }
+  // Maximum uplift of each steady arm in the analysis section, over the whole run.
   nlohmann::json uplift = nlohmann::json::array();
-  for (const auto& series : result.support_uplift_m)
-    uplift.push_back(series.empty() ? 0.0 : *std::max_element(series.begin(), series.end()));
+  for (std::size_t k = 0; k < shaped.catenary.supports.size(); ++k) {
+    const double xs = shaped.catenary.supports[k].x_m;
+    if (xs < x0 - 1e-9 || xs > x1 + 1e-9) continue;
+    const std::vector<double>& series = result.support_uplift_m[k];
+    uplift.push_back({{"support", k},
+                      {"x_m", xs},
+                      {"uplift_max_m", series.empty() ? 0.0 : *std::max_element(series.begin(), series.end())}});
+  }
   nlohmann::json summary{
       {"ancat_version", version_string},
       {"command", "run"},
@@ -172,6 +186,8 @@ int run_run_command(const RunCommandOptions& options) {
       {"event_trials", result.event_trials},
       {"contact_events", result.events.size()},
       {"pantographs", pantographs},
+      {"analysis",
+       {{"range_m", {x0, x1}}, {"cutoffs_Hz", analysis.cutoffs_hz}, {"filter_order", analysis.filter_order}}},
       {"uplift_max_m", uplift}};
   io::write_series_hdf5(out / "series.h5", result, run.time_step_s);
   if (run_case.output_csv) io::write_series_csv(out / "series.csv", result);

@@ -35,7 +35,8 @@ const std::set<std::string>& run_section_keys() {
       "run.speed_kmh",       "run.distance_m",   "run.time_step_s",         "run.integrator",
       "run.hht_alpha",       "run.rho_infinity", "run.contact_tolerance_m", "run.newton_tolerance_m",
       "run.output_csv",      "run.pantograph",   "run.formulation",         "damping.model",
-      "damping.alpha_per_s", "damping.beta_s",   "run.uplift_points_m",     "run.planar"};
+      "damping.alpha_per_s", "damping.beta_s",   "run.uplift_points_m",     "run.planar",
+      "analysis.spans",      "analysis.range_m", "analysis.cutoffs_Hz",     "analysis.filter_order"};
   return keys;
 }
 
@@ -120,6 +121,36 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
   run.rayleigh_beta_s = damping.number("beta_s", 1e-4);
   if (!(run.rayleigh_alpha_per_s >= 0.0)) damping.fail("alpha_per_s", "must be >= 0");
   if (!(run.rayleigh_beta_s >= 0.0)) damping.fail("beta_s", "must be >= 0");
+
+  const ConfigSection analysis = document.root().section("analysis");
+  const std::size_t spans = catenary.spans.size();
+  AnalysisSpec& a = result.analysis;
+  a.start_m = catenary.support_x(spans > 2 ? 1 : 0);
+  a.end_m = catenary.support_x(spans > 2 ? spans - 1 : spans);
+  if (analysis.contains("spans")) {
+    const std::vector<double> range = analysis.numbers("spans", {});
+    if (range.size() != 2 || range[0] != std::floor(range[0]) || range[1] != std::floor(range[1]) ||
+        !(range[0] >= 0.0 && range[0] <= range[1] && range[1] < static_cast<double>(spans)))
+      analysis.fail("spans", "must be [first, last] span indices with 0 <= first <= last < " +
+                                 std::to_string(spans));
+    a.start_m = catenary.support_x(static_cast<std::size_t>(range[0]));
+    a.end_m = catenary.support_x(static_cast<std::size_t>(range[1]) + 1);
+  }
+  if (analysis.contains("range_m")) {
+    const std::vector<double> range = analysis.numbers("range_m", {});
+    if (range.size() != 2 || !(range[0] >= 0.0 && range[0] < range[1] && range[1] <= wire_end))
+      analysis.fail("range_m", "must be [x0, x1] with 0 <= x0 < x1 <= " + std::to_string(wire_end) + " m");
+    a.start_m = range[0];
+    a.end_m = range[1];
+  }
+  a.cutoffs_hz = analysis.numbers("cutoffs_Hz", a.cutoffs_hz);
+  if (a.cutoffs_hz.empty()) analysis.fail("cutoffs_Hz", "needs at least one cut-off");
+  for (double f : a.cutoffs_hz)
+    if (!(f > 0.0 && f <= 1000.0)) analysis.fail("cutoffs_Hz", "cut-offs must be in (0, 1000] Hz");
+  const double order = analysis.number("filter_order", 4.0);
+  if (!(order >= 1.0 && order <= 10.0 && order == std::floor(order)))
+    analysis.fail("filter_order", "must be an integer in [1, 10]");
+  a.filter_order = static_cast<int>(order);
   return result;
 }
 

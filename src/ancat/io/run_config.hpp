@@ -12,6 +12,8 @@
 ///             damping_Ns_per_m, static_force_N, aero_a0_N, aero_a1_N_per_kmh, aero_a2_N_per_kmh2,
 ///             contact_stiffness_N_per_m to change the preset
 ///   [damping] model ("constant"), alpha_per_s (0.0125), beta_s (1e-4)
+///   [analysis] spans ([first, last], 0-based; default all but the first and last span) or
+///             range_m ([x0, x1], overrides spans), cutoffs_Hz ([20, 200]), filter_order (4)
 
 #include "ancat/io/toml_config.hpp"
 #include "ancat/model/catenary_spec.hpp"
@@ -19,9 +21,19 @@
 
 namespace ancat::io {
 
+/// Section and filters of the contact-force statistics (EN 50317/50318 practice: the central
+/// spans, away from run-in and run-out).
+struct AnalysisSpec {
+  double start_m = 0.0;                       ///< first track position of the section (m)
+  double end_m = 0.0;                         ///< last track position (m)
+  std::vector<double> cutoffs_hz{20.0, 200.0};  ///< low-pass cut-offs (Hz)
+  int filter_order = 4;                       ///< Butterworth order (each direction)
+};
+
 /// Run settings and output choices.
 struct RunCase {
   simulation::RunSpec run;  ///< the run
+  AnalysisSpec analysis;    ///< statistics section and filters
   bool output_csv = false;  ///< also write series.csv
 };
 
