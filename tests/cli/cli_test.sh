@@ -87,11 +87,45 @@ assert f['point_uplift_m'].shape == (2, n) and list(f['uplift_points_x_m'][:]) =
 assert f['pantograph_0/uniform_time_s'].shape[0] > 10
 print('series.h5 ok', n)" "$work/run/series.h5"
 fi
+check run-analysis 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/run-a" --speed 250 \
+  --set layout.span_count=3 --set mesh.element_length_m=1.0 --set run.distance_m=40 \
+  --set run.formulation=linearised --set run.planar=true \
+  --set "analysis.spans=[1, 1]" --set "analysis.cutoffs_Hz=[5.0, 20.0]"
+if /usr/bin/python3 -c "import json" 2>/dev/null; then
+  check run-analysis-json 0 /usr/bin/python3 -c "
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s['analysis']['range_m'] == [60.0, 120.0], s['analysis']
+p = s['pantographs'][0]
+assert sorted(p['stats']) == ['20Hz', '5Hz', 'en50367'], sorted(p['stats'])
+assert p['stats']['5Hz']['std_N'] < p['stats']['20Hz']['std_N']
+assert 0.0 < p['stats']['20Hz']['height_range_m'] < 0.2
+assert [u['support'] for u in s['uplift_max_m']] == [1, 2], s['uplift_max_m']
+assert s['settings']['planar'] is True
+print('analysis ok')" "$work/run-a/summary.json"
+fi
+check run-bad-spans 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/rs" \
+  --set layout.span_count=3 --set "analysis.spans=[2, 9]"
+expect_text run-bad-spans "$work/err" "analysis.spans: must be [first, last] span indices with 0 <= first <= last < 3"
+
 check run-bad-speed 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --speed 900 --out "$work/rb"
 expect_text run-bad-speed "$work/err" "--speed: speed: must be in (0, 600) km/h"
 
 check validate-bad-case 2 "$ANCAT" validate --case nope --out "$work/val"
 expect_text validate-bad-case "$work/err" "--case: case: unknown case 'nope'"
+
+# EN 50318:2002 validation at full settings (about 2 min). Every quantity must pass except the two
+# known deviations at 250 km/h (σ and Fm − 3σ; docs/validation.md, issue #5): the check fails if
+# another quantity leaves its range or if these come back into range (then update this list).
+check validate-en50318 1 "$ANCAT" validate --out "$work/val-full"
+expect_text validate-en50318 "$work/out" "SOME QUANTITIES OUT OF RANGE"
+check validate-known-deviations 0 /usr/bin/python3 -c "
+import json, sys
+v = json.load(open(sys.argv[1]))
+failing = sorted((speed, row['quantity']) for speed, entry in v['speeds'].items() for row in entry['rows']
+                 if not row['pass'])
+assert failing == [('250', 'stat_min_N'), ('250', 'std_N')], failing
+print('validation: only the known deviations', failing)" "$work/val-full/validation.json"
 
 bad_config() {  # bad_config NAME CODE EXPECTED_TEXT SED_EXPRESSION
   sed "$4" "$work/template.toml" >"$work/$1.toml"
