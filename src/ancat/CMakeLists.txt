@@ -17,7 +17,7 @@ ancat_module(statics SOURCES statics/newton_solver.cpp statics/modal_analysis.cp
   DEPENDS ancat::assembly Spectra::Spectra)
 ancat_module(pantograph SOURCES pantograph/pantograph.cpp DEPENDS ancat::core)
 ancat_module(contact SOURCES contact/contact_wire.cpp DEPENDS ancat::assembly)
-ancat_module(damping SOURCES damping/rayleigh.cpp DEPENDS ancat::assembly)
+ancat_module(damping SOURCES damping/rayleigh.cpp damping/smoothing_spline.cpp DEPENDS ancat::assembly)
 ancat_module(dynamics SOURCES dynamics/generalized_alpha.cpp dynamics/event_location.cpp DEPENDS ancat::core)
 ancat_module(simulation
   SOURCES simulation/shaped_catenary.cpp simulation/linear_droppers.cpp simulation/fused_matrices.cpp
@@ -40,6 +40,7 @@ ancat_test(ancat_mesh_test SOURCES mesh/dof_map_test.cpp mesh/catenary_mesh_test
 ancat_test(ancat_assembly_test SOURCES assembly/system_test.cpp DEPENDS ancat::assembly LABEL unit)
 ancat_test(ancat_statics_test SOURCES statics/newton_solver_test.cpp DEPENDS ancat::statics LABEL unit)
 ancat_test(ancat_dynamics_test SOURCES dynamics/generalized_alpha_test.cpp DEPENDS ancat::dynamics LABEL unit)
+ancat_test(ancat_damping_test SOURCES damping/smoothing_spline_test.cpp DEPENDS ancat::damping LABEL unit)
 ancat_test(ancat_postprocess_test SOURCES postprocess/filters_test.cpp postprocess/statistics_test.cpp
   DEPENDS ancat::postprocess LABEL unit)
 ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp io/catenary_config_test.cpp DEPENDS ancat::io LABEL unit)

@@ -1,0 +1,116 @@
+#include "ancat/damping/smoothing_spline.hpp"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace ancat::damping {
+namespace {
+
+/// csaps' functional p·Σ w (y − s)² + (1 − p)·∫ s''², with the exact integral of the piecewise-
+/// linear s'' given by the knot values: h/3·(γ_i² + γ_i·γ_{i+1} + γ_{i+1}²) per interval.
+double functional(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& w,
+                  double p, const std::vector<double>& g, const std::vector<double>& gamma) {
+  double data = 0.0, roughness = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) data += w[i] * (y[i] - g[i]) * (y[i] - g[i]);
+  for (std::size_t i = 0; i + 1 < x.size(); ++i)
+    roughness += (x[i + 1] - x[i]) / 3.0 *
+                 (gamma[i] * gamma[i] + gamma[i] * gamma[i + 1] + gamma[i + 1] * gamma[i + 1]);
+  return p * data + (1.0 - p) * roughness;
+}
+
+struct Data {
+  std::vector<double> x, y, w;
+};
+
+Data random_data(unsigned seed, std::size_t n) {
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Data d;
+  double x = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    x += 0.05 + 0.2 * unit(generator);
+    d.x.push_back(x);
+    d.y.push_back(std::sin(3.0 * x) + 0.3 * (unit(generator) - 0.5));
+    d.w.push_back(0.5 + unit(generator));
+  }
+  return d;
+}
+
+TEST(SmoothingSpline, PEqualOneIsTheNaturalInterpolant) {
+  const Data d = random_data(1, 9);
+  const SmoothingSpline s(d.x, d.y, d.w, 1.0);
+  for (std::size_t i = 0; i < d.x.size(); ++i) EXPECT_NEAR(s(d.x[i]), d.y[i], 1e-12);
+  EXPECT_EQ(s.second_derivative(d.x.front()), 0.0);
+  EXPECT_EQ(s.second_derivative(d.x.back()), 0.0);
+  // C¹ and C² at the interior knots (one-sided differences of the pieces).
+  for (std::size_t i = 1; i + 1 < d.x.size(); ++i) {
+    const double e = 1e-6, xi = d.x[i];
+    const double left = (s(xi) - s(xi - e)) / e, right = (s(xi + e) - s(xi)) / e;
+    EXPECT_NEAR(left, right, 1e-4);
+    EXPECT_NEAR(s.second_derivative(xi - 1e-9), s.second_derivative(xi + 1e-9), 1e-6);
+  }
+}
+
+TEST(SmoothingSpline, PEqualZeroIsTheWeightedLeastSquaresLine) {
+  const Data d = random_data(2, 12);
+  const SmoothingSpline s(d.x, d.y, d.w, 0.0);
+  double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (std::size_t i = 0; i < d.x.size(); ++i) {
+    sw += d.w[i];
+    sx += d.w[i] * d.x[i];
+    sy += d.w[i] * d.y[i];
+    sxx += d.w[i] * d.x[i] * d.x[i];
+    sxy += d.w[i] * d.x[i] * d.y[i];
+  }
+  const double slope = (sw * sxy - sx * sy) / (sw * sxx - sx * sx), intercept = (sy - slope * sx) / sw;
+  for (double x : {d.x.front() - 0.3, d.x[3], 0.5 * (d.x[5] + d.x[6]), d.x.back() + 0.2})
+    EXPECT_NEAR(s(x), intercept + slope * x, 1e-10) << x;
+}
+
+TEST(SmoothingSpline, MinimisesTheCsapsFunctional) {
+  // Any other natural cubic spline on the same knots (fit + ε·φ) has a larger functional, and the
+  // first variation vanishes.
+  const Data d = random_data(3, 10);
+  const double p = 0.7;
+  const SmoothingSpline s(d.x, d.y, d.w, p);
+  const double best = functional(d.x, d.y, d.w, p, s.fitted(), s.knot_second_derivatives());
+  for (unsigned seed : {4u, 5u, 6u}) {
+    const Data other = random_data(seed, 10);
+    const SmoothingSpline phi(d.x, other.y, {}, 1.0);
+    for (double eps : {1e-1, 1e-3, -1e-3, -1e-1}) {
+      std::vector<double> g = s.fitted(), gamma = s.knot_second_derivatives();
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        g[i] += eps * phi.fitted()[i];
+        gamma[i] += eps * phi.knot_second_derivatives()[i];
+      }
+      const double value = functional(d.x, d.y, d.w, p, g, gamma);
+      EXPECT_GT(value, best);
+      // Quadratic growth: J(s + εφ) − J(s) = O(ε²) since the first variation is zero.
+      EXPECT_LT(value - best, 1e3 * eps * eps + 1e-14) << eps;
+    }
+  }
+}
+
+TEST(SmoothingSpline, DefaultSmoothingOfUniformSitesIsOneOverOnePlusHCubedOverNine) {
+  std::vector<double> x, y;
+  const double h = 0.1;
+  for (int i = 0; i <= 10; ++i) {
+    x.push_back(h * i);
+    y.push_back(std::cos(7.0 * h * i));
+  }
+  const SmoothingSpline s(x, y);
+  EXPECT_NEAR(s.smoothing(), 1.0 / (1.0 + h * h * h / 9.0), 1e-14);
+}
+
+TEST(SmoothingSpline, RejectsBadData) {
+  EXPECT_THROW(SmoothingSpline({0.0}, {1.0}), std::invalid_argument);
+  EXPECT_THROW(SmoothingSpline({0.0, 0.0, 1.0}, {1.0, 2.0, 3.0}), std::invalid_argument);
+  EXPECT_THROW(SmoothingSpline({0.0, 1.0}, {1.0}), std::invalid_argument);
+  EXPECT_THROW(SmoothingSpline({0.0, 1.0, 2.0}, {1.0, 2.0, 3.0}, {1.0, 0.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(SmoothingSpline({0.0, 1.0, 2.0}, {1.0, 2.0, 3.0}, {}, 1.5), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ancat::damping
