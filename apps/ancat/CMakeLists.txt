@@ -1,4 +1,4 @@
-add_executable(ancat main.cpp command.cpp static_command.cpp shape_command.cpp elasticity_command.cpp run_command.cpp run_figures.cpp validate_command.cpp
+add_executable(ancat main.cpp command.cpp static_command.cpp shape_command.cpp elasticity_command.cpp run_command.cpp run_figures.cpp validate_command.cpp damping_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/en50318_case.cpp
                      config_command.cpp catenary_output.cpp)
 target_link_libraries(ancat PRIVATE ancat::io ancat::simulation ancat::postprocess CLI11::CLI11 fmt::fmt ancat_build_flags)

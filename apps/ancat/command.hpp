@@ -45,5 +45,7 @@ Command add_run_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 /// `ancat config`.
 Command add_config_command(CLI::App& app);
+/// `ancat damping`.
+Command add_damping_command(CLI::App& app);
 
 }  // namespace ancat::app

@@ -130,18 +130,20 @@ int run_run_command(const RunCommandOptions& options) {
   for (double cutoff : analysis.cutoffs_hz) {
     const std::string key = fmt::format("{:g}Hz", cutoff);
     if (pantographs.empty() || !pantographs[0]["stats"].contains(key)) continue;
-    fmt::print("contact force, 0-{:g} Hz (zero-phase Butterworth, order {}) in each analysis window:\n", cutoff,
-               analysis.filter_order);
-    fmt::print("  pantograph  window_m          mean_N   std_N   max_N   min_N  Fm+3s_N  Fm-3s_N  loss_%  dz_mm\n");
+    fmt::print("contact force, 0-{:g} Hz (zero-phase Butterworth, order {}) in each analysis window:\n",
+               cutoff, analysis.filter_order);
+    fmt::print(
+        "  pantograph  window_m          mean_N   std_N   max_N   min_N  Fm+3s_N  Fm-3s_N  loss_%  dz_mm\n");
     for (std::size_t p = 0; p < pantographs.size(); ++p) {
       const nlohmann::json& entry = pantographs[p];
       if (!entry["stats"].contains(key)) continue;
       const nlohmann::json& s = entry["stats"][key];
-      fmt::print("  {:10d}  {:6.1f}-{:<8.1f} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:8.1f} {:8.1f} {:7.3f} {:6.1f}\n", p,
-                 entry["analysis_window_m"][0].get<double>(), entry["analysis_window_m"][1].get<double>(),
-                 s["mean_N"].get<double>(), s["std_N"].get<double>(), s["max_N"].get<double>(),
-                 s["min_N"].get<double>(), s["stat_max_N"].get<double>(), s["stat_min_N"].get<double>(),
-                 s["contact_loss_percent"].get<double>(), 1e3 * s["height_range_m"].get<double>());
+      fmt::print(
+          "  {:10d}  {:6.1f}-{:<8.1f} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:8.1f} {:8.1f} {:7.3f} {:6.1f}\n", p,
+          entry["analysis_window_m"][0].get<double>(), entry["analysis_window_m"][1].get<double>(),
+          s["mean_N"].get<double>(), s["std_N"].get<double>(), s["max_N"].get<double>(),
+          s["min_N"].get<double>(), s["stat_max_N"].get<double>(), s["stat_min_N"].get<double>(),
+          s["contact_loss_percent"].get<double>(), 1e3 * s["height_range_m"].get<double>());
     }
   }
   // Maximum uplift of each steady arm in the analysis section, over the whole run.
@@ -150,9 +152,10 @@ int run_run_command(const RunCommandOptions& options) {
     const double xs = shaped.catenary.supports[k].x_m;
     if (xs < x0 - 1e-9 || xs > x1 + 1e-9) continue;
     const std::vector<double>& series = result.support_uplift_m[k];
-    uplift.push_back({{"support", k},
-                      {"x_m", xs},
-                      {"uplift_max_m", series.empty() ? 0.0 : *std::max_element(series.begin(), series.end())}});
+    uplift.push_back(
+        {{"support", k},
+         {"x_m", xs},
+         {"uplift_max_m", series.empty() ? 0.0 : *std::max_element(series.begin(), series.end())}});
   }
   nlohmann::json summary{
       {"ancat_version", version_string},

@@ -35,21 +35,23 @@ nlohmann::json filtered_statistics(const simulation::RunResult& r, const simulat
   nlohmann::json stats = nlohmann::json::object();
   for (double cutoff : cutoffs_hz) {
     if (cutoff >= 0.45 * rate || end <= begin) continue;
-    const postprocess::ForceStatistics s = postprocess::force_statistics(force, rate, cutoff, begin, end, order);
+    const postprocess::ForceStatistics s =
+        postprocess::force_statistics(force, rate, cutoff, begin, end, order);
     const std::vector<double> z = postprocess::lowpass_zero_phase(height, rate, cutoff, order);
-    const auto [z_min, z_max] = std::minmax_element(z.begin() + static_cast<long>(begin), z.begin() + static_cast<long>(end));
+    const auto [z_min, z_max] =
+        std::minmax_element(z.begin() + static_cast<long>(begin), z.begin() + static_cast<long>(end));
     stats[fmt::format("{:g}Hz", cutoff)] = {{"mean_N", s.mean_N},
-                                              {"std_N", s.std_N},
-                                              {"max_N", s.max_N},
-                                              {"min_N", s.min_N},
-                                              {"stat_max_N", s.stat_max_N},
-                                              {"stat_min_N", s.stat_min_N},
-                                              {"std_0_5Hz_N", s.std_0_5Hz_N},
-                                              {"std_5_20Hz_N", s.std_5_20Hz_N},
-                                              {"contact_loss_percent", loss.percent},
-                                              {"contact_losses", loss.count},
-                                              {"longest_loss_s", loss.longest_s},
-                                              {"height_range_m", *z_max - *z_min}};
+                                            {"std_N", s.std_N},
+                                            {"max_N", s.max_N},
+                                            {"min_N", s.min_N},
+                                            {"stat_max_N", s.stat_max_N},
+                                            {"stat_min_N", s.stat_min_N},
+                                            {"std_0_5Hz_N", s.std_0_5Hz_N},
+                                            {"std_5_20Hz_N", s.std_5_20Hz_N},
+                                            {"contact_loss_percent", loss.percent},
+                                            {"contact_losses", loss.count},
+                                            {"longest_loss_s", loss.longest_s},
+                                            {"height_range_m", *z_max - *z_min}};
     if (cutoff == 20.0) {
       const postprocess::En50367Flags flags = postprocess::en50367_flags(s, run.speed_kmh);
       stats["en50367"] = {

@@ -17,7 +17,8 @@ ancat_module(statics SOURCES statics/newton_solver.cpp statics/modal_analysis.cp
   DEPENDS ancat::assembly Spectra::Spectra)
 ancat_module(pantograph SOURCES pantograph/pantograph.cpp DEPENDS ancat::core)
 ancat_module(contact SOURCES contact/contact_wire.cpp DEPENDS ancat::assembly)
-ancat_module(damping SOURCES damping/rayleigh.cpp damping/smoothing_spline.cpp DEPENDS ancat::assembly)
+ancat_module(damping SOURCES damping/rayleigh.cpp damping/smoothing_spline.cpp damping/damping_profile.cpp
+  damping/spatial_damping.cpp DEPENDS ancat::assembly)
 ancat_module(dynamics SOURCES dynamics/generalized_alpha.cpp dynamics/event_location.cpp DEPENDS ancat::core)
 ancat_module(simulation
   SOURCES simulation/shaped_catenary.cpp simulation/linear_droppers.cpp simulation/fused_matrices.cpp
@@ -28,7 +29,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLAT
 configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)
 ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/json_output.cpp io/catenary_config.cpp
-  io/run_config.cpp io/series_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
+  io/run_config.cpp io/damping_data.cpp io/series_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
   DEPENDS ancat::simulation ancat::postprocess tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json HDF5::HDF5)
 
 ancat_test(ancat_linalg_test SOURCES linalg/linear_solver_test.cpp DEPENDS ancat::linalg LABEL unit)
@@ -43,4 +44,6 @@ ancat_test(ancat_dynamics_test SOURCES dynamics/generalized_alpha_test.cpp DEPEN
 ancat_test(ancat_damping_test SOURCES damping/smoothing_spline_test.cpp DEPENDS ancat::damping LABEL unit)
 ancat_test(ancat_postprocess_test SOURCES postprocess/filters_test.cpp postprocess/statistics_test.cpp
   DEPENDS ancat::postprocess LABEL unit)
-ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp io/catenary_config_test.cpp DEPENDS ancat::io LABEL unit)
+ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp io/catenary_config_test.cpp io/damping_data_test.cpp
+  DEPENDS ancat::io LABEL unit)
+target_compile_definitions(ancat_io_test PRIVATE ANCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

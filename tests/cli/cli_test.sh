@@ -108,6 +108,16 @@ check run-bad-spans 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --ou
   --set layout.span_count=3 --set "analysis.spans=[2, 9]"
 expect_text run-bad-spans "$work/err" "analysis.spans: must be [first, last] span indices with 0 <= first <= last < 3"
 
+check damping 0 "$ANCAT" damping "$source_dir/examples/gardermoen-s25.toml" --out "$work/damping" \
+  --set damping.model=spatial
+expect_text damping "$work/damping/damping_profile.csv" "eta,alpha_contact,beta_contact,alpha_messenger,beta_messenger,alpha_stitch,beta_stitch"
+expect_text damping "$work/damping/damping_elements.csv" "element,wire,x_a_m,x_b_m,alpha_a_per_s,beta_a_s,alpha_b_per_s,beta_b_s"
+expect_text damping "$work/damping/damping_ratio.csv" "f_Hz,contact_SA,contact_D1"
+[ "$(wc -l <"$work/damping/damping_profile.csv")" -eq 202 ] || { echo "FAIL damping: not 201 profile points"; failures=$((failures + 1)); }
+check damping-missing-file 2 "$ANCAT" damping "$source_dir/examples/gardermoen-s25.toml" --out "$work/dm" \
+  --set damping.model=spatial --set damping.measurements=nowhere.csv
+expect_text damping-missing-file "$work/err" "damping.measurements: file 'nowhere.csv' not found"
+
 check run-bad-speed 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --speed 900 --out "$work/rb"
 expect_text run-bad-speed "$work/err" "--speed: speed: must be in (0, 600) km/h"
 

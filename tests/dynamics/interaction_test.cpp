@@ -205,3 +205,54 @@ TEST(Interaction, LinearisedStepSolvesTheStepEquationInOneSolve) {
 
 }  // namespace
 }  // namespace ancat
+
+#include "ancat/damping/spatial_damping.hpp"
+
+namespace ancat {
+namespace {
+
+TEST(SpatialDamping, FlatProfileIsConstantRayleigh) {
+  simulation::ShapedCatenary shaped = short_line();
+  std::vector<double> supports{0.0, 60.0, 120.0, 180.0};
+  damping::DampingProfile flat;
+  flat.contact = flat.messenger = flat.stitch = damping::WireProfile::constant(0.02, 1.5e-4);
+  linalg::SparseMatrix spatial, rayleigh;
+  damping::SpatialDamping(flat, supports).assemble(shaped.system, shaped.shape.q, spatial);
+  damping::RayleighDamping(0.02, 1.5e-4).assemble(shaped.system, shaped.shape.q, rayleigh);
+  const double scale = rayleigh.coeffs().cwiseAbs().maxCoeff();
+  const linalg::SparseMatrix difference = spatial - rayleigh;
+  EXPECT_LT(difference.coeffs().cwiseAbs().maxCoeff(), 1e-12 * scale);
+}
+
+TEST(SpatialDamping, VaryingProfileRunsWithTheGeneralSolverAndItsSymmetricPartIsClose) {
+  // α, β rising from the supports to mid-span: C is not symmetric; the run must complete, and the
+  // symmetric part (C + Cᵀ)/2 must give nearly the same force (they differ by the skew part only).
+  const damping::DampingProfile profile = damping::fit_profile({{damping::Wire::contact, 0.0, 0.01, 5e-5},
+                                                                {damping::Wire::contact, 0.5, 0.05, 3e-4},
+                                                                {damping::Wire::messenger, 0.0, 0.01, 5e-5},
+                                                                {damping::Wire::messenger, 0.5, 0.04, 2e-4}},
+                                                               1.0);
+  std::vector<double> deviation;
+  for (bool symmetric : {false, true}) {
+    simulation::ShapedCatenary shaped = short_line();
+    simulation::RunSpec run = short_run(120.0);
+    run.distance_m = 40.0;
+    run.formulation = simulation::Formulation::linearised;
+    run.damping_model = std::make_shared<damping::SpatialDamping>(
+        profile, std::vector<double>{0.0, 60.0, 120.0, 180.0}, symmetric);
+    const simulation::RunResult r = simulation::run_interaction(shaped, run);
+    ASSERT_TRUE(r.completed) << r.message;
+    double sum = 0.0, squares = 0.0;
+    for (double f : r.force_N[0]) {
+      sum += f;
+      squares += f * f;
+    }
+    const double n = static_cast<double>(r.force_N[0].size());
+    deviation.push_back(std::sqrt(squares / n - (sum / n) * (sum / n)));
+  }
+  EXPECT_GT(deviation[0], 5.0);
+  EXPECT_NEAR(deviation[1], deviation[0], 0.03 * deviation[0]);
+}
+
+}  // namespace
+}  // namespace ancat

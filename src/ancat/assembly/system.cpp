@@ -32,6 +32,17 @@ void scatter_matrix(const Eigen::Matrix<double, N, N>& k, const int* map, double
     }
 }
 
+/// values += D·k with the row scaling D = diag(row_factor).
+template <int N>
+void scatter_scaled_rows(const Eigen::Matrix<double, N, N>& k, const int* map, const double* row_factor,
+                         double* values) {
+  for (int c = 0; c < N; ++c)
+    for (int r = 0; r < N; ++r) {
+      const int position = map[c * N + r];
+      if (position >= 0) values[position] += row_factor[r] * k(r, c);
+    }
+}
+
 void append_node_dofs(const mesh::DofMap& dofs, Index node, int count, std::vector<Index>& out) {
   for (int component = 0; component < count; ++component) out.push_back(dofs.dof(node, component));
 }
@@ -326,6 +337,66 @@ void System::build_mass() {
     scatter_matrix<6>(mesh_.trusses[k].element.mass(), &truss_map_[36 * k], 1.0, values);
   for (std::size_t k = 0; k < mesh_.masses.size(); ++k)
     scatter_matrix<3>(mesh_.masses[k].element.mass_matrix(), &mass_map_[9 * k], 1.0, values);
+}
+
+void System::weighted_damping(const VectorX& q,
+                              const std::function<NodeDamping(ElementKind, Index, int)>& weights,
+                              SparseMatrix& matrix) const {
+  matrix = pattern_;
+  double* values = matrix.valuePtr();
+  for (std::size_t k = 0; k < mesh_.beams.size(); ++k) {
+    const auto& beam = mesh_.beams[k].element;
+    const NodeDamping a = weights(ElementKind::beam, static_cast<Index>(k), 0);
+    const NodeDamping b = weights(ElementKind::beam, static_cast<Index>(k), 1);
+    double alpha[12], beta[12];
+    for (int i = 0; i < 12; ++i) {  // r_A, r'_A belong to node A; r_B, r'_B to node B
+      alpha[i] = i < 6 ? a.alpha : b.alpha;
+      beta[i] = i < 6 ? a.beta : b.beta;
+    }
+    elements::AncfBeam::Vector f;
+    elements::AncfBeam::Matrix stiffness;
+    beam.internal_force_and_tangent(gather<12>(q, &beam_dofs_[12 * k]), f, stiffness);
+    const int* map = &beam_map_[144 * k];
+    scatter_scaled_rows<12>(beam.mass(), map, alpha, values);
+    scatter_scaled_rows<12>(stiffness, map, beta, values);
+  }
+  auto bars = [&](ElementKind kind, const auto& placed, const std::vector<Index>& dof_list,
+                  const std::vector<int>& map_list) {
+    for (std::size_t k = 0; k < placed.size(); ++k) {
+      const NodeDamping a = weights(kind, static_cast<Index>(k), 0);
+      const NodeDamping b = weights(kind, static_cast<Index>(k), 1);
+      const double alpha[6] = {a.alpha, a.alpha, a.alpha, b.alpha, b.alpha, b.alpha};
+      const double beta[6] = {a.beta, a.beta, a.beta, b.beta, b.beta, b.beta};
+      const auto& bar = placed[k].element;
+      const int* map = &map_list[36 * k];
+      scatter_scaled_rows<6>(bar.mass(), map, alpha, values);
+      scatter_scaled_rows<6>(bar.tangent(gather<6>(q, &dof_list[6 * k])), map, beta, values);
+    }
+  };
+  bars(ElementKind::cable, mesh_.cables, cable_dofs_, cable_map_);
+  bars(ElementKind::truss, mesh_.trusses, truss_dofs_, truss_map_);
+  for (std::size_t k = 0; k < mesh_.masses.size(); ++k) {
+    const NodeDamping a = weights(ElementKind::lumped_mass, static_cast<Index>(k), 0);
+    const double alpha[3] = {a.alpha, a.alpha, a.alpha};
+    scatter_scaled_rows<3>(mesh_.masses[k].element.mass_matrix(), &mass_map_[9 * k], alpha, values);
+  }
+  for (std::size_t k = 0; k < mesh_.ground_springs.size(); ++k) {
+    const int position = ground_spring_map_[k];
+    if (position >= 0)
+      values[position] += weights(ElementKind::ground_spring, static_cast<Index>(k), 0).beta *
+                          mesh_.ground_springs[k].spring.tangent();
+  }
+  for (std::size_t k = 0; k < mesh_.coupled_springs.size(); ++k) {
+    const double beta[2] = {weights(ElementKind::coupled_spring, static_cast<Index>(k), 0).beta,
+                            weights(ElementKind::coupled_spring, static_cast<Index>(k), 1).beta};
+    scatter_scaled_rows<2>(mesh_.coupled_springs[k].spring.tangent(), &coupled_spring_map_[4 * k], beta,
+                           values);
+  }
+  // Fixed DOFs carry no damping (their rows and columns are not in the pattern but the diagonal is).
+  for (Index col = 0; col < matrix.outerSize(); ++col)
+    for (SparseMatrix::InnerIterator it(matrix, col); it; ++it)
+      if (fixed_[static_cast<std::size_t>(it.row())] || fixed_[static_cast<std::size_t>(col)])
+        it.valueRef() = 0.0;
 }
 
 void System::mass_matrix(SparseMatrix& matrix) const {

@@ -6,6 +6,7 @@
 /// K/R/M-with-factors idea). Fixed DOFs are eliminated in place: their rows and columns are
 /// dropped from the pattern, their diagonal is 1 in stiffness-type matrices and their residual is 0.
 
+#include <functional>
 #include <vector>
 
 #include "ancat/core/types.hpp"
@@ -14,6 +15,15 @@
 #include "ancat/mesh/mesh.hpp"
 
 namespace ancat::assembly {
+
+/// Rayleigh coefficients at one element node: α (1/s) scales the node's rows of M_e, β (s) of K_e.
+struct NodeDamping {
+  double alpha = 0.0;  ///< α (1/s)
+  double beta = 0.0;   ///< β (s)
+};
+
+/// Element families of a mesh, for per-element data.
+enum class ElementKind { beam, cable, truss, lumped_mass, ground_spring, coupled_spring };
 
 /// Global residual, tangent and mass of a mesh under a DOF numbering.
 class System {
@@ -60,6 +70,12 @@ class System {
                        linalg::SparseMatrix& matrix) const;
   /// Mass matrix M (kg) into `matrix`; fixed rows/columns are zero, including the diagonal.
   void mass_matrix(linalg::SparseMatrix& matrix) const;
+  /// Element-wise Rayleigh damping C = Σ_e (D_α,e·M_e + D_β,e·K_e(q)) into `matrix` (pattern(),
+  /// overwritten; fixed rows and columns zero): the rows of each element node are scaled by that
+  /// node's α and β from `weights(kind, element index, node slot)` (seed Fig. 8 procedure). Not
+  /// symmetric when α, β vary between an element's nodes.
+  void weighted_damping(const VectorX& q, const std::function<NodeDamping(ElementKind, Index, int)>& weights,
+                        linalg::SparseMatrix& matrix) const;
 
   /// Replaces the unstrained length L0 (m) of beam `k`; call refresh_loads() after a batch of changes.
   void set_beam_length(Index k, double unstrained_length);

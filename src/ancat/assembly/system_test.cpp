@@ -120,6 +120,41 @@ TEST(System, CombinedMatrixIsLinearInItsFactors) {
   EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-6);
 }
 
+TEST(System, WeightedDampingWithUniformWeightsIsRayleigh) {
+  const Mesh mesh = mixed_structure();
+  const System system(mesh, mesh::number_dofs_along_track(mesh));
+  const VectorX q = perturbed(system, 10);
+  linalg::SparseMatrix rayleigh, weighted;
+  system.combined_matrix(q, 1e-4, 0.0125, rayleigh);
+  system.weighted_damping(q, [](ElementKind, Index, int) { return NodeDamping{0.0125, 1e-4}; }, weighted);
+  Eigen::MatrixXd difference = Eigen::MatrixXd(weighted) - Eigen::MatrixXd(rayleigh);
+  for (Index i = 0; i < system.dof_count(); ++i)
+    if (system.fixed_mask()[static_cast<std::size_t>(i)]) difference(i, i) = 0.0;  // 1 in combined_matrix
+  EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-9 * Eigen::MatrixXd(rayleigh).cwiseAbs().maxCoeff());
+}
+
+TEST(System, WeightedDampingScalesTheRowsOfEachNode) {
+  // β only on node slot 1 of the beams (and nothing elsewhere): the rows of every beam's first node
+  // get no stiffness-proportional damping from that beam, so a node that is only ever slot 0 (the
+  // first node of each wire) has zero rows, while its column still holds the neighbour's terms.
+  const Mesh mesh = mixed_structure();
+  const System system(mesh, mesh::number_dofs_along_track(mesh));
+  const VectorX q = perturbed(system, 11);
+  linalg::SparseMatrix damping;
+  system.weighted_damping(
+      q, [](ElementKind kind, Index, int slot) { return NodeDamping{0.0, kind == ElementKind::beam && slot == 1 ? 1.0 : 0.0}; },
+      damping);
+  const Eigen::MatrixXd c(damping);
+  // Node 1 of wire 0 is slot 1 of beam 0 and slot 0 of beam 2: its rows hold beam 0's K rows only.
+  linalg::SparseMatrix stiffness;
+  system.combined_matrix(q, 1.0, 0.0, stiffness);
+  const Index z1 = system.dofs().dof(1, 2), z2 = system.dofs().dof(2, 2);
+  EXPECT_NE(c(z1, z1), 0.0);
+  EXPECT_NE(c(z2, z1), 0.0);
+  EXPECT_NE(c(z1, z2), c(z2, z1));  // not symmetric
+  EXPECT_LT(std::abs(c(z1, z1)), std::abs(Eigen::MatrixXd(stiffness)(z1, z1)));  // half of the assembly
+}
+
 TEST(System, AlongTrackNumberingIsBanded) {
   const Mesh mesh = mixed_structure();
   const System along(mesh, mesh::number_dofs_along_track(mesh));

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "ancat/core/error.hpp"
+#include "ancat/damping/spatial_damping.hpp"
+#include "ancat/io/damping_data.hpp"
 
 namespace ancat::io {
 
@@ -30,13 +32,59 @@ pantograph::PantographSpec read_pantograph(const ConfigSection& section) {
 
 }  // namespace
 
+DampingSpec read_damping_spec(const ConfigDocument& document, const model::CatenarySpec& catenary) {
+  (void)catenary;
+  const ConfigSection damping = document.root().section("damping");
+  DampingSpec spec;
+  spec.model = damping.string("model", "constant");
+  if (spec.model != "constant" && spec.model != "spatial")
+    damping.fail("model", "must be \"constant\" or \"spatial\"");
+  spec.alpha_per_s = damping.number("alpha_per_s", 0.0125);
+  spec.beta_s = damping.number("beta_s", 1e-4);
+  if (!(spec.alpha_per_s >= 0.0)) damping.fail("alpha_per_s", "must be >= 0");
+  if (!(spec.beta_s >= 0.0)) damping.fail("beta_s", "must be >= 0");
+  spec.symmetric_part = damping.boolean("symmetric_part", false);
+  if (damping.contains("smoothing_p")) {
+    spec.smoothing_p = damping.number("smoothing_p", 1.0);
+    if (!(*spec.smoothing_p >= 0.0 && *spec.smoothing_p <= 1.0))
+      damping.fail("smoothing_p", "must be in [0, 1]");
+  }
+  if (spec.model == "spatial") {
+    if (!damping.contains("measurements"))
+      damping.fail("measurements", "required for model = \"spatial\" (a CSV of measured alpha, beta)");
+    std::filesystem::path file = damping.string("measurements", "");
+    const std::filesystem::path base = std::filesystem::path(document.source_name()).parent_path();
+    if (file.is_relative() && !std::filesystem::exists(file) && std::filesystem::exists(base / file))
+      file = base / file;
+    if (!std::filesystem::exists(file))
+      damping.fail("measurements", "file '" + file.string() + "' not found");
+    spec.measurements = read_damping_measurements(file);
+  }
+  return spec;
+}
+
+std::shared_ptr<const damping::DampingModel> spatial_damping_model(const DampingSpec& spec,
+                                                                   const model::CatenarySpec& catenary) {
+  std::vector<double> supports;
+  for (std::size_t i = 0; i <= catenary.spans.size(); ++i) supports.push_back(catenary.support_x(i));
+  damping::DampingProfile profile;
+  try {
+    profile = damping::fit_profile(damping::point_means(spec.measurements), spec.smoothing_p);
+  } catch (const std::invalid_argument& error) {
+    throw core::ConfigError(spec.measurements.source, 0, "eta", error.what());
+  }
+  return std::make_shared<damping::SpatialDamping>(std::move(profile), std::move(supports),
+                                                   spec.symmetric_part);
+}
+
 const std::set<std::string>& run_section_keys() {
   static const std::set<std::string> keys{
-      "run.speed_kmh",       "run.distance_m",   "run.time_step_s",         "run.integrator",
-      "run.hht_alpha",       "run.rho_infinity", "run.contact_tolerance_m", "run.newton_tolerance_m",
-      "run.output_csv",      "run.pantograph",   "run.formulation",         "damping.model",
-      "damping.alpha_per_s", "damping.beta_s",   "run.uplift_points_m",     "run.planar",
-      "analysis.spans",      "analysis.range_m", "analysis.cutoffs_Hz",     "analysis.filter_order"};
+      "run.speed_kmh",        "run.distance_m",      "run.time_step_s",         "run.integrator",
+      "run.hht_alpha",        "run.rho_infinity",    "run.contact_tolerance_m", "run.newton_tolerance_m",
+      "run.output_csv",       "run.pantograph",      "run.formulation",         "damping.model",
+      "damping.alpha_per_s",  "damping.beta_s",      "run.uplift_points_m",     "run.planar",
+      "analysis.spans",       "analysis.range_m",    "analysis.cutoffs_Hz",     "analysis.filter_order",
+      "damping.measurements", "damping.smoothing_p", "damping.symmetric_part"};
   return keys;
 }
 
@@ -113,14 +161,10 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
     section.fail("distance_m", "the leading pantograph must stay on the wire: at most " +
                                    std::to_string(wire_end - leading) + " m");
 
-  const ConfigSection damping = document.root().section("damping");
-  const std::string model = damping.string("model", "constant");
-  if (model != "constant")
-    damping.fail("model", "only \"constant\" Rayleigh damping is available in this version");
-  run.rayleigh_alpha_per_s = damping.number("alpha_per_s", 0.0125);
-  run.rayleigh_beta_s = damping.number("beta_s", 1e-4);
-  if (!(run.rayleigh_alpha_per_s >= 0.0)) damping.fail("alpha_per_s", "must be >= 0");
-  if (!(run.rayleigh_beta_s >= 0.0)) damping.fail("beta_s", "must be >= 0");
+  result.damping = read_damping_spec(document, catenary);
+  run.rayleigh_alpha_per_s = result.damping.alpha_per_s;
+  run.rayleigh_beta_s = result.damping.beta_s;
+  if (result.damping.model == "spatial") run.damping_model = spatial_damping_model(result.damping, catenary);
 
   const ConfigSection analysis = document.root().section("analysis");
   const std::size_t spans = catenary.spans.size();
@@ -131,8 +175,8 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
     const std::vector<double> range = analysis.numbers("spans", {});
     if (range.size() != 2 || range[0] != std::floor(range[0]) || range[1] != std::floor(range[1]) ||
         !(range[0] >= 0.0 && range[0] <= range[1] && range[1] < static_cast<double>(spans)))
-      analysis.fail("spans", "must be [first, last] span indices with 0 <= first <= last < " +
-                                 std::to_string(spans));
+      analysis.fail("spans",
+                    "must be [first, last] span indices with 0 <= first <= last < " + std::to_string(spans));
     a.start_m = catenary.support_x(static_cast<std::size_t>(range[0]));
     a.end_m = catenary.support_x(static_cast<std::size_t>(range[1]) + 1);
   }

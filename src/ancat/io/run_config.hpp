@@ -11,10 +11,16 @@
 ///             support; others required), and any of masses_kg, stiffness_N_per_m,
 ///             damping_Ns_per_m, static_force_N, aero_a0_N, aero_a1_N_per_kmh, aero_a2_N_per_kmh2,
 ///             contact_stiffness_N_per_m to change the preset
-///   [damping] model ("constant"), alpha_per_s (0.0125), beta_s (1e-4)
+///   [damping] model ("constant" | "spatial"), alpha_per_s (0.0125), beta_s (1e-4); spatial:
+///             measurements (CSV path), smoothing_p (csaps' rule), symmetric_part (false)
 ///   [analysis] spans ([first, last], 0-based; default all but the first and last span) or
 ///             range_m ([x0, x1], overrides spans), cutoffs_Hz ([20, 200]), filter_order (4)
 
+#include <memory>
+#include <optional>
+
+#include "ancat/damping/damping_profile.hpp"
+#include "ancat/damping/rayleigh.hpp"
 #include "ancat/io/toml_config.hpp"
 #include "ancat/model/catenary_spec.hpp"
 #include "ancat/simulation/interaction_run.hpp"
@@ -24,16 +30,36 @@ namespace ancat::io {
 /// Section and filters of the contact-force statistics (EN 50317/50318 practice: the central
 /// spans, away from run-in and run-out).
 struct AnalysisSpec {
-  double start_m = 0.0;                       ///< first track position of the section (m)
-  double end_m = 0.0;                         ///< last track position (m)
+  double start_m = 0.0;                         ///< first track position of the section (m)
+  double end_m = 0.0;                           ///< last track position (m)
   std::vector<double> cutoffs_hz{20.0, 200.0};  ///< low-pass cut-offs (Hz)
-  int filter_order = 4;                       ///< Butterworth order (each direction)
+  int filter_order = 4;                         ///< Butterworth order (each direction)
 };
+
+/// The `[damping]` section: model "constant" (α, β) or "spatial" (measurement file, smoothing p,
+/// symmetric part only).
+struct DampingSpec {
+  std::string model = "constant";             ///< "constant" | "spatial"
+  double alpha_per_s = 0.0125;                ///< constant α (1/s)
+  double beta_s = 1e-4;                       ///< constant β (s)
+  damping::DampingMeasurements measurements;  ///< spatial: the measured points
+  std::optional<double> smoothing_p;          ///< spline smoothing (default: csaps' rule)
+  bool symmetric_part = false;                ///< use (C + Cᵀ)/2
+};
+
+/// Reads `[damping]`; a relative measurement path is taken from the working directory, else from
+/// the configuration file's folder.
+DampingSpec read_damping_spec(const ConfigDocument& document, const model::CatenarySpec& catenary);
+
+/// The element-wise model of a "spatial" spec on `catenary`'s spans (mean per measurement point).
+std::shared_ptr<const damping::DampingModel> spatial_damping_model(const DampingSpec& spec,
+                                                                   const model::CatenarySpec& catenary);
 
 /// Run settings and output choices.
 struct RunCase {
   simulation::RunSpec run;  ///< the run
   AnalysisSpec analysis;    ///< statistics section and filters
+  DampingSpec damping;      ///< damping section
   bool output_csv = false;  ///< also write series.csv
 };
 

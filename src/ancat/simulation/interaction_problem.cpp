@@ -78,8 +78,10 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
   if (formulation_ == Formulation::linearised) stiffness.prune(moving_only);
   fused_ = FusedMatrices(moving_mass, moving_damping,
                          formulation_ == Formulation::linearised ? &stiffness : nullptr);
-  solver_ = linalg::make_linear_solver(linalg::SolverKind::automatic,
-                                       linalg::MatrixSymmetry::symmetric_positive_definite);
+  // A non-symmetric damping matrix (element-wise Rayleigh) needs the general factorisation.
+  solver_ = linalg::make_linear_solver(
+      linalg::SolverKind::automatic, fused_.symmetric() ? linalg::MatrixSymmetry::symmetric_positive_definite
+                                                        : linalg::MatrixSymmetry::general);
 }
 
 double InteractionProblem::head_height(std::size_t p, const VectorX& q) const {

@@ -65,8 +65,11 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
   }
 
   linalg::SparseMatrix damping;
-  damping::RayleighDamping(spec.rayleigh_alpha_per_s, spec.rayleigh_beta_s)
-      .assemble(system, shaped.shape.q, damping);
+  if (spec.damping_model)
+    spec.damping_model->assemble(system, shaped.shape.q, damping);
+  else
+    damping::RayleighDamping(spec.rayleigh_alpha_per_s, spec.rayleigh_beta_s)
+        .assemble(system, shaped.shape.q, damping);
   InteractionProblem problem(system, wire, list, std::move(damping), speed, spec.formulation, shaped.shape.q,
                              spec.planar, q_static);
   dynamics::GeneralizedAlpha integrator(spec.integrator, spec.step);

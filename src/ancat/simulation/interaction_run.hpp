@@ -5,9 +5,11 @@
 /// (|δ| < δ_critical, seed Fig. 5; methods.md §2.3).
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "ancat/damping/rayleigh.hpp"
 #include "ancat/dynamics/generalized_alpha.hpp"
 #include "ancat/pantograph/pantograph.hpp"
 #include "ancat/simulation/interaction_problem.hpp"
@@ -30,6 +32,8 @@ struct RunSpec {
   dynamics::AlphaParameters integrator = dynamics::AlphaParameters::hht(-0.05);  ///< scheme
   double rayleigh_alpha_per_s = 0.0125;                                          ///< α (1/s), EN 50318:2018
   double rayleigh_beta_s = 1e-4;                                                 ///< β (s), EN 50318:2018
+  /// Damping model; null: constant Rayleigh with the two values above.
+  std::shared_ptr<const damping::DampingModel> damping_model;
   double contact_tolerance_m = 1e-6;                 ///< δ_critical for event location (m)
   dynamics::StepOptions step;                        ///< Newton settings per step
   Formulation formulation = Formulation::nonlinear;  ///< catenary model

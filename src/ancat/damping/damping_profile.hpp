@@ -1,0 +1,91 @@
+#pragma once
+/// \file
+/// Measured Rayleigh coefficients along a span and the smooth profiles α(η), β(η) built from them
+/// (seed Eq. 13, methods.md §5): one cubic smoothing spline per wire and coefficient over the
+/// normalised span position η ∈ [0, 1], with the value measured at the support (η = 0) holding at
+/// η = 1 too (the next support of a periodic span): both support sites get the weight 10⁸ against 1
+/// for the others, so the smoothed profile passes through the support's value at both ends and is
+/// continuous from span to span. The stitch wire takes the mean of its
+/// measurement points, constant along it. Values are clipped at zero: damping cannot be negative.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ancat/assembly/system.hpp"
+#include "ancat/damping/smoothing_spline.hpp"
+
+namespace ancat::damping {
+
+/// Wires that carry their own damping profile.
+enum class Wire { contact, messenger, stitch };
+
+/// "contact", "messenger", "stitch".
+std::string to_string(Wire wire);
+
+/// One measurement point: position and the coefficients identified at each passage.
+struct MeasurementPoint {
+  Wire wire = Wire::contact;  ///< wire measured
+  std::string name;           ///< e.g. "SA", "D3"
+  double eta = 0.0;           ///< normalised position from the support (steady arm), [0, 1]
+  std::vector<double> alpha;  ///< α (1/s) per passage
+  std::vector<double> beta;   ///< β (s) per passage
+};
+
+/// A set of measurement points.
+struct DampingMeasurements {
+  std::vector<MeasurementPoint> points;  ///< in file order
+  std::string source;                    ///< where they came from (file name)
+};
+
+/// Mean and sample standard deviation of a list (σ = 0 for one value).
+struct MeanDeviation {
+  double mean = 0.0;       ///< mean
+  double deviation = 0.0;  ///< sample standard deviation (n − 1)
+};
+/// Mean and sample standard deviation of `values` (not empty).
+MeanDeviation mean_deviation(const std::vector<double>& values);
+
+/// α(η), β(η) of one wire.
+class WireProfile {
+ public:
+  /// The same α, β everywhere.
+  static WireProfile constant(double alpha, double beta);
+  /// Splines through (η_i, α_i), (η_i, β_i) with smoothing p (default csaps' rule), the η = 0 value
+  /// repeated at η = 1 when no point sits there; a single point gives a constant profile.
+  static WireProfile fitted(std::vector<double> eta, std::vector<double> alpha, std::vector<double> beta,
+                            std::optional<double> smoothing = std::nullopt);
+  /// α, β at η (clipped to ≥ 0).
+  assembly::NodeDamping at(double eta) const;
+
+ private:
+  std::optional<SmoothingSpline> alpha_, beta_;
+  assembly::NodeDamping constant_;
+};
+
+/// Profiles of the three wires.
+struct DampingProfile {
+  WireProfile contact = WireProfile::constant(0.0125, 1e-4);    ///< contact wire
+  WireProfile messenger = WireProfile::constant(0.0125, 1e-4);  ///< messenger wire
+  WireProfile stitch = WireProfile::constant(0.0125, 1e-4);     ///< stitch wires
+  /// Profile of `wire`.
+  const WireProfile& of(Wire wire) const;
+};
+
+/// Per-point values the profile is fitted to (one α and β per measurement point).
+struct PointCoefficients {
+  Wire wire = Wire::contact;  ///< wire
+  double eta = 0.0;           ///< position
+  double alpha = 0.0;         ///< α (1/s)
+  double beta = 0.0;          ///< β (s)
+};
+
+/// Profile through the given per-point values (contact and messenger: splines; stitch: the mean);
+/// a wire without points keeps the EN 50318:2018 constants. Throws std::invalid_argument if a wire
+/// has two points at the same η.
+DampingProfile fit_profile(const std::vector<PointCoefficients>& points, std::optional<double> smoothing);
+
+/// The per-point means of the measurements (the spatial model).
+std::vector<PointCoefficients> point_means(const DampingMeasurements& measurements);
+
+}  // namespace ancat::damping
