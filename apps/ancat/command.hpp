@@ -47,5 +47,7 @@ Command add_validate_command(CLI::App& app);
 Command add_config_command(CLI::App& app);
 /// `ancat damping`.
 Command add_damping_command(CLI::App& app);
+/// `ancat mc`.
+Command add_mc_command(CLI::App& app);
 
 }  // namespace ancat::app

@@ -18,19 +18,22 @@ ancat_module(statics SOURCES statics/newton_solver.cpp statics/modal_analysis.cp
 ancat_module(pantograph SOURCES pantograph/pantograph.cpp DEPENDS ancat::core)
 ancat_module(contact SOURCES contact/contact_wire.cpp DEPENDS ancat::assembly)
 ancat_module(damping SOURCES damping/rayleigh.cpp damping/smoothing_spline.cpp damping/damping_profile.cpp
-  damping/spatial_damping.cpp DEPENDS ancat::assembly)
+  damping/spatial_damping.cpp damping/stochastic_damping.cpp DEPENDS ancat::assembly)
 ancat_module(dynamics SOURCES dynamics/generalized_alpha.cpp dynamics/event_location.cpp DEPENDS ancat::core)
 ancat_module(simulation
   SOURCES simulation/shaped_catenary.cpp simulation/linear_droppers.cpp simulation/fused_matrices.cpp
     simulation/interaction_problem.cpp
     simulation/interaction_solve.cpp simulation/interaction_run.cpp
   DEPENDS ancat::statics ancat::pantograph ancat::contact ancat::damping ancat::dynamics fmt::fmt)
+find_package(Threads REQUIRED)
+ancat_module(campaign SOURCES campaign/sample_statistics.cpp campaign/task_pool.cpp
+  DEPENDS ancat::simulation Threads::Threads)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLATE)
 configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)
 ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/json_output.cpp io/catenary_config.cpp
   io/run_config.cpp io/damping_data.cpp io/series_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
-  DEPENDS ancat::simulation ancat::postprocess tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json HDF5::HDF5)
+  DEPENDS ancat::simulation ancat::campaign ancat::postprocess tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json HDF5::HDF5)
 
 ancat_test(ancat_linalg_test SOURCES linalg/linear_solver_test.cpp DEPENDS ancat::linalg LABEL unit)
 ancat_test(ancat_elements_test
@@ -42,6 +45,7 @@ ancat_test(ancat_assembly_test SOURCES assembly/system_test.cpp DEPENDS ancat::a
 ancat_test(ancat_statics_test SOURCES statics/newton_solver_test.cpp DEPENDS ancat::statics LABEL unit)
 ancat_test(ancat_dynamics_test SOURCES dynamics/generalized_alpha_test.cpp DEPENDS ancat::dynamics LABEL unit)
 ancat_test(ancat_damping_test SOURCES damping/smoothing_spline_test.cpp DEPENDS ancat::damping LABEL unit)
+ancat_test(ancat_campaign_test SOURCES campaign/sample_statistics_test.cpp DEPENDS ancat::campaign LABEL unit)
 ancat_test(ancat_postprocess_test SOURCES postprocess/filters_test.cpp postprocess/statistics_test.cpp
   DEPENDS ancat::postprocess LABEL unit)
 ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp io/catenary_config_test.cpp io/damping_data_test.cpp

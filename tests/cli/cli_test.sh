@@ -118,6 +118,24 @@ check damping-missing-file 2 "$ANCAT" damping "$source_dir/examples/gardermoen-s
   --set damping.model=spatial --set damping.measurements=nowhere.csv
 expect_text damping-missing-file "$work/err" "damping.measurements: file 'nowhere.csv' not found"
 
+# Monte Carlo: thread count does not change campaign.json; an interrupted campaign resumes to the
+# same result (the cut last line is redone); an existing campaign is not overwritten silently.
+mc_args=(--samples 2 --seed 3 --speeds 200,250 --set layout.span_count=3 --set mesh.element_length_m=1.0
+         --set run.distance_m=4 --set run.formulation=linearised --set run.planar=true
+         --set "damping.measurements=$source_dir/examples/damping-measurements-example.csv")
+check mc-1-thread 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc1" --threads 1 "${mc_args[@]}"
+check mc-2-threads 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc2" --threads 2 "${mc_args[@]}"
+check mc-threads-identical 0 cmp "$work/mc1/campaign.json" "$work/mc2/campaign.json"
+[ "$(wc -l <"$work/mc1/samples.jsonl")" -eq 8 ] || { echo "FAIL mc: not 8 sample lines"; failures=$((failures + 1)); }
+mkdir -p "$work/mc3"
+head -n 3 "$work/mc1/samples.jsonl" >"$work/mc3/samples.jsonl"
+printf '{"speed_kmh":250.0,"kind":"stoch' >>"$work/mc3/samples.jsonl"
+check mc-resume 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc3" --resume "${mc_args[@]}"
+expect_text mc-resume "$work/out" "5 run(s) to do (3 already in samples.jsonl)"
+check mc-resume-identical 0 cmp "$work/mc1/campaign.json" "$work/mc3/campaign.json"
+check mc-no-overwrite 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc1" "${mc_args[@]}"
+expect_text mc-no-overwrite "$work/err" "samples.jsonl exists: pass --resume"
+
 check run-bad-speed 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --speed 900 --out "$work/rb"
 expect_text run-bad-speed "$work/err" "--speed: speed: must be in (0, 600) km/h"
 

@@ -114,3 +114,31 @@ TEST(SmoothingSpline, RejectsBadData) {
 
 }  // namespace
 }  // namespace ancat::damping
+
+#include "ancat/damping/stochastic_damping.hpp"
+
+namespace ancat::damping {
+namespace {
+
+TEST(StochasticDamping, SamplesArePureFunctionsOfSeedAndIndexWithTheMeasuredMoments) {
+  DampingMeasurements m;
+  m.points.push_back({Wire::contact, "SA", 0.0, {0.02, 0.03, 0.025, 0.035}, {1e-4, 1.2e-4, 0.9e-4, 1.1e-4}});
+  m.points.push_back({Wire::contact, "D3", 0.4, {0.01, 0.012}, {2e-4, 2.4e-4}});
+  const auto a = sample_point_coefficients(m, 42, 7), b = sample_point_coefficients(m, 42, 7);
+  const auto c = sample_point_coefficients(m, 42, 8), d = sample_point_coefficients(m, 43, 7);
+  EXPECT_EQ(a[0].alpha, b[0].alpha);
+  EXPECT_EQ(a[1].beta, b[1].beta);
+  EXPECT_NE(a[0].alpha, c[0].alpha);
+  EXPECT_NE(a[0].alpha, d[0].alpha);
+  // Moments over many samples match the passages' mean and sample σ (truncation is negligible here).
+  const MeanDeviation expected = mean_deviation(m.points[0].alpha);
+  std::vector<double> values;
+  for (std::uint64_t i = 0; i < 20000; ++i) values.push_back(sample_point_coefficients(m, 1, i)[0].alpha);
+  const MeanDeviation got = mean_deviation(values);
+  EXPECT_NEAR(got.mean, expected.mean, 4.0 * expected.deviation / std::sqrt(20000.0));
+  EXPECT_NEAR(got.deviation, expected.deviation, 0.03 * expected.deviation);
+  for (double v : values) EXPECT_GE(v, 0.0);
+}
+
+}  // namespace
+}  // namespace ancat::damping

@@ -49,9 +49,9 @@ DampingSpec read_damping_spec(const ConfigDocument& document, const model::Caten
     if (!(*spec.smoothing_p >= 0.0 && *spec.smoothing_p <= 1.0))
       damping.fail("smoothing_p", "must be in [0, 1]");
   }
-  if (spec.model == "spatial") {
-    if (!damping.contains("measurements"))
-      damping.fail("measurements", "required for model = \"spatial\" (a CSV of measured alpha, beta)");
+  if (spec.model == "spatial" && !damping.contains("measurements"))
+    damping.fail("measurements", "required for model = \"spatial\" (a CSV of measured alpha, beta)");
+  if (damping.contains("measurements")) {  // also for ancat mc and ancat damping with model = "constant"
     std::filesystem::path file = damping.string("measurements", "");
     const std::filesystem::path base = std::filesystem::path(document.source_name()).parent_path();
     if (file.is_relative() && !std::filesystem::exists(file) && std::filesystem::exists(base / file))

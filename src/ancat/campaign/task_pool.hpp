@@ -1,0 +1,16 @@
+#pragma once
+/// \file
+/// Runs independent tasks on a fixed number of threads. Tasks are handed out in index order from
+/// one atomic counter; what a task computes must not depend on which thread runs it (campaign
+/// samples are pure functions of their index), so results are the same for any thread count.
+
+#include <cstddef>
+#include <functional>
+
+namespace ancat::campaign {
+
+/// Calls task(i) for i in [0, count) on `threads` threads (≥ 1) and returns when all are done. A task
+/// must not throw (record failures in its result).
+void run_tasks(std::size_t count, int threads, const std::function<void(std::size_t)>& task);
+
+}  // namespace ancat::campaign

@@ -1,0 +1,25 @@
+#pragma once
+/// \file
+/// Stochastic damping (the seed paper's uncertainty model): the α and β of every measurement point
+/// are independent Gaussians with the mean and sample standard deviation of that point's passages,
+/// truncated at zero by redrawing (a negative coefficient is not physical; with the example data the
+/// probability of a redraw is below 1e-3). A sample is a pure function of (measurements, campaign
+/// seed, sample index): its random stream is seeded by SplitMix64 (Steele, Lea & Flood, OOPSLA 2014)
+/// of the seed and index, drawn with std::mt19937_64 and the Box–Muller transform, all fully
+/// specified, so a sample is the same on any thread, rank or platform.
+
+#include <cstdint>
+#include <vector>
+
+#include "ancat/damping/damping_profile.hpp"
+
+namespace ancat::damping {
+
+/// The per-point coefficients of stochastic sample `index` of a campaign with seed `seed`.
+std::vector<PointCoefficients> sample_point_coefficients(const DampingMeasurements& measurements,
+                                                         std::uint64_t seed, std::uint64_t index);
+
+/// SplitMix64 finaliser of x (a bijection of 64-bit integers with good avalanche).
+std::uint64_t splitmix64(std::uint64_t x);
+
+}  // namespace ancat::damping
