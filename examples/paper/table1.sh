@@ -12,14 +12,17 @@ ancat=${ANCAT:-build/release/apps/ancat/ancat}
 mkdir -p "$out"
 # One pantograph: drop the trailing one from the example and start the leading one in span 0.
 /usr/bin/python3 - examples/gardermoen-s25.toml "$out/gardermoen-160.toml" <<'PY'
-import re, sys
+import os, re, sys
 text = open(sys.argv[1]).read()
 text, n = re.subn(r'\[\[run\.pantograph\]\]\s*# trailing[^\[]*', '', text)
 assert n == 1, "trailing pantograph block not found"
 text = text.replace('start_m = 250.0', 'start_m = 5.0')
+text = text.replace('measurements = "damping-measurements-example.csv"',
+                    'measurements = "' + os.path.abspath('examples/damping-measurements-example.csv') + '"')
 open(sys.argv[2], 'w').write(text)
 PY
 for formulation in nonlinear linearised; do
+  [ -f "$out/$formulation/summary.json" ] && continue  # done before
   "$ancat" run "$out/gardermoen-160.toml" --speed 160 --out "$out/$formulation" \
     --set run.formulation=$formulation --set run.distance_m=900 --set "analysis.spans=[2, 17]" \
     --set "analysis.cutoffs_Hz=[5.0, 20.0]" "$@" > "$out/$formulation.log"
