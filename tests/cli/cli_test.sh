@@ -133,6 +133,17 @@ printf '{"speed_kmh":250.0,"kind":"stoch' >>"$work/mc3/samples.jsonl"
 check mc-resume 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc3" --resume "${mc_args[@]}"
 expect_text mc-resume "$work/out" "5 run(s) to do (3 already in samples.jsonl)"
 check mc-resume-identical 0 cmp "$work/mc1/campaign.json" "$work/mc3/campaign.json"
+# A failing sample is recorded with its reason and the campaign goes on (here every run fails: the
+# nonlinear Newton cannot reach 1e-30 m).
+check mc-failing-samples 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mcf" "${mc_args[@]}" \
+  --set run.formulation=nonlinear --set run.newton_tolerance_m=1e-30
+check mc-failures-recorded 0 /usr/bin/python3 -c "
+import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1] + '/samples.jsonl')]
+assert len(lines) == 8 and all(l['status'] == 'failed' and 'Newton' in l['message'] for l in lines), lines[0]
+c = json.load(open(sys.argv[1] + '/campaign.json'))
+assert c['speeds']['200']['stochastic']['samples_failed'] == 2
+print('failures recorded')" "$work/mcf"
 check mc-no-overwrite 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc1" "${mc_args[@]}"
 expect_text mc-no-overwrite "$work/err" "samples.jsonl exists: pass --resume"
 

@@ -4,6 +4,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 namespace ancat::damping {
 namespace {
@@ -90,6 +91,33 @@ TEST(SmoothingSpline, MinimisesTheCsapsFunctional) {
       // Quadratic growth: J(s + εφ) − J(s) = O(ε²) since the first variation is zero.
       EXPECT_LT(value - best, 1e3 * eps * eps + 1e-14) << eps;
     }
+  }
+}
+
+TEST(SmoothingSpline, IntermediatePMatchesADenseSolutionOfTheNormalEquations) {
+  // Independent route (Green & Silverman 1994, Thm 2.1): the fitted values minimise
+  // p·(y − g)ᵀW(y − g) + (1 − p)·gᵀKg with the roughness matrix K = Q·R⁻¹·Qᵀ, i.e.
+  // (p·W + (1 − p)·K)·g = p·W·y — solved here with dense matrices and an explicit R⁻¹.
+  const Data d = random_data(7, 11);
+  const auto n = static_cast<Eigen::Index>(d.x.size());
+  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n, n - 2), r = Eigen::MatrixXd::Zero(n - 2, n - 2);
+  for (Eigen::Index j = 1; j + 1 < n; ++j) {
+    const double h0 = d.x[j] - d.x[j - 1], h1 = d.x[j + 1] - d.x[j];
+    q(j - 1, j - 1) = 1.0 / h0;
+    q(j, j - 1) = -1.0 / h0 - 1.0 / h1;
+    q(j + 1, j - 1) = 1.0 / h1;
+    r(j - 1, j - 1) = (h0 + h1) / 3.0;
+    if (j < n - 2) r(j - 1, j) = r(j, j - 1) = h1 / 6.0;
+  }
+  const Eigen::MatrixXd k = q * r.inverse() * q.transpose();
+  const Eigen::VectorXd w = Eigen::Map<const Eigen::VectorXd>(d.w.data(), n);
+  const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(d.y.data(), n);
+  for (double p : {0.05, 0.5, 0.95}) {
+    const Eigen::MatrixXd system = p * Eigen::MatrixXd(w.asDiagonal()) + (1.0 - p) * k;
+    const Eigen::VectorXd g = system.fullPivLu().solve(p * w.cwiseProduct(y));
+    const SmoothingSpline s(d.x, d.y, d.w, p);
+    for (Eigen::Index i = 0; i < n; ++i)
+      EXPECT_NEAR(s.fitted()[static_cast<std::size_t>(i)], g(i), 1e-10) << p;
   }
 }
 
