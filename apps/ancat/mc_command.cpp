@@ -12,12 +12,14 @@
 #include <set>
 #include <sstream>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "ancat/campaign/mpi/mpi_session.hpp"
 #include "ancat/campaign/sample_statistics.hpp"
 #include "ancat/campaign/task_pool.hpp"
 #include "ancat/core/atomic_file.hpp"
@@ -149,7 +151,23 @@ nlohmann::json summarise(const std::vector<nlohmann::json>& samples, const McOpt
           {"speeds", by_speed}};
 }
 
+/// Appends one line with a single write(2) on an O_APPEND descriptor: lines from several threads
+/// (under a mutex) or MPI ranks never interleave on a local file system.
+bool append_line(const std::filesystem::path& path, const std::string& line) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
+  if (fd < 0) return false;
+  const std::string text = line + "\n";
+  const ssize_t written = ::write(fd, text.data(), text.size());
+  const bool ok = written == static_cast<ssize_t>(text.size()) && ::fsync(fd) == 0;
+  return ::close(fd) == 0 && ok;
+}
+
 int run_mc_command(const McOptions& options) {
+  // Under mpirun the runs are spread over the ranks (rank r takes runs r, r + K, ...).
+  std::unique_ptr<campaign::mpi::Session> session;
+  if (campaign::mpi::launched_by_mpirun() && campaign::mpi::available())
+    session = std::make_unique<campaign::mpi::Session>();
+  const int rank = session ? session->rank() : 0, ranks = session ? session->size() : 1;
   const io::ConfigDocument document = io::ConfigDocument::load(options.common.file, options.common.overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
   const io::RunCase base = io::read_run_case(document, input.spec);
@@ -176,8 +194,10 @@ int run_mc_command(const McOptions& options) {
       done.insert(key_of(s["speed_kmh"].get<double>(), s["kind"], s["index"].get<int>()));
       text += s.dump() + "\n";
     }
-    core::write_file_atomically(samples_path, text);
+    if (session) session->barrier();  // every rank has read the file before rank 0 rewrites it
+    if (rank == 0) core::write_file_atomically(samples_path, text);
   }
+  if (session) session->barrier();
   std::vector<Task> tasks;
   for (double speed : speeds) {
     tasks.push_back({speed, "constant", 0});
@@ -185,9 +205,16 @@ int run_mc_command(const McOptions& options) {
     for (int i = 0; i < options.samples; ++i) tasks.push_back({speed, "stochastic", i});
   }
   std::erase_if(tasks, [&](const Task& t) { return done.count(key_of(t.speed_kmh, t.kind, t.index)) > 0; });
-  fmt::print("ancat {} mc: {}, {} speed(s), {} samples each, seed {}, {} thread(s); {} run(s) to do{}\n",
-             version_string, input.spec.name, speeds.size(), options.samples, options.seed, options.threads,
-             tasks.size(), done.empty() ? "" : fmt::format(" ({} already in samples.jsonl)", done.size()));
+  const std::size_t total = tasks.size();
+  std::vector<Task> mine;
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    if (static_cast<int>(i % static_cast<std::size_t>(ranks)) == rank) mine.push_back(tasks[i]);
+  tasks = std::move(mine);
+  if (rank == 0)
+    fmt::print("ancat {} mc: {}, {} speed(s), {} samples each, seed {}, {} thread(s); {} run(s) to do{}\n",
+               version_string, input.spec.name, speeds.size(), options.samples, options.seed, options.threads,
+               total, done.empty() ? "" : fmt::format(" ({} already in samples.jsonl)", done.size()));
+  if (rank == 0 && ranks > 1) fmt::print("  spread over {} MPI ranks\n", ranks);
   std::fflush(stdout);
 
   simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
@@ -237,21 +264,21 @@ int run_mc_command(const McOptions& options) {
     }
     line["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     const std::lock_guard<std::mutex> guard(lock);
-    std::ofstream file(samples_path, std::ios::app);
-    file << line.dump() << '\n';
-    file.flush();
-    if (!file) write_failure = "cannot append to " + samples_path.string();
+    if (!append_line(samples_path, line.dump())) write_failure = "cannot append to " + samples_path.string();
     ++finished;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left =
         elapsed / static_cast<double>(finished) * static_cast<double>(tasks.size() - finished);
-    fmt::print("[{}/{}] {:g} km/h {} #{}: {} ({:.1f} s), about {:.0f} s left\n", finished, tasks.size(),
-               task.speed_kmh, task.kind, task.index, line["status"].get<std::string>(),
-               line["wall_time_s"].get<double>(), left);
+    fmt::print("{}[{}/{}] {:g} km/h {} #{}: {} ({:.1f} s), about {:.0f} s left\n",
+               ranks > 1 ? fmt::format("rank {} ", rank) : "", finished, tasks.size(), task.speed_kmh,
+               task.kind, task.index, line["status"].get<std::string>(), line["wall_time_s"].get<double>(),
+               left);
     std::fflush(stdout);
   });
 
   if (!write_failure.empty()) throw core::IoError(write_failure);
+  if (session) session->barrier();  // all runs of all ranks are in samples.jsonl
+  if (rank != 0) return 0;
   const nlohmann::json summary =
       summarise(read_samples(samples_path), options, speeds, document.source_name());
   io::write_json(out / "campaign.json", summary);

@@ -28,6 +28,14 @@ ancat_module(simulation
 find_package(Threads REQUIRED)
 ancat_module(campaign SOURCES campaign/sample_statistics.cpp campaign/task_pool.cpp
   DEPENDS ancat::simulation Threads::Threads)
+# MPI is optional (scripts/install-deps installs Open MPI); without it `ancat mc` runs on threads only.
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  ancat_module(campaign_mpi SOURCES campaign/mpi/mpi_session.cpp DEPENDS ancat::core MPI::MPI_C)
+  target_compile_definitions(ancat_campaign_mpi PRIVATE ANCAT_HAVE_MPI)
+else()
+  ancat_module(campaign_mpi SOURCES campaign/mpi/mpi_session.cpp DEPENDS ancat::core)
+endif()
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLATE)
 configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)

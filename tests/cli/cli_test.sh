@@ -126,6 +126,12 @@ mc_args=(--samples 2 --seed 3 --speeds 200,250 --set layout.span_count=3 --set m
 check mc-1-thread 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc1" --threads 1 "${mc_args[@]}"
 check mc-2-threads 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc2" --threads 2 "${mc_args[@]}"
 check mc-threads-identical 0 cmp "$work/mc1/campaign.json" "$work/mc2/campaign.json"
+if command -v mpirun >/dev/null; then  # 2 MPI ranks give the same campaign as one process
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 check mc-2-ranks 0 mpirun -n 2 --oversubscribe \
+    "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mcm" "${mc_args[@]}"
+  expect_text mc-2-ranks "$work/out" "spread over 2 MPI ranks"
+  check mc-ranks-identical 0 cmp "$work/mc1/campaign.json" "$work/mcm/campaign.json"
+fi
 [ "$(wc -l <"$work/mc1/samples.jsonl")" -eq 8 ] || { echo "FAIL mc: not 8 sample lines"; failures=$((failures + 1)); }
 mkdir -p "$work/mc3"
 head -n 3 "$work/mc1/samples.jsonl" >"$work/mc3/samples.jsonl"
