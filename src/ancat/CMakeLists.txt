@@ -2,7 +2,7 @@
 ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp DEPENDS Eigen3::Eigen)
 ancat_module(linalg
   SOURCES linalg/sparse_matrix.cpp linalg/linear_solver.cpp linalg/banded_solvers.cpp linalg/sparse_solvers.cpp
-    linalg/skyline_cholesky.cpp linalg/windowed_vector.cpp
+    linalg/skyline_cholesky.cpp linalg/skyline_lu.cpp linalg/windowed_vector.cpp
   DEPENDS ancat::core ${LAPACK_LIBRARIES})
 ancat_module(postprocess SOURCES postprocess/filters.cpp postprocess/statistics.cpp postprocess/resample.cpp
   postprocess/en50318_reference.cpp postprocess/en50367.cpp

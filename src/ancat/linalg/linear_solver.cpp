@@ -3,6 +3,7 @@
 #include "ancat/core/error.hpp"
 #include "ancat/linalg/banded_solvers.hpp"
 #include "ancat/linalg/skyline_cholesky.hpp"
+#include "ancat/linalg/skyline_lu.hpp"
 #include "ancat/linalg/sparse_solvers.hpp"
 
 namespace ancat::linalg {
@@ -29,6 +30,8 @@ std::string_view to_string(SolverKind kind) {
       return "banded_cholesky";
     case SolverKind::skyline_cholesky:
       return "skyline_cholesky";
+    case SolverKind::skyline_lu:
+      return "skyline_lu";
     case SolverKind::banded_lu:
       return "banded_lu";
     case SolverKind::sparse_ldlt:
@@ -47,12 +50,15 @@ std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, MatrixSymmetry
     // Benchmark result (docs/adr/0003-linear-solvers.md): banded factorisation wins on
     // along-track numbered catenary matrices for both symmetric and general matrices.
     kind = symmetric ? SolverKind::skyline_cholesky : SolverKind::banded_lu;
-  ANCAT_ASSERT(symmetric || kind == SolverKind::banded_lu || kind == SolverKind::sparse_lu);
+  ANCAT_ASSERT(symmetric || kind == SolverKind::banded_lu || kind == SolverKind::sparse_lu ||
+               kind == SolverKind::skyline_lu);
   switch (kind) {
     case SolverKind::banded_cholesky:
       return std::make_unique<BandedCholeskySolver>();
     case SolverKind::skyline_cholesky:
       return std::make_unique<SkylineCholeskySolver>();
+    case SolverKind::skyline_lu:
+      return std::make_unique<SkylineLuSolver>();
     case SolverKind::banded_lu:
       return std::make_unique<BandedLuSolver>();
     case SolverKind::sparse_ldlt:

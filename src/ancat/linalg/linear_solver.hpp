@@ -34,6 +34,8 @@ enum class MatrixSymmetry {
 enum class SolverKind {
   banded_cholesky,   ///< LAPACK dpbtrf/dpbtrs on band storage (SPD only)
   skyline_cholesky,  ///< own envelope Cholesky (SPD only)
+  skyline_lu,        ///< own envelope LU without pivoting (symmetric pattern, positive definite
+                     ///< symmetric part: the iteration matrix with element-wise damping)
   banded_lu,         ///< LAPACK dgbtrf/dgbtrs with partial pivoting (general)
   sparse_ldlt,       ///< Eigen SimplicialLDLT with AMD ordering (symmetric)
   sparse_lu,         ///< Eigen SparseLU with COLAMD ordering (general)

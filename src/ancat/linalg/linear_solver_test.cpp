@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "ancat/linalg/banded_solvers.hpp"
 #include "ancat/linalg/skyline_cholesky.hpp"
+#include "ancat/linalg/skyline_lu.hpp"
 
 namespace ancat::linalg {
 namespace {
@@ -60,6 +62,7 @@ INSTANTIATE_TEST_SUITE_P(
     Kinds, LinearSolverTest,
     ::testing::Values(Case{SolverKind::banded_cholesky, MatrixSymmetry::symmetric_positive_definite},
                       Case{SolverKind::skyline_cholesky, MatrixSymmetry::symmetric_positive_definite},
+                      Case{SolverKind::skyline_lu, MatrixSymmetry::general},
                       Case{SolverKind::sparse_ldlt, MatrixSymmetry::symmetric_positive_definite},
                       Case{SolverKind::banded_lu, MatrixSymmetry::symmetric_positive_definite},
                       Case{SolverKind::banded_lu, MatrixSymmetry::general},
@@ -94,6 +97,31 @@ TEST(SkylineCholesky, VariableProfileMatchesDenseCholesky) {
   ASSERT_EQ(solver.analyze(indefinite), SolverStatus::success);
   EXPECT_EQ(solver.factorize(indefinite), SolverStatus::not_positive_definite);
   EXPECT_EQ(solver.solve(rhs, solution), SolverStatus::not_analyzed);
+}
+
+TEST(SkylineLu, VariableProfileNonSymmetricMatchesDenseLu) {
+  // Symmetric pattern with rows of random widths, non-symmetric values, positive definite
+  // symmetric part (diagonal dominance).
+  const Index n = 150;
+  std::mt19937 generator(12);
+  std::uniform_int_distribution<int> width(0, 10);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (Index i = 0; i < n; ++i)
+    for (Index j = std::max<Index>(0, i - width(generator)); j < i; ++j) {
+      dense(i, j) = unit(generator);
+      dense(j, i) = unit(generator);
+    }
+  for (Index i = 0; i < n; ++i)
+    dense(i, i) = dense.row(i).cwiseAbs().sum() + dense.col(i).cwiseAbs().sum() + 1.0;
+  const SparseMatrix matrix = dense.sparseView();
+  SkylineLuSolver solver;
+  ASSERT_EQ(solver.analyze(matrix), SolverStatus::success);
+  ASSERT_EQ(solver.factorize(matrix), SolverStatus::success);
+  const VectorX rhs = VectorX::LinSpaced(n, -2.0, 1.0);
+  VectorX solution;
+  ASSERT_EQ(solver.solve(rhs, solution), SolverStatus::success);
+  EXPECT_LT((solution - dense.partialPivLu().solve(rhs)).cwiseAbs().maxCoeff(), 1e-13);
 }
 
 TEST(BandedSolvers, ReportTheBandwidthOfThePattern) {

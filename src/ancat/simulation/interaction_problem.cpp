@@ -78,10 +78,12 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
   if (formulation_ == Formulation::linearised) stiffness.prune(moving_only);
   fused_ = FusedMatrices(moving_mass, moving_damping,
                          formulation_ == Formulation::linearised ? &stiffness : nullptr);
-  // A non-symmetric damping matrix (element-wise Rayleigh) needs the general factorisation.
-  solver_ = linalg::make_linear_solver(
-      linalg::SolverKind::automatic, fused_.symmetric() ? linalg::MatrixSymmetry::symmetric_positive_definite
-                                                        : linalg::MatrixSymmetry::general);
+  // Element-wise damping makes the matrix non-symmetric with a positive definite symmetric part:
+  // envelope LU without pivoting (linalg/skyline_lu.hpp).
+  solver_ = fused_.symmetric()
+                ? linalg::make_linear_solver(linalg::SolverKind::automatic,
+                                             linalg::MatrixSymmetry::symmetric_positive_definite)
+                : linalg::make_linear_solver(linalg::SolverKind::skyline_lu, linalg::MatrixSymmetry::general);
 }
 
 double InteractionProblem::head_height(std::size_t p, const VectorX& q) const {

@@ -1,0 +1,112 @@
+#include "ancat/linalg/skyline_lu.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ancat::linalg {
+
+namespace {
+double dot(const double* a, const double* b, Index n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  Index k = 0;
+  for (; k + 4 <= n; k += 4) {
+    s0 += a[k] * b[k];
+    s1 += a[k + 1] * b[k + 1];
+    s2 += a[k + 2] * b[k + 2];
+    s3 += a[k + 3] * b[k + 3];
+  }
+  for (; k < n; ++k) s0 += a[k] * b[k];
+  return (s0 + s1) + (s2 + s3);
+}
+}  // namespace
+
+SolverStatus SkylineLuSolver::analyze(const SparseMatrix& matrix) {
+  factorized_ = false;
+  if (matrix.rows() != matrix.cols() || !matrix.isCompressed())
+    return status_ = SolverStatus::pattern_mismatch;
+  n_ = matrix.rows();
+  nonzeros_ = matrix.nonZeros();
+  first_.resize(static_cast<std::size_t>(n_));
+  for (Index i = 0; i < n_; ++i) first_[static_cast<std::size_t>(i)] = i;
+  const int* outer = matrix.outerIndexPtr();
+  const int* inner = matrix.innerIndexPtr();
+  // The envelope of the symmetrised pattern: row i and column i start at the same index.
+  for (Index col = 0; col < n_; ++col)
+    for (int k = outer[col]; k < outer[col + 1]; ++k) {
+      const Index row = inner[k];
+      const Index low = std::min(row, col), high = std::max(row, col);
+      first_[static_cast<std::size_t>(high)] = std::min(first_[static_cast<std::size_t>(high)], low);
+    }
+  start_.resize(static_cast<std::size_t>(n_));
+  Index offset = 0;
+  for (Index i = 0; i < n_; ++i) {
+    start_[static_cast<std::size_t>(i)] = offset - first_[static_cast<std::size_t>(i)];
+    offset += i - first_[static_cast<std::size_t>(i)] + 1;
+  }
+  value_to_lower_.assign(static_cast<std::size_t>(nonzeros_), -1);
+  value_to_upper_.assign(static_cast<std::size_t>(nonzeros_), -1);
+  for (Index col = 0; col < n_; ++col)
+    for (int k = outer[col]; k < outer[col + 1]; ++k) {
+      const Index row = inner[k];
+      if (row > col)
+        value_to_lower_[static_cast<std::size_t>(k)] = start_[static_cast<std::size_t>(row)] + col;
+      else
+        value_to_upper_[static_cast<std::size_t>(k)] = start_[static_cast<std::size_t>(col)] + row;
+    }
+  lower_.assign(static_cast<std::size_t>(offset), 0.0);
+  upper_.assign(static_cast<std::size_t>(offset), 0.0);
+  return status_ = SolverStatus::success;
+}
+
+SolverStatus SkylineLuSolver::factorize(const SparseMatrix& matrix) {
+  factorized_ = false;
+  if (upper_.empty() && n_ > 0) return status_ = SolverStatus::not_analyzed;
+  if (matrix.rows() != n_ || matrix.cols() != n_ || matrix.nonZeros() != nonzeros_)
+    return status_ = SolverStatus::pattern_mismatch;
+  std::fill(lower_.begin(), lower_.end(), 0.0);
+  std::fill(upper_.begin(), upper_.end(), 0.0);
+  const double* a = matrix.valuePtr();
+  for (std::size_t k = 0; k < value_to_lower_.size(); ++k) {
+    if (value_to_lower_[k] >= 0) lower_[static_cast<std::size_t>(value_to_lower_[k])] = a[k];
+    if (value_to_upper_[k] >= 0) upper_[static_cast<std::size_t>(value_to_upper_[k])] = a[k];
+  }
+  double* l = lower_.data();
+  double* u = upper_.data();
+  for (Index i = 0; i < n_; ++i) {
+    const Index fi = first_[static_cast<std::size_t>(i)];
+    double* row_i = l + start_[static_cast<std::size_t>(i)];  // row_i[j] = L(i, j)
+    double* col_i = u + start_[static_cast<std::size_t>(i)];  // col_i[j] = U(j, i)
+    for (Index j = fi; j < i; ++j) {
+      const Index s = std::max(fi, first_[static_cast<std::size_t>(j)]);
+      const double* row_j = l + start_[static_cast<std::size_t>(j)];
+      const double* col_j = u + start_[static_cast<std::size_t>(j)];
+      col_i[j] -= dot(row_j + s, col_i + s, j - s);                         // U(j, i)
+      row_i[j] = (row_i[j] - dot(row_i + s, col_j + s, j - s)) / col_j[j];  // L(i, j)
+    }
+    col_i[i] -= dot(row_i + fi, col_i + fi, i - fi);  // U(i, i)
+    if (!std::isfinite(col_i[i]) || col_i[i] == 0.0) return status_ = SolverStatus::singular;
+  }
+  factorized_ = true;
+  return status_ = SolverStatus::success;
+}
+
+SolverStatus SkylineLuSolver::solve(const VectorX& rhs, VectorX& solution) const {
+  if (!factorized_) return SolverStatus::not_analyzed;
+  if (rhs.size() != n_) return SolverStatus::pattern_mismatch;
+  solution = rhs;
+  double* x = solution.data();
+  for (Index i = 0; i < n_; ++i) {  // L·y = b, unit diagonal
+    const Index fi = first_[static_cast<std::size_t>(i)];
+    x[i] -= dot(lower_.data() + start_[static_cast<std::size_t>(i)] + fi, x + fi, i - fi);
+  }
+  for (Index i = n_ - 1; i >= 0; --i) {  // U·x = y, by columns
+    const Index fi = first_[static_cast<std::size_t>(i)];
+    const double* col_i = upper_.data() + start_[static_cast<std::size_t>(i)];
+    const double xi = x[i] / col_i[i];
+    x[i] = xi;
+    for (Index k = fi; k < i; ++k) x[k] -= col_i[k] * xi;
+  }
+  return SolverStatus::success;
+}
+
+}  // namespace ancat::linalg

@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// Envelope (skyline) LU factorisation A = L·U without pivoting, for matrices with a symmetric
+/// pattern whose symmetric part is positive definite — the iteration matrix c_M·M + c_C·C + c_K·K
+/// with the element-wise (non-symmetric) Rayleigh damping of the seed paper. For such matrices
+/// every leading principal minor is nonzero, so the factorisation exists without pivoting
+/// (Golub & Van Loan, Matrix Computations, 4th ed., §4.4), and it fills only the envelope as the
+/// skyline Cholesky does (docs/adr/0003). L (unit diagonal) is stored by rows, U by columns, both
+/// from the first nonzero of the row/column to the diagonal.
+
+#include <vector>
+
+#include "ancat/linalg/linear_solver.hpp"
+
+namespace ancat::linalg {
+
+/// Envelope LU on a structurally symmetric pattern.
+class SkylineLuSolver final : public LinearSolver {
+ public:
+  SolverStatus analyze(const SparseMatrix& matrix) override;
+  SolverStatus factorize(const SparseMatrix& matrix) override;
+  SolverStatus solve(const VectorX& rhs, VectorX& solution) const override;
+  SolverStatus status() const override { return status_; }
+  std::string name() const override { return "skyline_lu"; }
+
+ private:
+  SolverStatus status_ = SolverStatus::not_analyzed;
+  bool factorized_ = false;
+  Index n_ = 0;
+  Index nonzeros_ = 0;
+  std::vector<Index> first_;           // first column of row i (= first row of column i)
+  std::vector<Index> start_;           // offset of row/column i, minus first_[i]
+  std::vector<long> value_to_lower_;   // CSC value index → L(i, j) (i > j) slot, or −1
+  std::vector<long> value_to_upper_;   // CSC value index → U(i, j) (i ≤ j) slot, or −1
+  std::vector<double> lower_, upper_;  // L rows (diagonal slot unused), U columns
+};
+
+}  // namespace ancat::linalg
