@@ -68,6 +68,17 @@ simulation::RunSpec short_run(double static_force) {
   return run;
 }
 
+/// Mean and standard deviation of pantograph 0's force samples (N).
+std::pair<double, double> force_mean_deviation(const simulation::RunResult& r) {
+  double sum = 0.0, squares = 0.0;
+  for (double f : r.force_N[0]) {
+    sum += f;
+    squares += f * f;
+  }
+  const double n = static_cast<double>(r.force_N[0].size());
+  return {sum / n, std::sqrt(squares / n - (sum / n) * (sum / n))};
+}
+
 TEST(Interaction, RunStartsInStaticContactAndIsDeterministic) {
   simulation::ShapedCatenary first = short_line();
   simulation::ShapedCatenary second = short_line();
@@ -120,14 +131,9 @@ TEST(Interaction, LinearisedFormulationAgreesWithNonlinear) {
     run.formulation = formulation;
     const simulation::RunResult r = simulation::run_interaction(shaped, run);
     ASSERT_TRUE(r.completed) << r.message;
-    double sum = 0.0, squares = 0.0;
-    for (double f : r.force_N[0]) {
-      sum += f;
-      squares += f * f;
-    }
-    const double n = static_cast<double>(r.force_N[0].size());
-    mean.push_back(sum / n);
-    deviation.push_back(std::sqrt(squares / n - (sum / n) * (sum / n)));
+    const auto [m, d] = force_mean_deviation(r);
+    mean.push_back(m);
+    deviation.push_back(d);
   }
   EXPECT_NEAR(mean[1], mean[0], 0.01 * mean[0]);
   EXPECT_NEAR(deviation[1], deviation[0], 0.01 * deviation[0]);
@@ -242,13 +248,7 @@ TEST(SpatialDamping, VaryingProfileRunsWithTheGeneralSolverAndItsSymmetricPartIs
         profile, std::vector<double>{0.0, 60.0, 120.0, 180.0}, symmetric);
     const simulation::RunResult r = simulation::run_interaction(shaped, run);
     ASSERT_TRUE(r.completed) << r.message;
-    double sum = 0.0, squares = 0.0;
-    for (double f : r.force_N[0]) {
-      sum += f;
-      squares += f * f;
-    }
-    const double n = static_cast<double>(r.force_N[0].size());
-    deviation.push_back(std::sqrt(squares / n - (sum / n) * (sum / n)));
+    deviation.push_back(force_mean_deviation(r).second);
   }
   EXPECT_GT(deviation[0], 5.0);
   EXPECT_NEAR(deviation[1], deviation[0], 0.03 * deviation[0]);

@@ -3,26 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ancat/linalg/envelope_kernels.hpp"
+
 namespace ancat::linalg {
 
-namespace {
-
-/// Σ a[k]·b[k], k < n, with four partial sums so that the loop vectorises without reassociation
-/// flags.
-double dot(const double* a, const double* b, Index n) {
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  Index k = 0;
-  for (; k + 4 <= n; k += 4) {
-    s0 += a[k] * b[k];
-    s1 += a[k + 1] * b[k + 1];
-    s2 += a[k + 2] * b[k + 2];
-    s3 += a[k + 3] * b[k + 3];
-  }
-  for (; k < n; ++k) s0 += a[k] * b[k];
-  return (s0 + s1) + (s2 + s3);
-}
-
-}  // namespace
+using detail::envelope_dot;
 
 SolverStatus SkylineCholeskySolver::analyze(const SparseMatrix& matrix) {
   factorized_ = false;
@@ -76,10 +61,10 @@ SolverStatus SkylineCholeskySolver::factorize(const SparseMatrix& matrix) {
     for (Index j = fi; j < i; ++j) {
       const Index start = std::max(fi, first_[static_cast<std::size_t>(j)]);
       const double* row_j = l + row_start_[static_cast<std::size_t>(j)];
-      row_i[j] = (row_i[j] - dot(row_i + start, row_j + start, j - start)) *
+      row_i[j] = (row_i[j] - envelope_dot(row_i + start, row_j + start, j - start)) *
                  inverse_diagonal_[static_cast<std::size_t>(j)];
     }
-    const double pivot = row_i[i] - dot(row_i + fi, row_i + fi, i - fi);
+    const double pivot = row_i[i] - envelope_dot(row_i + fi, row_i + fi, i - fi);
     if (!(pivot > 0.0)) return status_ = SolverStatus::not_positive_definite;
     row_i[i] = std::sqrt(pivot);
     inverse_diagonal_[static_cast<std::size_t>(i)] = 1.0 / row_i[i];
@@ -98,7 +83,7 @@ SolverStatus SkylineCholeskySolver::solve(const VectorX& rhs, VectorX& solution)
   for (Index i = 0; i < n_; ++i) {
     const Index fi = first_[static_cast<std::size_t>(i)];
     const double* row_i = l + row_start_[static_cast<std::size_t>(i)];
-    x[i] = (x[i] - dot(row_i + fi, x + fi, i - fi)) * inverse_diagonal_[static_cast<std::size_t>(i)];
+    x[i] = (x[i] - envelope_dot(row_i + fi, x + fi, i - fi)) * inverse_diagonal_[static_cast<std::size_t>(i)];
   }
   // Lᵀ·x = y, column by column of Lᵀ (axpy along the same rows).
   for (Index i = n_ - 1; i >= 0; --i) {

@@ -3,22 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ancat/linalg/envelope_kernels.hpp"
+
 namespace ancat::linalg {
 
-namespace {
-double dot(const double* a, const double* b, Index n) {
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  Index k = 0;
-  for (; k + 4 <= n; k += 4) {
-    s0 += a[k] * b[k];
-    s1 += a[k + 1] * b[k + 1];
-    s2 += a[k + 2] * b[k + 2];
-    s3 += a[k + 3] * b[k + 3];
-  }
-  for (; k < n; ++k) s0 += a[k] * b[k];
-  return (s0 + s1) + (s2 + s3);
-}
-}  // namespace
+using detail::envelope_dot;
 
 SolverStatus SkylineLuSolver::analyze(const SparseMatrix& matrix) {
   factorized_ = false;
@@ -80,10 +69,10 @@ SolverStatus SkylineLuSolver::factorize(const SparseMatrix& matrix) {
       const Index s = std::max(fi, first_[static_cast<std::size_t>(j)]);
       const double* row_j = l + start_[static_cast<std::size_t>(j)];
       const double* col_j = u + start_[static_cast<std::size_t>(j)];
-      col_i[j] -= dot(row_j + s, col_i + s, j - s);                         // U(j, i)
-      row_i[j] = (row_i[j] - dot(row_i + s, col_j + s, j - s)) / col_j[j];  // L(i, j)
+      col_i[j] -= envelope_dot(row_j + s, col_i + s, j - s);                         // U(j, i)
+      row_i[j] = (row_i[j] - envelope_dot(row_i + s, col_j + s, j - s)) / col_j[j];  // L(i, j)
     }
-    col_i[i] -= dot(row_i + fi, col_i + fi, i - fi);  // U(i, i)
+    col_i[i] -= envelope_dot(row_i + fi, col_i + fi, i - fi);  // U(i, i)
     if (!std::isfinite(col_i[i]) || col_i[i] == 0.0) return status_ = SolverStatus::singular;
   }
   factorized_ = true;
@@ -97,7 +86,7 @@ SolverStatus SkylineLuSolver::solve(const VectorX& rhs, VectorX& solution) const
   double* x = solution.data();
   for (Index i = 0; i < n_; ++i) {  // L·y = b, unit diagonal
     const Index fi = first_[static_cast<std::size_t>(i)];
-    x[i] -= dot(lower_.data() + start_[static_cast<std::size_t>(i)] + fi, x + fi, i - fi);
+    x[i] -= envelope_dot(lower_.data() + start_[static_cast<std::size_t>(i)] + fi, x + fi, i - fi);
   }
   for (Index i = n_ - 1; i >= 0; --i) {  // U·x = y, by columns
     const Index fi = first_[static_cast<std::size_t>(i)];
