@@ -38,7 +38,7 @@ int run_damping_command(const CommonOptions& options) {
   damping::DampingProfile profile;
   profile.contact = profile.messenger = profile.stitch =
       damping::WireProfile::constant(spec.alpha_per_s, spec.beta_s);
-  if (spec.model == "spatial") {
+  if (spec.model != "constant") {
     const auto model =
         std::dynamic_pointer_cast<const damping::SpatialDamping>(io::spatial_damping_model(spec, input.spec));
     profile = model->profile();
@@ -83,7 +83,7 @@ int run_damping_command(const CommonOptions& options) {
   // ζ(f) of each measurement point's mean α, β (or of the constant values).
   std::vector<std::string> ratio_header{"f_Hz"};
   std::vector<std::pair<double, double>> coefficients;
-  if (spec.model == "spatial") {
+  if (spec.model != "constant") {
     for (const damping::MeasurementPoint& p : spec.measurements.points) {
       ratio_header.push_back(damping::to_string(p.wire) + "_" + p.name);
       coefficients.emplace_back(damping::mean_deviation(p.alpha).mean, damping::mean_deviation(p.beta).mean);
@@ -102,9 +102,9 @@ int run_damping_command(const CommonOptions& options) {
   io::write_csv(out / "damping_ratio.csv", ratio_header, ratios);
 
   fmt::print("ancat {} damping: {}, model {}{}\n", version_string, input.spec.name, spec.model,
-             spec.model == "spatial" ? fmt::format(" ({} points from {})", spec.measurements.points.size(),
-                                                   spec.measurements.source)
-                                     : "");
+             spec.model != "constant" ? fmt::format(" ({} points from {})", spec.measurements.points.size(),
+                                                    spec.measurements.source)
+                                      : "");
   fmt::print("  wire        alpha_min  alpha_max   beta_min   beta_max   (over eta in [0, 1])\n");
   for (damping::Wire wire : wires) {
     double a_min = 1e300, a_max = 0.0, b_min = 1e300, b_max = 0.0;

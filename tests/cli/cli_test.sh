@@ -132,6 +132,17 @@ if command -v mpirun >/dev/null; then  # 2 MPI ranks give the same campaign as o
   expect_text mc-2-ranks "$work/out" "spread over 2 MPI ranks"
   check mc-ranks-identical 0 cmp "$work/mc1/campaign.json" "$work/mcm/campaign.json"
 fi
+# One sample replayed alone with ancat run gives the campaign's figures for it.
+check mc-replay 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/replay" --speed 250 \
+  "${mc_args[@]:6}" --set damping.model=stochastic --set damping.seed=3 --set damping.sample=1
+check mc-replay-identical 0 /usr/bin/python3 -c "
+import json, sys
+run = json.load(open(sys.argv[1]))['pantographs'][0]['stats']['20Hz']
+lines = [json.loads(l) for l in open(sys.argv[2])]
+line = [l for l in lines if l['kind'] == 'stochastic' and l['index'] == 1 and l['speed_kmh'] == 250.0][0]
+mc = line['pantographs'][0]['stats']['20Hz']
+assert all(run[k] == mc[k] for k in mc), (run, mc)
+print('replayed sample identical')" "$work/replay/summary.json" "$work/mc1/samples.jsonl"
 [ "$(wc -l <"$work/mc1/samples.jsonl")" -eq 8 ] || { echo "FAIL mc: not 8 sample lines"; failures=$((failures + 1)); }
 mkdir -p "$work/mc3"
 head -n 3 "$work/mc1/samples.jsonl" >"$work/mc3/samples.jsonl"

@@ -4,6 +4,7 @@
 
 #include "ancat/core/error.hpp"
 #include "ancat/damping/spatial_damping.hpp"
+#include "ancat/damping/stochastic_damping.hpp"
 #include "ancat/io/damping_data.hpp"
 
 namespace ancat::io {
@@ -37,8 +38,15 @@ DampingSpec read_damping_spec(const ConfigDocument& document, const model::Caten
   const ConfigSection damping = document.root().section("damping");
   DampingSpec spec;
   spec.model = damping.string("model", "constant");
-  if (spec.model != "constant" && spec.model != "spatial")
-    damping.fail("model", "must be \"constant\" or \"spatial\"");
+  if (spec.model != "constant" && spec.model != "spatial" && spec.model != "stochastic")
+    damping.fail("model", "must be \"constant\", \"spatial\" or \"stochastic\"");
+  const double seed = damping.number("seed", 1.0), sample = damping.number("sample", 0.0);
+  if (!(seed >= 0.0 && seed < 9.007e15 && seed == std::floor(seed)))
+    damping.fail("seed", "must be an integer >= 0");
+  if (!(sample >= 0.0 && sample < 9.007e15 && sample == std::floor(sample)))
+    damping.fail("sample", "must be an integer >= 0");
+  spec.seed = static_cast<std::uint64_t>(seed);
+  spec.sample = static_cast<std::uint64_t>(sample);
   spec.alpha_per_s = damping.number("alpha_per_s", 0.0125);
   spec.beta_s = damping.number("beta_s", 1e-4);
   if (!(spec.alpha_per_s >= 0.0)) damping.fail("alpha_per_s", "must be >= 0");
@@ -49,8 +57,9 @@ DampingSpec read_damping_spec(const ConfigDocument& document, const model::Caten
     if (!(*spec.smoothing_p >= 0.0 && *spec.smoothing_p <= 1.0))
       damping.fail("smoothing_p", "must be in [0, 1]");
   }
-  if (spec.model == "spatial" && !damping.contains("measurements"))
-    damping.fail("measurements", "required for model = \"spatial\" (a CSV of measured alpha, beta)");
+  if (spec.model != "constant" && !damping.contains("measurements"))
+    damping.fail("measurements",
+                 "required for model = \"" + spec.model + "\" (a CSV of measured alpha, beta)");
   if (damping.contains("measurements")) {  // also for ancat mc and ancat damping with model = "constant"
     std::filesystem::path file = damping.string("measurements", "");
     const std::filesystem::path base = std::filesystem::path(document.source_name()).parent_path();
@@ -69,7 +78,10 @@ std::shared_ptr<const damping::DampingModel> spatial_damping_model(const Damping
   for (std::size_t i = 0; i <= catenary.spans.size(); ++i) supports.push_back(catenary.support_x(i));
   damping::DampingProfile profile;
   try {
-    profile = damping::fit_profile(damping::point_means(spec.measurements), spec.smoothing_p);
+    profile = damping::fit_profile(spec.model == "stochastic" ? damping::sample_point_coefficients(
+                                                                    spec.measurements, spec.seed, spec.sample)
+                                                              : damping::point_means(spec.measurements),
+                                   spec.smoothing_p);
   } catch (const std::invalid_argument& error) {
     throw core::ConfigError(spec.measurements.source, 0, "eta", error.what());
   }
@@ -84,7 +96,8 @@ const std::set<std::string>& run_section_keys() {
       "run.output_csv",       "run.pantograph",      "run.formulation",         "damping.model",
       "damping.alpha_per_s",  "damping.beta_s",      "run.uplift_points_m",     "run.planar",
       "analysis.spans",       "analysis.range_m",    "analysis.cutoffs_Hz",     "analysis.filter_order",
-      "damping.measurements", "damping.smoothing_p", "damping.symmetric_part"};
+      "damping.measurements", "damping.smoothing_p", "damping.symmetric_part",  "damping.seed",
+      "damping.sample"};
   return keys;
 }
 
@@ -164,7 +177,7 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
   result.damping = read_damping_spec(document, catenary);
   run.rayleigh_alpha_per_s = result.damping.alpha_per_s;
   run.rayleigh_beta_s = result.damping.beta_s;
-  if (result.damping.model == "spatial") run.damping_model = spatial_damping_model(result.damping, catenary);
+  if (result.damping.model != "constant") run.damping_model = spatial_damping_model(result.damping, catenary);
 
   const ConfigSection analysis = document.root().section("analysis");
   const std::size_t spans = catenary.spans.size();

@@ -16,6 +16,7 @@
 ///   [analysis] spans ([first, last], 0-based; default all but the first and last span) or
 ///             range_m ([x0, x1], overrides spans), cutoffs_Hz ([20, 200]), filter_order (4)
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -36,8 +37,8 @@ struct AnalysisSpec {
   int filter_order = 4;                         ///< Butterworth order (each direction)
 };
 
-/// The `[damping]` section: model "constant" (α, β) or "spatial" (measurement file, smoothing p,
-/// symmetric part only).
+/// The `[damping]` section: model "constant" (α, β), "spatial" (measurement file, smoothing p,
+/// symmetric part only) or "stochastic" (one sample of the stochastic model: seed, sample).
 struct DampingSpec {
   std::string model = "constant";             ///< "constant" | "spatial"
   double alpha_per_s = 0.0125;                ///< constant α (1/s)
@@ -45,6 +46,8 @@ struct DampingSpec {
   damping::DampingMeasurements measurements;  ///< spatial: the measured points
   std::optional<double> smoothing_p;          ///< spline smoothing (default: csaps' rule)
   bool symmetric_part = false;                ///< use (C + Cᵀ)/2
+  std::uint64_t seed = 1;                     ///< stochastic: campaign seed
+  std::uint64_t sample = 0;                   ///< stochastic: sample index (the same sample as ancat mc's)
 };
 
 /// Reads `[damping]`; a relative measurement path is taken from the working directory, else from
