@@ -2,7 +2,11 @@
 /// \file
 /// Inner loop shared by the envelope (skyline) factorisations.
 
+#include <algorithm>
+#include <vector>
+
 #include "ancat/core/types.hpp"
+#include "ancat/linalg/sparse_matrix.hpp"
 
 namespace ancat::linalg::detail {
 
@@ -19,6 +23,33 @@ inline double envelope_dot(const double* a, const double* b, Index n) {
   }
   for (; k < n; ++k) s0 += a[k] * b[k];
   return (s0 + s1) + (s2 + s3);
+}
+
+/// First column of each row of the envelope of the symmetrised pattern (row i and column i start
+/// at the same index).
+inline std::vector<Index> envelope_first(const SparseMatrix& matrix) {
+  std::vector<Index> first(static_cast<std::size_t>(matrix.rows()));
+  for (Index i = 0; i < matrix.rows(); ++i) first[static_cast<std::size_t>(i)] = i;
+  const int* outer = matrix.outerIndexPtr();
+  const int* inner = matrix.innerIndexPtr();
+  for (Index col = 0; col < matrix.cols(); ++col)
+    for (int k = outer[col]; k < outer[col + 1]; ++k) {
+      const Index row = inner[k];
+      const auto high = static_cast<std::size_t>(std::max(row, col));
+      first[high] = std::min(first[high], std::min(row, col));
+    }
+  return first;
+}
+
+/// Offsets start[i] = (storage index of row i's first entry) − first[i]; returns the storage size.
+inline Index envelope_offsets(const std::vector<Index>& first, std::vector<Index>& start) {
+  start.resize(first.size());
+  Index offset = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    start[i] = offset - first[i];
+    offset += static_cast<Index>(i) - first[i] + 1;
+  }
+  return offset;
 }
 
 }  // namespace ancat::linalg::detail

@@ -15,23 +15,10 @@ SolverStatus SkylineCholeskySolver::analyze(const SparseMatrix& matrix) {
     return status_ = SolverStatus::pattern_mismatch;
   n_ = matrix.rows();
   nonzeros_ = matrix.nonZeros();
-  first_.resize(static_cast<std::size_t>(n_));
-  for (Index i = 0; i < n_; ++i) first_[static_cast<std::size_t>(i)] = i;
+  first_ = detail::envelope_first(matrix);  // the lower triangle's envelope (pattern symmetric)
+  const Index offset = detail::envelope_offsets(first_, row_start_);
   const int* outer = matrix.outerIndexPtr();
   const int* inner = matrix.innerIndexPtr();
-  for (Index col = 0; col < n_; ++col)
-    for (int k = outer[col]; k < outer[col + 1]; ++k) {
-      const Index row = inner[k];
-      if (row > col)
-        first_[static_cast<std::size_t>(row)] = std::min(first_[static_cast<std::size_t>(row)], col);
-    }
-  row_start_.resize(static_cast<std::size_t>(n_) + 1);
-  Index offset = 0;
-  for (Index i = 0; i < n_; ++i) {
-    row_start_[static_cast<std::size_t>(i)] = offset - first_[static_cast<std::size_t>(i)];
-    offset += i - first_[static_cast<std::size_t>(i)] + 1;
-  }
-  row_start_[static_cast<std::size_t>(n_)] = offset;
   value_to_envelope_.assign(static_cast<std::size_t>(nonzeros_), -1);
   for (Index col = 0; col < n_; ++col)
     for (int k = outer[col]; k < outer[col + 1]; ++k) {

@@ -15,23 +15,10 @@ SolverStatus SkylineLuSolver::analyze(const SparseMatrix& matrix) {
     return status_ = SolverStatus::pattern_mismatch;
   n_ = matrix.rows();
   nonzeros_ = matrix.nonZeros();
-  first_.resize(static_cast<std::size_t>(n_));
-  for (Index i = 0; i < n_; ++i) first_[static_cast<std::size_t>(i)] = i;
+  first_ = detail::envelope_first(matrix);
+  const Index offset = detail::envelope_offsets(first_, start_);
   const int* outer = matrix.outerIndexPtr();
   const int* inner = matrix.innerIndexPtr();
-  // The envelope of the symmetrised pattern: row i and column i start at the same index.
-  for (Index col = 0; col < n_; ++col)
-    for (int k = outer[col]; k < outer[col + 1]; ++k) {
-      const Index row = inner[k];
-      const Index low = std::min(row, col), high = std::max(row, col);
-      first_[static_cast<std::size_t>(high)] = std::min(first_[static_cast<std::size_t>(high)], low);
-    }
-  start_.resize(static_cast<std::size_t>(n_));
-  Index offset = 0;
-  for (Index i = 0; i < n_; ++i) {
-    start_[static_cast<std::size_t>(i)] = offset - first_[static_cast<std::size_t>(i)];
-    offset += i - first_[static_cast<std::size_t>(i)] + 1;
-  }
   value_to_lower_.assign(static_cast<std::size_t>(nonzeros_), -1);
   value_to_upper_.assign(static_cast<std::size_t>(nonzeros_), -1);
   for (Index col = 0; col < n_; ++col)
