@@ -86,8 +86,22 @@ int run_damping_command(const CommonOptions& options) {
   if (spec.model != "constant") {
     for (const damping::MeasurementPoint& p : spec.measurements.points) {
       ratio_header.push_back(damping::to_string(p.wire) + "_" + p.name);
-      coefficients.emplace_back(damping::mean_deviation(p.alpha).mean, damping::mean_deviation(p.beta).mean);
+      coefficients.emplace_back(p.alpha_moments().mean, p.beta_moments().mean);
     }
+    // The points behind the profiles: moments, passages and the spline weights used.
+    const auto weights = damping::spline_weights(spec.measurements, spec.spline_weights);
+    std::ostringstream points;
+    points.precision(10);
+    points << "wire,point,eta,passages,alpha_mean_per_s,alpha_std_per_s,beta_mean_s,beta_std_s,"
+              "alpha_weight,beta_weight\n";
+    for (std::size_t i = 0; i < spec.measurements.points.size(); ++i) {
+      const damping::MeasurementPoint& p = spec.measurements.points[i];
+      const damping::MeanDeviation a = p.alpha_moments(), b = p.beta_moments();
+      points << damping::to_string(p.wire) << ',' << p.name << ',' << p.eta << ',' << p.alpha.size() << ','
+             << a.mean << ',' << a.deviation << ',' << b.mean << ',' << b.deviation << ',' << weights[i].first
+             << ',' << weights[i].second << '\n';
+    }
+    core::write_file_atomically(out / "damping_points.csv", points.str());
   } else {
     ratio_header.push_back("constant");
     coefficients.emplace_back(spec.alpha_per_s, spec.beta_s);
@@ -118,7 +132,8 @@ int run_damping_command(const CommonOptions& options) {
     fmt::print("  {:10s} {:10.5f} {:10.5f} {:10.3e} {:10.3e}\n", damping::to_string(wire), a_min, a_max,
                b_min, b_max);
   }
-  fmt::print("results in {}/ (damping_profile.csv, damping_elements.csv, damping_ratio.csv)\n", out.string());
+  fmt::print("results in {}/ (damping_profile.csv, damping_elements.csv, damping_ratio.csv{})\n",
+             out.string(), spec.model != "constant" ? ", damping_points.csv" : "");
   return 0;
 }
 

@@ -92,7 +92,8 @@ std::vector<nlohmann::json> read_samples(const std::filesystem::path& path) {
 /// campaign.json: per speed the reference runs and, over the successful stochastic samples, the
 /// summary of every statistic of every pantograph and cut-off.
 nlohmann::json summarise(const std::vector<nlohmann::json>& samples, const McOptions& options,
-                         const std::vector<double>& speeds, const std::string& input) {
+                         const std::vector<double>& speeds, const std::string& input,
+                         const io::DampingSpec& damping_spec) {
   nlohmann::json by_speed = nlohmann::json::object();
   for (double speed : speeds) {
     nlohmann::json entry{{"constant", nullptr}, {"mean_spatial", nullptr}};
@@ -147,6 +148,12 @@ nlohmann::json summarise(const std::vector<nlohmann::json>& samples, const McOpt
           {"input", input},
           {"samples", options.samples},
           {"seed", options.seed},
+          {"distribution", damping_spec.distribution == damping::CoefficientDistribution::lognormal
+                               ? "lognormal"
+                               : "truncated_normal"},
+          {"spline_weights", damping_spec.spline_weights == damping::SplineWeights::inverse_variance
+                                 ? "inverse_variance"
+                                 : "stated"},
           {"speeds_kmh", speeds},
           {"speeds", by_speed}};
 }
@@ -219,9 +226,9 @@ int run_mc_command(const McOptions& options) {
 
   simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
   if (!shaped.shape.converged) throw core::NumericalError(shaped.shape.message);
-  std::vector<double> supports;
-  for (std::size_t i = 0; i <= input.spec.spans.size(); ++i) supports.push_back(input.spec.support_x(i));
-  const auto mean_model = io::spatial_damping_model(damping_spec, input.spec);
+  io::DampingSpec mean_spec = damping_spec;
+  mean_spec.model = "spatial";
+  const auto mean_model = io::spatial_damping_model(mean_spec, input.spec);
 
   std::mutex lock;
   std::size_t finished = 0;
@@ -239,10 +246,11 @@ int run_mc_command(const McOptions& options) {
       if (task.kind == "mean_spatial") {
         run.damping_model = mean_model;
       } else if (task.kind == "stochastic") {
-        const auto points = damping::sample_point_coefficients(damping_spec.measurements, options.seed,
-                                                               static_cast<std::uint64_t>(task.index));
-        run.damping_model = std::make_shared<damping::SpatialDamping>(
-            damping::fit_profile(points, damping_spec.smoothing_p), supports, damping_spec.symmetric_part);
+        io::DampingSpec sample_spec = damping_spec;  // the same sample as [damping] model = "stochastic"
+        sample_spec.model = "stochastic";
+        sample_spec.seed = options.seed;
+        sample_spec.sample = static_cast<std::uint64_t>(task.index);
+        run.damping_model = io::spatial_damping_model(sample_spec, input.spec);
       } else {
         run.damping_model = nullptr;  // constant Rayleigh α, β of [damping]
       }
@@ -280,7 +288,7 @@ int run_mc_command(const McOptions& options) {
   if (session) session->barrier();  // all runs of all ranks are in samples.jsonl
   if (rank != 0) return 0;
   const nlohmann::json summary =
-      summarise(read_samples(samples_path), options, speeds, document.source_name());
+      summarise(read_samples(samples_path), options, speeds, document.source_name(), damping_spec);
   io::write_json(out / "campaign.json", summary);
   fmt::print(
       "standard deviation of the 0-20 Hz contact force over the stochastic samples (mean ± MC error):\n");

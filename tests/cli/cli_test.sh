@@ -114,6 +114,30 @@ expect_text damping "$work/damping/damping_profile.csv" "eta,alpha_contact,beta_
 expect_text damping "$work/damping/damping_elements.csv" "element,wire,x_a_m,x_b_m,alpha_a_per_s,beta_a_s,alpha_b_per_s,beta_b_s"
 expect_text damping "$work/damping/damping_ratio.csv" "f_Hz,contact_SA,contact_D1"
 [ "$(wc -l <"$work/damping/damping_profile.csv")" -eq 202 ] || { echo "FAIL damping: not 201 profile points"; failures=$((failures + 1)); }
+expect_text damping "$work/damping/damping_points.csv" "wire,point,eta,passages,alpha_mean_per_s,alpha_std_per_s,beta_mean_s,beta_std_s,alpha_weight,beta_weight"
+# Per-point moments as input (the points file restated in the moments form) give the same profile.
+/usr/bin/python3 -c "
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+with open(sys.argv[2], 'w') as f:
+    f.write('wire,point,eta,alpha_mean_per_s,alpha_std_per_s,beta_mean_s,beta_std_s\\n')
+    for r in rows:
+        f.write(','.join([r['wire'], r['point'], r['eta'], r['alpha_mean_per_s'], r['alpha_std_per_s'],
+                          r['beta_mean_s'], r['beta_std_s']]) + '\\n')" "$work/damping/damping_points.csv" "$work/moments.csv"
+check damping-moments 0 "$ANCAT" damping "$source_dir/examples/gardermoen-s25.toml" --out "$work/dmom" \
+  --set damping.model=spatial --set "damping.measurements=$work/moments.csv"
+check damping-moments-same-profile 0 /usr/bin/python3 -c "
+import csv, sys
+a = list(csv.reader(open(sys.argv[1]))); b = list(csv.reader(open(sys.argv[2])))
+assert len(a) == len(b) == 202
+worst = max(abs(float(x) - float(y)) / max(abs(float(x)), 1e-30) for ra, rb in zip(a[1:], b[1:]) for x, y in zip(ra, rb))
+assert worst < 1e-8, worst
+print('moments input: profile within', worst)" "$work/damping/damping_profile.csv" "$work/dmom/damping_profile.csv"
+check damping-inverse-variance 0 "$ANCAT" damping "$source_dir/examples/gardermoen-s25.toml" --out "$work/div" \
+  --set damping.model=spatial --set damping.spline_weights=inverse_variance
+check damping-bad-distribution 2 "$ANCAT" damping "$source_dir/examples/gardermoen-s25.toml" --out "$work/dbd" \
+  --set damping.model=stochastic --set damping.distribution=uniform
+expect_text damping-bad-distribution "$work/err" "damping.distribution: must be \"truncated_normal\" or \"lognormal\""
 check damping-missing-file 2 "$ANCAT" damping "$source_dir/examples/gardermoen-s25.toml" --out "$work/dm" \
   --set damping.model=spatial --set damping.measurements=nowhere.csv
 expect_text damping-missing-file "$work/err" "damping.measurements: file 'nowhere.csv' not found"

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
@@ -166,6 +168,32 @@ TEST(StochasticDamping, SamplesArePureFunctionsOfSeedAndIndexWithTheMeasuredMome
   EXPECT_NEAR(got.mean, expected.mean, 4.0 * expected.deviation / std::sqrt(20000.0));
   EXPECT_NEAR(got.deviation, expected.deviation, 0.03 * expected.deviation);
   for (double v : values) EXPECT_GE(v, 0.0);
+}
+
+TEST(StochasticDamping, LognormalSamplesHaveTheStatedMeanAndDeviation) {
+  DampingMeasurements m;
+  MeasurementPoint point;
+  point.name = "SA";
+  point.alpha_stated = MeanDeviation{0.025, 0.012};  // coefficient of variation 0.48: far from normal
+  point.beta_stated = MeanDeviation{1e-4, 0.0};      // σ = 0: the mean itself
+  m.points.push_back(point);
+  std::vector<double> values;
+  const std::size_t n = 40000;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const auto sample = sample_point_coefficients(m, 5, i, CoefficientDistribution::lognormal);
+    values.push_back(sample[0].alpha);
+    EXPECT_EQ(sample[0].beta, 1e-4);
+  }
+  const MeanDeviation got = mean_deviation(values);
+  EXPECT_NEAR(got.mean, 0.025, 4.0 * 0.012 / std::sqrt(double(n)));
+  EXPECT_NEAR(got.deviation, 0.012, 0.04 * 0.012);
+  // Lognormal: the median is m/√(1 + s²/m²), below the mean (a normal's median is the mean).
+  std::sort(values.begin(), values.end());
+  EXPECT_NEAR(values[n / 2], 0.025 / std::sqrt(1.0 + 0.48 * 0.48), 0.01 * 0.025);
+  for (double v : values) EXPECT_GT(v, 0.0);
+  // A positive mean is required when σ > 0.
+  m.points[0].alpha_stated = MeanDeviation{0.0, 0.01};
+  EXPECT_THROW(sample_point_coefficients(m, 5, 0, CoefficientDistribution::lognormal), std::invalid_argument);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 namespace ancat::damping {
 
@@ -36,16 +37,33 @@ double truncated_normal(std::mt19937_64& engine, const MeanDeviation& d) {
   return 0.0;  // mean far below zero: the truncated distribution is concentrated at 0
 }
 
+/// Lognormal with mean d.mean and standard deviation d.deviation; σ = 0 returns the mean.
+double lognormal(std::mt19937_64& engine, const MeanDeviation& d, const MeasurementPoint& point) {
+  if (d.deviation <= 0.0) return std::max(0.0, d.mean);
+  if (!(d.mean > 0.0))
+    throw std::invalid_argument("point " + point.name + " of the " + to_string(point.wire) +
+                                " wire: a lognormal coefficient needs a positive mean");
+  const double variance = std::log1p((d.deviation / d.mean) * (d.deviation / d.mean));
+  return std::exp(std::log(d.mean) - 0.5 * variance + std::sqrt(variance) * standard_normal(engine));
+}
+
 }  // namespace
 
 std::vector<PointCoefficients> sample_point_coefficients(const DampingMeasurements& measurements,
-                                                         std::uint64_t seed, std::uint64_t index) {
+                                                         std::uint64_t seed, std::uint64_t index,
+                                                         CoefficientDistribution distribution,
+                                                         SplineWeights weights) {
   std::mt19937_64 engine(splitmix64(splitmix64(seed) ^ index));
+  const std::vector<std::pair<double, double>> w = spline_weights(measurements, weights);
   std::vector<PointCoefficients> out;
-  for (const MeasurementPoint& p : measurements.points) {
-    const double alpha = truncated_normal(engine, mean_deviation(p.alpha));
-    const double beta = truncated_normal(engine, mean_deviation(p.beta));
-    out.push_back({p.wire, p.eta, alpha, beta});
+  for (std::size_t i = 0; i < measurements.points.size(); ++i) {
+    const MeasurementPoint& p = measurements.points[i];
+    const bool normal = distribution == CoefficientDistribution::truncated_normal;
+    const double alpha =
+        normal ? truncated_normal(engine, p.alpha_moments()) : lognormal(engine, p.alpha_moments(), p);
+    const double beta =
+        normal ? truncated_normal(engine, p.beta_moments()) : lognormal(engine, p.beta_moments(), p);
+    out.push_back({p.wire, p.eta, alpha, beta, w[i].first, w[i].second});
   }
   return out;
 }

@@ -39,62 +39,103 @@ double number(const std::string& text, const std::string& source, int line, cons
 
 }  // namespace
 
+namespace {
+
+const std::vector<std::string> kPassageColumns{"wire", "point", "eta", "passage", "alpha_per_s", "beta_s"};
+const std::vector<std::string> kMomentColumns{
+    "wire", "point", "eta", "alpha_mean_per_s", "alpha_std_per_s", "beta_mean_s", "beta_std_s"};
+
+damping::Wire wire_named(const std::string& text, const std::string& source, int line) {
+  if (text == "contact") return damping::Wire::contact;
+  if (text == "messenger") return damping::Wire::messenger;
+  if (text == "stitch") return damping::Wire::stitch;
+  throw core::ConfigError(source, line, "wire", "must be contact, messenger or stitch, got '" + text + "'");
+}
+
+double non_negative(const std::string& text, const std::string& source, int line, const std::string& column) {
+  const double value = number(text, source, line, column);
+  if (value < 0.0) throw core::ConfigError(source, line, column, "must be >= 0");
+  return value;
+}
+
+}  // namespace
+
 damping::DampingMeasurements parse_damping_measurements(const std::string& text, const std::string& source) {
-  static const std::vector<std::string> header{"wire", "point", "eta", "passage", "alpha_per_s", "beta_s"};
   damping::DampingMeasurements result;
   result.source = source;
   std::istringstream stream(text);
   std::string line;
   int number_of_line = 0;
   std::map<std::pair<int, std::string>, std::size_t> index;  // (wire, point) → position
-  bool header_seen = false;
+  std::vector<std::string> columns;                          // the header, once seen
+  bool moments = false, weighted = false;
   while (std::getline(stream, line)) {
     ++number_of_line;
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    const std::vector<std::string> fields = split(line);
-    if (!header_seen) {
-      if (fields != header)
+    std::vector<std::string> fields = split(line);
+    if (columns.empty()) {
+      weighted = !fields.empty() && fields.back() == "weight";
+      if (weighted) fields.pop_back();
+      moments = fields == kMomentColumns;
+      if (fields != kPassageColumns && !moments)
         throw core::ConfigError(source, number_of_line, "header",
-                                "expected 'wire,point,eta,passage,alpha_per_s,beta_s'");
-      header_seen = true;
+                                "expected 'wire,point,eta,passage,alpha_per_s,beta_s' (one row per "
+                                "passage) or 'wire,point,eta,alpha_mean_per_s,alpha_std_per_s,beta_mean_s,"
+                                "beta_std_s' (one row per point), optionally followed by ',weight'");
+      columns = fields;
+      if (weighted) columns.emplace_back("weight");
       continue;
     }
-    if (fields.size() != header.size())
-      throw core::ConfigError(source, number_of_line, "row",
-                              "expected 6 fields, got " + std::to_string(fields.size()));
-    damping::Wire wire;
-    if (fields[0] == "contact")
-      wire = damping::Wire::contact;
-    else if (fields[0] == "messenger")
-      wire = damping::Wire::messenger;
-    else if (fields[0] == "stitch")
-      wire = damping::Wire::stitch;
-    else
-      throw core::ConfigError(source, number_of_line, "wire",
-                              "must be contact, messenger or stitch, got '" + fields[0] + "'");
+    if (fields.size() != columns.size())
+      throw core::ConfigError(
+          source, number_of_line, "row",
+          "expected " + std::to_string(columns.size()) + " fields, got " + std::to_string(fields.size()));
+    const damping::Wire wire = wire_named(fields[0], source, number_of_line);
     if (fields[1].empty()) throw core::ConfigError(source, number_of_line, "point", "must not be empty");
     const double eta = number(fields[2], source, number_of_line, "eta");
     if (!(eta >= 0.0 && eta <= 1.0))
       throw core::ConfigError(source, number_of_line, "eta", "must be in [0, 1]");
-    number(fields[3], source, number_of_line, "passage");
-    const double alpha = number(fields[4], source, number_of_line, "alpha_per_s");
-    const double beta = number(fields[5], source, number_of_line, "beta_s");
-    if (alpha < 0.0) throw core::ConfigError(source, number_of_line, "alpha_per_s", "must be >= 0");
-    if (beta < 0.0) throw core::ConfigError(source, number_of_line, "beta_s", "must be >= 0");
+    double weight = 1.0;
+    if (weighted) {
+      weight = number(fields.back(), source, number_of_line, "weight");
+      if (!(weight > 0.0)) throw core::ConfigError(source, number_of_line, "weight", "must be > 0");
+    }
     const auto key = std::make_pair(static_cast<int>(wire), fields[1]);
     auto found = index.find(key);
+    if (found != index.end() && moments)
+      throw core::ConfigError(source, number_of_line, "point",
+                              "point " + fields[1] + " of the " + fields[0] + " wire is given twice");
     if (found == index.end()) {
       found = index.emplace(key, result.points.size()).first;
-      result.points.push_back({wire, fields[1], eta, {}, {}});
+      damping::MeasurementPoint point;
+      point.wire = wire;
+      point.name = fields[1];
+      point.eta = eta;
+      point.weight = weight;
+      result.points.push_back(point);
     } else if (result.points[found->second].eta != eta) {
       throw core::ConfigError(source, number_of_line, "eta",
                               "point " + fields[1] + " was at eta = " +
                                   std::to_string(result.points[found->second].eta) + " before");
+    } else if (result.points[found->second].weight != weight) {
+      throw core::ConfigError(source, number_of_line, "weight",
+                              "point " + fields[1] + " had weight " +
+                                  std::to_string(result.points[found->second].weight) + " before");
     }
-    result.points[found->second].alpha.push_back(alpha);
-    result.points[found->second].beta.push_back(beta);
+    damping::MeasurementPoint& point = result.points[found->second];
+    if (moments) {
+      point.alpha_stated =
+          damping::MeanDeviation{non_negative(fields[3], source, number_of_line, columns[3]),
+                                 non_negative(fields[4], source, number_of_line, columns[4])};
+      point.beta_stated = damping::MeanDeviation{non_negative(fields[5], source, number_of_line, columns[5]),
+                                                 non_negative(fields[6], source, number_of_line, columns[6])};
+    } else {
+      number(fields[3], source, number_of_line, "passage");
+      point.alpha.push_back(non_negative(fields[4], source, number_of_line, "alpha_per_s"));
+      point.beta.push_back(non_negative(fields[5], source, number_of_line, "beta_s"));
+    }
   }
-  if (!header_seen || result.points.empty())
+  if (columns.empty() || result.points.empty())
     throw core::ConfigError(source, number_of_line, "rows", "no measurement rows");
   return result;
 }

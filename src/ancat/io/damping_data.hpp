@@ -1,8 +1,13 @@
 #pragma once
 /// \file
-/// Damping measurement files: CSV with the header `wire,point,eta,passage,alpha_per_s,beta_s`
-/// (../shared/data/damping-measurements-example.csv), one row per point and passage; wire is
-/// contact, messenger or stitch, η ∈ [0, 1] from the support, α ≥ 0 (1/s), β ≥ 0 (s).
+/// Damping measurement files, CSV in one of two forms:
+///   `wire,point,eta,passage,alpha_per_s,beta_s` — one row per point and passage
+///     (../shared/data/damping-measurements-example.csv; the moments come from the passages);
+///   `wire,point,eta,alpha_mean_per_s,alpha_std_per_s,beta_mean_s,beta_std_s` — one row per point
+///     with the mean and standard deviation of α and β (e.g. from a published table);
+/// either optionally followed by a `weight` column (spline weight w_i > 0, default 1; the same on
+/// every passage of a point). wire is contact, messenger or stitch, η ∈ [0, 1] from the support,
+/// α ≥ 0 (1/s), β ≥ 0 (s). Lines starting with '#' and blank lines are skipped.
 
 #include <filesystem>
 

@@ -1,8 +1,11 @@
 #include "ancat/io/damping_data.hpp"
 
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "ancat/core/error.hpp"
+#include "ancat/damping/stochastic_damping.hpp"
 
 namespace ancat::io {
 namespace {
@@ -33,7 +36,9 @@ std::string error_of(const std::string& text) {
 
 TEST(DampingData, BadRowsNameFileLineAndColumn) {
   EXPECT_EQ(error_of("wire,point,eta\n"),
-            "m.csv:1: header: expected 'wire,point,eta,passage,alpha_per_s,beta_s'");
+            "m.csv:1: header: expected 'wire,point,eta,passage,alpha_per_s,beta_s' (one row per passage) or "
+            "'wire,point,eta,alpha_mean_per_s,alpha_std_per_s,beta_mean_s,beta_std_s' (one row per point), "
+            "optionally followed by ',weight'");
   EXPECT_EQ(error_of(kHeader + "contact,SA,0.0,1,0.01,1e-4\nfeeder,SA,0.0,1,0.01,1e-4\n"),
             "m.csv:3: wire: must be contact, messenger or stitch, got 'feeder'");
   EXPECT_EQ(error_of(kHeader + "contact,SA,1.5,1,0.01,1e-4\n"), "m.csv:2: eta: must be in [0, 1]");
@@ -44,6 +49,101 @@ TEST(DampingData, BadRowsNameFileLineAndColumn) {
   EXPECT_EQ(error_of(kHeader + "contact,D1,0.1,1,0.01,1e-4\ncontact,D1,0.2,2,0.01,1e-4\n"),
             "m.csv:3: eta: point D1 was at eta = 0.100000 before");
   EXPECT_EQ(error_of(kHeader), "m.csv:1: rows: no measurement rows");
+  const std::string moments = "wire,point,eta,alpha_mean_per_s,alpha_std_per_s,beta_mean_s,beta_std_s\n";
+  EXPECT_EQ(error_of(moments + "contact,SA,0.0,0.02,-0.01,1e-4,1e-5\n"),
+            "m.csv:2: alpha_std_per_s: must be >= 0");
+  EXPECT_EQ(error_of(moments + "contact,SA,0.0,0.02,0.01,1e-4,1e-5\ncontact,SA,0.0,0.02,0.01,1e-4,1e-5\n"),
+            "m.csv:3: point: point SA of the contact wire is given twice");
+  EXPECT_EQ(error_of(moments + "contact,SA,0.0,0.02,0.01,1e-4\n"), "m.csv:2: row: expected 7 fields, got 6");
+  const std::string weighted = "wire,point,eta,passage,alpha_per_s,beta_s,weight\n";
+  EXPECT_EQ(error_of(weighted + "contact,SA,0.0,1,0.01,1e-4,0\n"), "m.csv:2: weight: must be > 0");
+  EXPECT_EQ(error_of(weighted + "contact,SA,0.0,1,0.01,1e-4,2\ncontact,SA,0.0,2,0.01,1e-4,3\n"),
+            "m.csv:3: weight: point SA had weight 2.000000 before");
+}
+
+/// The example file's points restated as moments (17 significant digits), with weights.
+std::string as_moments(const damping::DampingMeasurements& m, bool with_weights) {
+  std::string text = "# restated\nwire,point,eta,alpha_mean_per_s,alpha_std_per_s,beta_mean_s,beta_std_s";
+  text += with_weights ? ",weight\n" : "\n";
+  char buffer[256];
+  for (std::size_t i = 0; i < m.points.size(); ++i) {
+    const damping::MeasurementPoint& p = m.points[i];
+    const damping::MeanDeviation a = p.alpha_moments(), b = p.beta_moments();
+    std::snprintf(buffer, sizeof buffer, "%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g",
+                  damping::to_string(p.wire).c_str(), p.name.c_str(), p.eta, a.mean, a.deviation, b.mean,
+                  b.deviation);
+    text += buffer;
+    text += with_weights ? "," + std::to_string(1 + i % 3) + "\n" : "\n";
+  }
+  return text;
+}
+
+TEST(DampingData, PointMomentsGiveTheSameProfileAndSamplesAsThePassages) {
+  const damping::DampingMeasurements passages =
+      read_damping_measurements(std::string(ANCAT_SOURCE_DIR) + "/examples/damping-measurements-example.csv");
+  const damping::DampingMeasurements moments =
+      parse_damping_measurements(as_moments(passages, false), "m.csv");
+  ASSERT_EQ(moments.points.size(), passages.points.size());
+  EXPECT_TRUE(moments.points[3].alpha.empty());
+  EXPECT_EQ(moments.points[3].alpha_moments().mean, passages.points[3].alpha_moments().mean);
+  const damping::DampingProfile a = damping::fit_profile(damping::point_means(passages), std::nullopt);
+  const damping::DampingProfile b = damping::fit_profile(damping::point_means(moments), std::nullopt);
+  for (damping::Wire wire : {damping::Wire::contact, damping::Wire::messenger, damping::Wire::stitch})
+    for (double eta = 0.0; eta <= 1.0; eta += 0.05) {
+      EXPECT_EQ(a.of(wire).at(eta).alpha, b.of(wire).at(eta).alpha);
+      EXPECT_EQ(a.of(wire).at(eta).beta, b.of(wire).at(eta).beta);
+    }
+  for (std::uint64_t index : {0u, 1u, 17u}) {
+    const auto sa = damping::sample_point_coefficients(passages, 2024, index);
+    const auto sb = damping::sample_point_coefficients(moments, 2024, index);
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+      EXPECT_EQ(sa[i].alpha, sb[i].alpha);
+      EXPECT_EQ(sa[i].beta, sb[i].beta);
+    }
+  }
+}
+
+TEST(DampingProfile, SplineWeightsPullTheProfileToAPoint) {
+  const damping::DampingMeasurements passages =
+      read_damping_measurements(std::string(ANCAT_SOURCE_DIR) + "/examples/damping-measurements-example.csv");
+  damping::DampingMeasurements m = parse_damping_measurements(as_moments(passages, true), "m.csv");
+  EXPECT_EQ(m.points[4].weight, 2.0);  // 1 + 4 % 3
+  const std::size_t d3 = 3;            // a contact-wire dropper point inside the span
+  ASSERT_EQ(m.points[d3].wire, damping::Wire::contact);
+  for (auto& p : m.points) p.weight = 1.0;
+  const double target = m.points[d3].alpha_moments().mean, eta = m.points[d3].eta;
+  const double unweighted = damping::fit_profile(damping::point_means(m), 0.5).contact.at(eta).alpha;
+  EXPECT_GT(std::abs(unweighted - target), 1e-3 * target);  // p = 0.5 smooths the point away
+  m.points[d3].weight = 1e7;
+  const double weighted = damping::fit_profile(damping::point_means(m), 0.5).contact.at(eta).alpha;
+  EXPECT_LT(std::abs(weighted - target), 1e-5 * target);
+  EXPECT_LT(std::abs(weighted - target), 1e-2 * std::abs(unweighted - target));
+}
+
+TEST(DampingProfile, InverseVarianceWeightsAreOneOverSigmaSquaredWithMeanOnePerWire) {
+  const damping::DampingMeasurements m =
+      read_damping_measurements(std::string(ANCAT_SOURCE_DIR) + "/examples/damping-measurements-example.csv");
+  const auto w = damping::spline_weights(m, damping::SplineWeights::inverse_variance);
+  for (damping::Wire wire : {damping::Wire::contact, damping::Wire::messenger, damping::Wire::stitch}) {
+    double sum = 0.0, count = 0.0;
+    std::size_t first = m.points.size();
+    for (std::size_t i = 0; i < m.points.size(); ++i) {
+      if (m.points[i].wire != wire) continue;
+      if (first == m.points.size()) first = i;
+      sum += w[i].first;
+      count += 1.0;
+      const double sa = m.points[i].alpha_moments().deviation, s0 = m.points[first].alpha_moments().deviation;
+      EXPECT_NEAR(w[i].first / w[first].first, (s0 * s0) / (sa * sa), 1e-12 * (s0 * s0) / (sa * sa));
+      const double sb = m.points[i].beta_moments().deviation, b0 = m.points[first].beta_moments().deviation;
+      EXPECT_NEAR(w[i].second / w[first].second, (b0 * b0) / (sb * sb), 1e-12 * (b0 * b0) / (sb * sb));
+    }
+    EXPECT_NEAR(sum / count, 1.0, 1e-12) << damping::to_string(wire);
+  }
+  const auto stated = damping::spline_weights(m, damping::SplineWeights::stated);
+  for (const auto& [a, b] : stated) EXPECT_TRUE(a == 1.0 && b == 1.0);
+  damping::DampingMeasurements one = m;
+  one.points[2].alpha = {0.02};  // a single passage: σ = 0
+  EXPECT_THROW(damping::spline_weights(one, damping::SplineWeights::inverse_variance), std::invalid_argument);
 }
 
 TEST(DampingProfile, SupportValueHoldsAtBothEndsAndStitchIsTheMean) {

@@ -52,6 +52,16 @@ DampingSpec read_damping_spec(const ConfigDocument& document, const model::Caten
   if (!(spec.alpha_per_s >= 0.0)) damping.fail("alpha_per_s", "must be >= 0");
   if (!(spec.beta_s >= 0.0)) damping.fail("beta_s", "must be >= 0");
   spec.symmetric_part = damping.boolean("symmetric_part", false);
+  const std::string weights = damping.string("spline_weights", "stated");
+  if (weights == "inverse_variance")
+    spec.spline_weights = damping::SplineWeights::inverse_variance;
+  else if (weights != "stated")
+    damping.fail("spline_weights", "must be \"stated\" or \"inverse_variance\"");
+  const std::string distribution = damping.string("distribution", "truncated_normal");
+  if (distribution == "lognormal")
+    spec.distribution = damping::CoefficientDistribution::lognormal;
+  else if (distribution != "truncated_normal")
+    damping.fail("distribution", "must be \"truncated_normal\" or \"lognormal\"");
   if (damping.contains("smoothing_p")) {
     spec.smoothing_p = damping.number("smoothing_p", 1.0);
     if (!(*spec.smoothing_p >= 0.0 && *spec.smoothing_p <= 1.0))
@@ -78,12 +88,14 @@ std::shared_ptr<const damping::DampingModel> spatial_damping_model(const Damping
   for (std::size_t i = 0; i <= catenary.spans.size(); ++i) supports.push_back(catenary.support_x(i));
   damping::DampingProfile profile;
   try {
-    profile = damping::fit_profile(spec.model == "stochastic" ? damping::sample_point_coefficients(
-                                                                    spec.measurements, spec.seed, spec.sample)
-                                                              : damping::point_means(spec.measurements),
-                                   spec.smoothing_p);
+    profile = damping::fit_profile(
+        spec.model == "stochastic"
+            ? damping::sample_point_coefficients(spec.measurements, spec.seed, spec.sample, spec.distribution,
+                                                 spec.spline_weights)
+            : damping::point_means(spec.measurements, spec.spline_weights),
+        spec.smoothing_p);
   } catch (const std::invalid_argument& error) {
-    throw core::ConfigError(spec.measurements.source, 0, "eta", error.what());
+    throw core::ConfigError(spec.measurements.source, 0, "measurements", error.what());
   }
   return std::make_shared<damping::SpatialDamping>(std::move(profile), std::move(supports),
                                                    spec.symmetric_part);
@@ -91,13 +103,13 @@ std::shared_ptr<const damping::DampingModel> spatial_damping_model(const Damping
 
 const std::set<std::string>& run_section_keys() {
   static const std::set<std::string> keys{
-      "run.speed_kmh",        "run.distance_m",      "run.time_step_s",         "run.integrator",
-      "run.hht_alpha",        "run.rho_infinity",    "run.contact_tolerance_m", "run.newton_tolerance_m",
-      "run.output_csv",       "run.pantograph",      "run.formulation",         "damping.model",
-      "damping.alpha_per_s",  "damping.beta_s",      "run.uplift_points_m",     "run.planar",
-      "analysis.spans",       "analysis.range_m",    "analysis.cutoffs_Hz",     "analysis.filter_order",
-      "damping.measurements", "damping.smoothing_p", "damping.symmetric_part",  "damping.seed",
-      "damping.sample"};
+      "run.speed_kmh",        "run.distance_m",         "run.time_step_s",         "run.integrator",
+      "run.hht_alpha",        "run.rho_infinity",       "run.contact_tolerance_m", "run.newton_tolerance_m",
+      "run.output_csv",       "run.pantograph",         "run.formulation",         "damping.model",
+      "damping.alpha_per_s",  "damping.beta_s",         "run.uplift_points_m",     "run.planar",
+      "analysis.spans",       "analysis.range_m",       "analysis.cutoffs_Hz",     "analysis.filter_order",
+      "damping.measurements", "damping.smoothing_p",    "damping.symmetric_part",  "damping.seed",
+      "damping.sample",       "damping.spline_weights", "damping.distribution"};
   return keys;
 }
 

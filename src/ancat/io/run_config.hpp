@@ -11,8 +11,10 @@
 ///             support; others required), and any of masses_kg, stiffness_N_per_m,
 ///             damping_Ns_per_m, static_force_N, aero_a0_N, aero_a1_N_per_kmh, aero_a2_N_per_kmh2,
 ///             contact_stiffness_N_per_m to change the preset
-///   [damping] model ("constant" | "spatial"), alpha_per_s (0.0125), beta_s (1e-4); spatial:
-///             measurements (CSV path), smoothing_p (csaps' rule), symmetric_part (false)
+///   [damping] model ("constant" | "spatial" | "stochastic"), alpha_per_s (0.0125), beta_s (1e-4);
+///             spatial: measurements (CSV path), smoothing_p (csaps' rule), symmetric_part (false),
+///             spline_weights ("stated" | "inverse_variance"); stochastic: also seed (1), sample (0),
+///             distribution ("truncated_normal" | "lognormal")
 ///   [analysis] spans ([first, last], 0-based; default all but the first and last span) or
 ///             range_m ([x0, x1], overrides spans), cutoffs_Hz ([20, 200]), filter_order (4)
 
@@ -22,6 +24,7 @@
 
 #include "ancat/damping/damping_profile.hpp"
 #include "ancat/damping/rayleigh.hpp"
+#include "ancat/damping/stochastic_damping.hpp"
 #include "ancat/io/toml_config.hpp"
 #include "ancat/model/catenary_spec.hpp"
 #include "ancat/simulation/interaction_run.hpp"
@@ -40,14 +43,17 @@ struct AnalysisSpec {
 /// The `[damping]` section: model "constant" (α, β), "spatial" (measurement file, smoothing p,
 /// symmetric part only) or "stochastic" (one sample of the stochastic model: seed, sample).
 struct DampingSpec {
-  std::string model = "constant";             ///< "constant" | "spatial"
+  std::string model = "constant";             ///< "constant" | "spatial" | "stochastic"
   double alpha_per_s = 0.0125;                ///< constant α (1/s)
   double beta_s = 1e-4;                       ///< constant β (s)
   damping::DampingMeasurements measurements;  ///< spatial: the measured points
   std::optional<double> smoothing_p;          ///< spline smoothing (default: csaps' rule)
   bool symmetric_part = false;                ///< use (C + Cᵀ)/2
-  std::uint64_t seed = 1;                     ///< stochastic: campaign seed
-  std::uint64_t sample = 0;                   ///< stochastic: sample index (the same sample as ancat mc's)
+  damping::SplineWeights spline_weights = damping::SplineWeights::stated;  ///< w_i of the spline fit
+  damping::CoefficientDistribution distribution =
+      damping::CoefficientDistribution::truncated_normal;  ///< stochastic: per-point distribution
+  std::uint64_t seed = 1;                                  ///< stochastic: campaign seed
+  std::uint64_t sample = 0;  ///< stochastic: sample index (the same sample as ancat mc's)
 };
 
 /// Reads `[damping]`; a relative measurement path is taken from the working directory, else from
