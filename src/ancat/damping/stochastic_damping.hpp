@@ -3,7 +3,7 @@
 /// Stochastic damping (the seed paper's uncertainty model): the α and β of every measurement point
 /// are independent Gaussians with the mean and sample standard deviation of that point's passages
 /// (or the stated moments), truncated at zero by redrawing (a negative coefficient is not physical;
-/// with the example data the probability of a redraw is below 1e-3); a lognormal with the same mean
+/// with the example data the probability of a redraw is at most 2.2e-3, messenger S α); a lognormal with the same mean
 /// and standard deviation is offered as the alternative for positive quantities. A sample is a pure function
 /// of (measurements, campaign seed, sample index): its random stream is seeded by SplitMix64 (Steele, Lea &
 /// Flood, OOPSLA 2014) of the seed and index, drawn with std::mt19937_64 and the Box–Muller transform, all
