@@ -7,6 +7,11 @@ ancat_module(linalg
 ancat_module(postprocess SOURCES postprocess/filters.cpp postprocess/statistics.cpp postprocess/resample.cpp
   postprocess/en50318_reference.cpp postprocess/en50367.cpp
   DEPENDS ancat::core)
+find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (Student t quantiles)
+ancat_module(identification
+  SOURCES identification/subspace.cpp identification/stabilisation.cpp identification/rayleigh_fit.cpp
+    identification/preprocess.cpp
+  DEPENDS ancat::postprocess Boost::headers)
 ancat_module(model SOURCES model/wire_spec.cpp model/catenary_spec.cpp DEPENDS ancat::core)
 ancat_module(elements SOURCES elements/ancf_beam.cpp elements/axial_bar.cpp DEPENDS ancat::core)
 ancat_module(mesh SOURCES mesh/dof_map.cpp mesh/wire_mesh.cpp mesh/catenary_mesh.cpp
@@ -56,6 +61,9 @@ ancat_test(ancat_damping_test SOURCES damping/smoothing_spline_test.cpp DEPENDS 
 ancat_test(ancat_campaign_test SOURCES campaign/sample_statistics_test.cpp DEPENDS ancat::campaign LABEL unit)
 ancat_test(ancat_postprocess_test SOURCES postprocess/filters_test.cpp postprocess/statistics_test.cpp
   DEPENDS ancat::postprocess LABEL unit)
+ancat_test(ancat_identification_test
+  SOURCES identification/subspace_test.cpp identification/rayleigh_fit_test.cpp
+  DEPENDS ancat::identification LABEL verification)
 ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp io/catenary_config_test.cpp io/damping_data_test.cpp
   DEPENDS ancat::io LABEL unit)
 target_compile_definitions(ancat_io_test PRIVATE ANCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
