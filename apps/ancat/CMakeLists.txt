@@ -1,7 +1,7 @@
-add_executable(ancat main.cpp command.cpp static_command.cpp shape_command.cpp elasticity_command.cpp run_command.cpp run_figures.cpp validate_command.cpp damping_command.cpp mc_command.cpp
+add_executable(ancat main.cpp command.cpp static_command.cpp shape_command.cpp elasticity_command.cpp run_command.cpp run_figures.cpp validate_command.cpp damping_command.cpp mc_command.cpp identify_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/en50318_case.cpp
                      config_command.cpp catenary_output.cpp)
-target_link_libraries(ancat PRIVATE ancat::io ancat::campaign ancat::campaign_mpi ancat::simulation ancat::postprocess CLI11::CLI11 fmt::fmt ancat_build_flags)
+target_link_libraries(ancat PRIVATE ancat::io ancat::campaign ancat::campaign_mpi ancat::simulation ancat::postprocess ancat::identification CLI11::CLI11 fmt::fmt ancat_build_flags)
 
 # The EN 50318:2002 case of `ancat validate`, built in from the example file.
 file(READ ${PROJECT_SOURCE_DIR}/examples/en50318-2002.toml EN50318_CASE)

@@ -49,5 +49,7 @@ Command add_config_command(CLI::App& app);
 Command add_damping_command(CLI::App& app);
 /// `ancat mc`.
 Command add_mc_command(CLI::App& app);
+/// `ancat identify`: Rayleigh damping from measured uplift (issue #7).
+Command add_identify_command(CLI::App& app);
 
 }  // namespace ancat::app

@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
       ancat::app::add_run_command(app),        ancat::app::add_shape_command(app),
       ancat::app::add_elasticity_command(app), ancat::app::add_config_command(app),
       ancat::app::add_validate_command(app),   ancat::app::add_static_command(app),
-      ancat::app::add_damping_command(app),    ancat::app::add_mc_command(app)};
+      ancat::app::add_damping_command(app),    ancat::app::add_mc_command(app),
+      ancat::app::add_identify_command(app)};
 
   try {
     app.parse(argc, argv);

@@ -170,6 +170,40 @@ TEST(Interaction, PlanarReductionIsExactWithoutStagger) {
   }
 }
 
+TEST(Interaction, LoweredPantographLeavesTheWireForGood) {
+  // Lowered at 70 m (250 km/h): the uplift force reverses over 0.2 s (13.9 m), the head separates
+  // once (a located event) and never returns; the force is zero from then on, and the contact
+  // force before 70 m is the unlowered run's.
+  for (simulation::Formulation formulation :
+       {simulation::Formulation::linearised, simulation::Formulation::nonlinear}) {
+    std::vector<simulation::RunResult> runs;
+    for (bool lowered : {false, true}) {
+      simulation::ShapedCatenary shaped = short_line();
+      simulation::RunSpec run = short_run(120.0);
+      run.formulation = formulation;
+      if (lowered) run.pantographs[0].lower_at_m = 70.0;
+      runs.push_back(simulation::run_interaction(shaped, run));
+      ASSERT_TRUE(runs.back().completed) << runs.back().message;
+    }
+    const simulation::RunResult& r = runs[1];
+    ASSERT_EQ(r.events.size(), 1u);
+    EXPECT_TRUE(r.events[0].separation);
+    EXPECT_GT(r.events[0].x_m, 70.0);
+    EXPECT_LT(r.events[0].x_m, 70.0 + 250.0 / 3.6 * simulation::kLoweringTime_s);
+    for (std::size_t k = 0; k < r.force_N[0].size(); ++k) {
+      if (r.x_m[0][k] > r.events[0].x_m + 1e-9) {
+        EXPECT_EQ(r.force_N[0][k], 0.0) << "x " << r.x_m[0][k];
+      }
+      if (r.x_m[0][k] <= 70.0) {
+        EXPECT_EQ(r.force_N[0][k], runs[0].force_N[0][k]) << "x " << r.x_m[0][k];
+      }
+    }
+    std::size_t separated = 0;
+    while (r.x_m[0][separated] < r.events[0].x_m) ++separated;
+    EXPECT_LT(r.head_z_m[0].back(), r.head_z_m[0][separated] - 1e-3);  // the head is dropping
+  }
+}
+
 TEST(Interaction, LinearisedStepSolvesTheStepEquationInOneSolve) {
   // A hard upward kick of the middle span slackens droppers; every step must still satisfy the
   // step equation after its single correction, through the slack set changing step by step.

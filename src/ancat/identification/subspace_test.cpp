@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "ancat/identification/preprocess.hpp"
+#include "ancat/identification/rayleigh_fit.hpp"
 #include "ancat/identification/stabilisation.hpp"
 
 namespace ancat::identification {
@@ -42,10 +43,11 @@ Eigen::Matrix2d transition(const TrueMode& m, double dt) {
 
 /// Free decay of all modes from unit velocities, `channels` outputs, with white measurement noise
 /// of `noise` × the signal's RMS.
-Record free_decay(double rate, double duration, int channels, double noise, std::uint64_t seed) {
+Record free_decay(double rate, double duration, int channels, double noise, std::uint64_t seed,
+                  const std::vector<TrueMode>& modes = kModes) {
   const auto n = static_cast<Eigen::Index>(duration * rate);
   Record y = Record::Zero(channels, n);
-  for (const TrueMode& m : kModes) {
+  for (const TrueMode& m : modes) {
     const Eigen::Matrix2d phi = transition(m, 1.0 / rate);
     Eigen::Vector2d x(0.0, 2.0 * std::numbers::pi * m.f * 0.01);
     for (Eigen::Index k = 0; k < n; ++k) {
@@ -164,6 +166,32 @@ TEST(Subspace, CovarianceDrivenOnCompleteFreeDecays) {
     EXPECT_NEAR(decay[j].damping_ratio - stationary[j].damping_ratio, predicted, 0.2 * predicted)
         << "mode " << j;
   }
+}
+
+TEST(Subspace, RayleighCoefficientsOfIdentifiedModesAreRecovered) {
+  // Five modes damped by a Rayleigh law (α = 0.3 1/s, β = 6e-4 s: ζ 0.9-2.4 %), three 30 s free
+  // decays with 2 % noise, one channel: ERA, stable modes, Rayleigh fit → α, β within 10 %.
+  const double alpha = 0.3, beta = 6e-4;
+  std::vector<TrueMode> modes;
+  for (double f : {1.1, 2.3, 3.6, 5.2, 8.0})
+    modes.push_back({f, rayleigh_damping_ratio(alpha, beta, f), {1.0}});
+  std::vector<Record> passages;
+  for (std::uint64_t p = 0; p < 3; ++p) passages.push_back(free_decay(50.0, 30.0, 1, 0.02, 31 + p, modes));
+  SubspaceSettings settings;
+  settings.method = SubspaceMethod::free_decay;
+  settings.max_order = 30;
+  const SubspaceResult result = identify_poles(passages, 50.0, settings);
+  const auto found = select_modes(result, classify_poles(result, band()), band());
+  ASSERT_EQ(found.size(), modes.size());
+  std::vector<double> f, zeta;
+  for (const IdentifiedMode& m : found) {
+    f.push_back(m.frequency_hz);
+    zeta.push_back(m.damping_ratio);
+  }
+  const RayleighFit fit = fit_rayleigh(f, zeta);
+  EXPECT_NEAR(fit.alpha_per_s, alpha, 0.10 * alpha);
+  EXPECT_NEAR(fit.beta_s, beta, 0.10 * beta);
+  ASSERT_TRUE(fit.alpha_ci95 && fit.beta_ci95);
 }
 
 TEST(Subspace, NoiseOnlyGivesNoStableMode) {

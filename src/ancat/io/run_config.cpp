@@ -169,13 +169,20 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
       const ConfigSection& entry = entries[k];
       entry.reject_unknown_keys({"model", "start_m", "masses_kg", "stiffness_N_per_m", "damping_Ns_per_m",
                                  "static_force_N", "aero_a0_N", "aero_a1_N_per_kmh", "aero_a2_N_per_kmh2",
-                                 "contact_stiffness_N_per_m"});
+                                 "contact_stiffness_N_per_m", "lower_at_m"});
       if (k > 0 && !entry.contains("start_m"))
         entry.fail("start_m", "required for every pantograph after the first");
       const double start = entry.number("start_m", first_span);
       if (!(start >= 0.0 && start < wire_end))
         entry.fail("start_m", "must lie on the contact wire [0, " + std::to_string(wire_end) + ") m");
-      run.pantographs.push_back({read_pantograph(entry), start});
+      simulation::PantographPlacement placement{read_pantograph(entry), start};
+      if (entry.contains("lower_at_m")) {
+        placement.lower_at_m = entry.number("lower_at_m", 0.0);
+        if (!(placement.lower_at_m > start && placement.lower_at_m < wire_end))
+          entry.fail("lower_at_m", "must lie ahead of start_m on the contact wire (" + std::to_string(start) +
+                                       ", " + std::to_string(wire_end) + ") m");
+      }
+      run.pantographs.push_back(placement);
     }
   }
   double leading = 0.0;

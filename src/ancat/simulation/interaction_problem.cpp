@@ -119,7 +119,10 @@ void InteractionProblem::add_pantograph_and_contact_forces(double t, const Vecto
     const Index offset = offsets_[p];
     const int n = pantographs_[p].spec.size();
     f.segment(offset, n) += factor * (panto_stiffness_[p] * q.segment(offset, n));
-    f(offset + n - 1) -= factor * pantographs_[p].uplift_force_N;
+    double uplift = pantographs_[p].uplift_force_N;
+    const double lowered_m = contact_x(p, t) - pantographs_[p].lower_at_m;
+    if (lowered_m > 0.0) uplift *= 1.0 - 2.0 * std::min(1.0, lowered_m / (speed_ * kLoweringTime_s));
+    f(offset + n - 1) -= factor * uplift;
     const contact::WirePoint point = wire_.locate(contact_x(p, t));
     const double delta = head_height(p, q) - wire_.height(point, q);
     const double fc = contact::penalty_force(pantographs_[p].spec.contact_stiffness_N_per_m, delta);

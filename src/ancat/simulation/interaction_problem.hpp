@@ -7,6 +7,7 @@
 /// the slack droppers) are rank-one changes of it, applied in the solve by the Woodbury identity
 /// with the columns A₀⁻¹·e_j cached per factorisation (methods.md §3.2).
 
+#include <limits>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -38,7 +39,13 @@ struct PantographOnTrack {
   double start_x_m = 0.0;           ///< contact position at t = 0 (m)
   double uplift_force_N = 0.0;      ///< static + aerodynamic force at the run speed (N)
   double reference_z_m = 0.0;       ///< height of the unloaded head reference (m)
+  /// Contact position (m) from which the pantograph is lowered: its uplift force reverses to the
+  /// same magnitude downward, linearly over kLoweringTime_s; +∞: never.
+  double lower_at_m = std::numeric_limits<double>::infinity();
 };
+
+/// Duration of the uplift-force reversal when a pantograph is lowered (s).
+inline constexpr double kLoweringTime_s = 0.2;
 
 /// The coupled system.
 class InteractionProblem final : public dynamics::SecondOrderProblem {

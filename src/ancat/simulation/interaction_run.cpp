@@ -42,7 +42,8 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
 
   std::vector<PantographOnTrack> list;
   for (const PantographPlacement& placement : spec.pantographs)
-    list.push_back({placement.spec, placement.start_x_m, placement.spec.uplift_force(spec.speed_kmh), 0.0});
+    list.push_back({placement.spec, placement.start_x_m, placement.spec.uplift_force(spec.speed_kmh), 0.0,
+                    placement.lower_at_m});
   std::string failure;
   const VectorX q_static = preload(system, wire, list, shaped.shape.q, failure);
   if (!failure.empty()) {

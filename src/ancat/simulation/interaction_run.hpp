@@ -5,6 +5,7 @@
 /// (|δ| < δ_critical, seed Fig. 5; methods.md §2.3).
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ namespace ancat::simulation {
 struct PantographPlacement {
   pantograph::PantographSpec spec;  ///< model
   double start_x_m = 0.0;           ///< contact position at t = 0 (m)
+  /// Contact position (m) where the pantograph is lowered (its uplift force reverses over
+  /// kLoweringTime_s, the head drops from the wire and the catenary vibrates freely); +∞: never.
+  double lower_at_m = std::numeric_limits<double>::infinity();
 };
 
 /// Settings of a run.

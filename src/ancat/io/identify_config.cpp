@@ -1,0 +1,295 @@
+#include "ancat/io/identify_config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <hdf5.h>
+
+#include "ancat/core/error.hpp"
+
+namespace ancat::io {
+
+namespace {
+
+std::optional<std::pair<double, double>> window_of(const ConfigSection& section) {
+  if (!section.contains("window_s")) return std::nullopt;
+  const std::vector<double> w = section.numbers("window_s", {});
+  if (w.size() != 2 || !(w[1] > w[0])) section.fail("window_s", "must be [t0, t1] with t1 > t0 (s)");
+  return std::pair{w[0], w[1]};
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream stream(line);
+  while (std::getline(stream, field, ',')) {
+    const auto first = field.find_first_not_of(" \t\r");
+    const auto last = field.find_last_not_of(" \t\r");
+    fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
+  }
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+/// Checks uniform sampling and fills start and rate.
+void set_timing(UpliftRecord& record, const std::vector<double>& time, const std::string& source,
+                const std::vector<int>& lines, const std::string& column) {
+  if (time.size() < 4)
+    throw core::ConfigError(source, lines.empty() ? 0 : lines.back(), column, "fewer than 4 samples");
+  const double dt = (time.back() - time.front()) / static_cast<double>(time.size() - 1);
+  if (!(dt > 0.0))
+    throw core::ConfigError(source, lines.empty() ? 0 : lines[1], column, "time must increase");
+  for (std::size_t k = 1; k < time.size(); ++k)
+    if (!(std::abs(time[k] - time[k - 1] - dt) <= 1e-6 * dt + 1e-9 * std::abs(time[k])))
+      throw core::ConfigError(source, lines.empty() ? 0 : lines[k], column,
+                              "not uniformly sampled (step " + std::to_string(time[k] - time[k - 1]) +
+                                  " s, mean " + std::to_string(dt) + " s)");
+  record.start_s = time.front();
+  record.sample_rate_hz = 1.0 / dt;
+}
+
+UpliftRecord read_csv_record(const std::filesystem::path& path, const std::string& time_column,
+                             const std::vector<std::string>& columns) {
+  std::ifstream file(path);
+  if (!file) throw core::IoError("cannot read record '" + path.string() + "'");
+  const std::string source = path.string();
+  std::string line;
+  int number = 0;
+  std::vector<std::string> header;
+  std::vector<int> index;  // position of time, then of each column
+  std::vector<std::vector<double>> values(columns.size() + 1);
+  std::vector<int> lines;
+  while (std::getline(file, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    const std::vector<std::string> fields = split_csv(line);
+    if (header.empty()) {
+      header = fields;
+      std::vector<std::string> wanted{time_column};
+      wanted.insert(wanted.end(), columns.begin(), columns.end());
+      for (const std::string& name : wanted) {
+        const auto found = std::find(header.begin(), header.end(), name);
+        if (found == header.end())
+          throw core::ConfigError(source, number, name, "no such column in the header");
+        index.push_back(static_cast<int>(found - header.begin()));
+      }
+      continue;
+    }
+    if (fields.size() != header.size())
+      throw core::ConfigError(
+          source, number, "row",
+          "expected " + std::to_string(header.size()) + " fields, got " + std::to_string(fields.size()));
+    for (std::size_t c = 0; c < index.size(); ++c) {
+      const std::string& text = fields[static_cast<std::size_t>(index[c])];
+      std::size_t used = 0;
+      double v = 0.0;
+      try {
+        v = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (text.empty() || used != text.size() || !std::isfinite(v))
+        throw core::ConfigError(source, number, header[static_cast<std::size_t>(index[c])],
+                                "expected a number, got '" + text + "'");
+      values[c].push_back(v);
+    }
+    lines.push_back(number);
+  }
+  if (header.empty()) throw core::ConfigError(source, number, "header", "empty record");
+  UpliftRecord record;
+  set_timing(record, values[0], source, lines, time_column);
+  for (std::size_t c = 0; c < columns.size(); ++c) record.channels[columns[c]] = std::move(values[c + 1]);
+  return record;
+}
+
+std::vector<double> read_hdf5_dataset(hid_t file, const std::string& name, const std::string& source) {
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
+    throw core::ConfigError(source, 0, name, "no such dataset in the file");
+  const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+  if (set < 0) throw core::ConfigError(source, 0, name, "cannot open the dataset");
+  const hid_t space = H5Dget_space(set);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  hsize_t size[2] = {0, 0};
+  H5Sget_simple_extent_dims(space, size, nullptr);
+  std::vector<double> values;
+  herr_t status = -1;
+  if (rank == 1) {
+    values.resize(size[0]);
+    status = H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+  }
+  H5Sclose(space);
+  H5Dclose(set);
+  if (rank != 1) throw core::ConfigError(source, 0, name, "must be a 1-D dataset");
+  if (status < 0) throw core::ConfigError(source, 0, name, "cannot be read as double");
+  for (double v : values)
+    if (!std::isfinite(v)) throw core::ConfigError(source, 0, name, "holds a non-finite value");
+  return values;
+}
+
+UpliftRecord read_hdf5_record(const std::filesystem::path& path, const std::string& time_column,
+                              const std::vector<std::string>& columns) {
+  if (!std::filesystem::exists(path)) throw core::IoError("cannot read record '" + path.string() + "'");
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) throw core::IoError("cannot open HDF5 record '" + path.string() + "'");
+  UpliftRecord record;
+  try {
+    const std::vector<double> time = read_hdf5_dataset(file, time_column, path.string());
+    set_timing(record, time, path.string(), {}, time_column);
+    for (const std::string& c : columns) {
+      record.channels[c] = read_hdf5_dataset(file, c, path.string());
+      if (record.channels[c].size() != time.size())
+        throw core::ConfigError(path.string(), 0, c,
+                                "has " + std::to_string(record.channels[c].size()) + " samples, the time " +
+                                    std::to_string(time.size()));
+    }
+  } catch (...) {
+    H5Fclose(file);
+    throw;
+  }
+  H5Fclose(file);
+  return record;
+}
+
+}  // namespace
+
+IdentifySpec read_identify_spec(const ConfigDocument& document) {
+  const ConfigSection section = document.root().section("identify");
+  document.root().reject_unknown_keys({"identify.method",
+                                       "identify.time_column",
+                                       "identify.window_s",
+                                       "identify.threshold",
+                                       "identify.guard_s",
+                                       "identify.rate_Hz",
+                                       "identify.cutoff_Hz",
+                                       "identify.filter_order",
+                                       "identify.frequency_range_Hz",
+                                       "identify.min_order",
+                                       "identify.max_order",
+                                       "identify.order_step",
+                                       "identify.block_rows",
+                                       "identify.frequency_tolerance",
+                                       "identify.damping_tolerance",
+                                       "identify.min_mac",
+                                       "identify.max_damping",
+                                       "identify.min_stable_fraction",
+                                       "identify.rayleigh_weights",
+                                       "identify.channel",
+                                       "identify.passage"});
+  IdentifySpec spec;
+  spec.method_name = section.string("method", "era");
+  if (spec.method_name == "era")
+    spec.subspace.method = identification::SubspaceMethod::free_decay;
+  else if (spec.method_name == "cov-ssi")
+    spec.subspace.method = identification::SubspaceMethod::covariance;
+  else if (spec.method_name == "cov-ssi-decay")
+    spec.subspace.method = identification::SubspaceMethod::covariance_decay;
+  else
+    section.fail("method", "must be \"era\", \"cov-ssi\" or \"cov-ssi-decay\"");
+  spec.time_column = section.string("time_column", "time_s");
+
+  auto& pre = spec.preprocess;
+  pre.window_s = window_of(section);
+  pre.threshold = section.number("threshold", 0.3);
+  if (!(pre.threshold > 0.0 && pre.threshold < 1.0)) section.fail("threshold", "must be in (0, 1)");
+  pre.guard_s = section.number("guard_s", 1.0);
+  if (!(pre.guard_s >= 0.0)) section.fail("guard_s", "must be >= 0");
+  pre.target_rate_hz = section.number("rate_Hz", 100.0);
+  if (!(pre.target_rate_hz > 0.0)) section.fail("rate_Hz", "must be > 0");
+  if (section.contains("cutoff_Hz")) {
+    pre.cutoff_hz = section.number("cutoff_Hz", 40.0);
+    if (!(*pre.cutoff_hz > 0.0 && *pre.cutoff_hz < 0.5 * pre.target_rate_hz))
+      section.fail("cutoff_Hz", "must lie in (0, rate_Hz / 2)");
+  }
+  pre.filter_order = section.integer("filter_order", 8);
+  if (pre.filter_order < 1 || pre.filter_order > 12) section.fail("filter_order", "must be 1 to 12");
+
+  const std::vector<double> band = section.numbers("frequency_range_Hz", {0.5, 20.0});
+  if (band.size() != 2 || !(band[0] > 0.0 && band[1] > band[0]))
+    section.fail("frequency_range_Hz", "must be [f_min, f_max] with 0 < f_min < f_max (Hz)");
+  if (!(band[1] < 0.5 * pre.target_rate_hz))
+    section.fail("frequency_range_Hz",
+                 "f_max must lie below half of rate_Hz (" + std::to_string(pre.target_rate_hz) + ")");
+  auto& sub = spec.subspace;
+  sub.min_frequency_hz = band[0];
+  sub.min_order = section.integer("min_order", 2);
+  sub.max_order = section.integer("max_order", 40);
+  sub.order_step = section.integer("order_step", 2);
+  sub.block_rows = section.integer("block_rows", 0);
+  if (sub.min_order < 1) section.fail("min_order", "must be >= 1");
+  if (sub.max_order < sub.min_order) section.fail("max_order", "must be >= min_order");
+  if (sub.order_step < 1) section.fail("order_step", "must be >= 1");
+  if (sub.block_rows < 0) section.fail("block_rows", "must be >= 0 (0: automatic)");
+
+  auto& c = spec.criteria;
+  c.min_frequency_hz = band[0];
+  c.max_frequency_hz = band[1];
+  c.frequency_tolerance = section.number("frequency_tolerance", c.frequency_tolerance);
+  c.damping_tolerance = section.number("damping_tolerance", c.damping_tolerance);
+  c.min_mac = section.number("min_mac", c.min_mac);
+  c.max_damping = section.number("max_damping", c.max_damping);
+  c.min_stable_fraction = section.number("min_stable_fraction", c.min_stable_fraction);
+  if (!(c.frequency_tolerance > 0.0)) section.fail("frequency_tolerance", "must be > 0");
+  if (!(c.damping_tolerance > 0.0)) section.fail("damping_tolerance", "must be > 0");
+  if (!(c.min_mac >= 0.0 && c.min_mac <= 1.0)) section.fail("min_mac", "must be in [0, 1]");
+  if (!(c.max_damping > 0.0 && c.max_damping < 1.0)) section.fail("max_damping", "must be in (0, 1)");
+  if (!(c.min_stable_fraction > 0.0 && c.min_stable_fraction <= 1.0))
+    section.fail("min_stable_fraction", "must be in (0, 1]");
+  const std::string weights = section.string("rayleigh_weights", "uniform");
+  if (weights != "uniform" && weights != "scatter")
+    section.fail("rayleigh_weights", "must be \"uniform\" or \"scatter\"");
+  spec.weight_by_scatter = weights == "scatter";
+
+  const std::vector<ConfigSection> channels = section.sections("channel");
+  if (channels.empty()) section.fail("channel", "at least one [[identify.channel]] is required");
+  for (const ConfigSection& entry : channels) {
+    entry.reject_unknown_keys({"column", "point", "wire", "eta"});
+    IdentifyChannel channel;
+    channel.column = entry.string("column", "");
+    if (channel.column.empty()) entry.fail("column", "required (the column name in the records)");
+    channel.point = entry.string("point", channel.column);
+    const std::string wire = entry.string("wire", "contact");
+    if (wire == "contact")
+      channel.wire = damping::Wire::contact;
+    else if (wire == "messenger")
+      channel.wire = damping::Wire::messenger;
+    else if (wire == "stitch")
+      channel.wire = damping::Wire::stitch;
+    else
+      entry.fail("wire", "must be \"contact\", \"messenger\" or \"stitch\"");
+    if (!entry.contains("eta")) entry.fail("eta", "required (normalised position in the span, [0, 1])");
+    channel.eta = entry.number("eta", 0.0);
+    if (!(channel.eta >= 0.0 && channel.eta <= 1.0)) entry.fail("eta", "must be in [0, 1]");
+    for (const IdentifyChannel& other : spec.channels)
+      if (other.point == channel.point && other.wire == channel.wire)
+        entry.fail("point", "point " + channel.point + " of this wire is given twice");
+    spec.channels.push_back(channel);
+  }
+  const std::vector<ConfigSection> passages = section.sections("passage");
+  if (passages.empty()) section.fail("passage", "at least one [[identify.passage]] is required");
+  const std::filesystem::path base = std::filesystem::path(document.source_name()).parent_path();
+  for (std::size_t k = 0; k < passages.size(); ++k) {
+    const ConfigSection& entry = passages[k];
+    entry.reject_unknown_keys({"file", "name", "window_s"});
+    IdentifyPassage passage;
+    const std::string file = entry.string("file", "");
+    if (file.empty()) entry.fail("file", "required (a CSV or HDF5 record)");
+    passage.file = std::filesystem::path(file).is_relative() ? base / file : std::filesystem::path(file);
+    if (!std::filesystem::exists(passage.file))
+      entry.fail("file", "'" + passage.file.string() + "' not found");
+    passage.name = entry.string("name", std::to_string(k + 1));
+    passage.window_s = window_of(entry);
+    spec.passages.push_back(passage);
+  }
+  return spec;
+}
+
+UpliftRecord read_uplift_record(const std::filesystem::path& path, const std::string& time_column,
+                                const std::vector<std::string>& columns) {
+  const std::string extension = path.extension().string();
+  if (extension == ".h5" || extension == ".hdf5") return read_hdf5_record(path, time_column, columns);
+  return read_csv_record(path, time_column, columns);
+}
+
+}  // namespace ancat::io
