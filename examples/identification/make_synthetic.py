@@ -11,7 +11,7 @@ paper §II): four measurement points of one span, five train passages each. Ever
             + a weak ambient excitation of every mode (white-noise forcing)
             + white measurement noise,
 
-sampled at 250 Hz for 30 s. The (alpha, beta) of each point and passage are drawn around the
+sampled at 100 Hz for 30 s. The (alpha, beta) of each point and passage are drawn around the
 point's mean (the example damping data's contact SA/D3, messenger D3 and stitch D1 means) with
 15 % scatter and written to truth.csv. The modes are integrated exactly (state-transition matrix
 of each damped oscillator, forcing held over a step), so the records follow the Rayleigh law
@@ -26,7 +26,7 @@ import sys
 
 import numpy as np
 
-RATE_HZ = 250.0
+RATE_HZ = 100.0
 DURATION_S = 30.0
 MODES_HZ = [0.95, 1.9, 2.8, 4.1, 6.5, 9.0]
 POINTS = [  # column, wire, point, eta, mean alpha (1/s), mean beta (s)

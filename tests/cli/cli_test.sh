@@ -222,5 +222,28 @@ bad_config impossible-design 1 "the first-guess messenger is not above the conta
   's/^system_height_m = 1.2 /system_height_m = 0.3 /'
 bad_config not-convergent 1 "shape finding did not converge in 1 iterations" 's/^max_iterations = 40/max_iterations = 1/'
 
+# Identification: the synthetic example runs, its damping.csv feeds ancat damping; bad input is
+# named by file, line and key.
+check identify 0 "$ANCAT" identify "$source_dir/examples/identification/identify.toml" --out "$work/ident"
+for f in damping.csv rayleigh.csv modes.csv stabilisation.csv zeta_curve.csv summary.json; do
+  [ -s "$work/ident/$f" ] || { echo "FAIL identify: no $f"; failures=$((failures + 1)); }
+done
+expect_text identify "$work/ident/damping.csv" "wire,point,eta,passage,alpha_per_s,beta_s"
+expect_text identify "$work/ident/stabilisation.csv" "wire,point,passage,order,f_Hz,zeta,status"
+[ "$(wc -l <"$work/ident/damping.csv")" -eq 21 ] || { echo "FAIL identify: not 20 fits"; failures=$((failures + 1)); }
+check identify-feeds-damping 0 "$ANCAT" damping "$source_dir/examples/gardermoen-s25.toml" --out "$work/idd" \
+  --set damping.model=spatial --set "damping.measurements=$work/ident/damping.csv"
+expect_text identify-feeds-damping "$work/out" "4 points from"
+cp "$source_dir/examples/identification/"passage-1.csv "$work/"
+printf '[identify]\n[[identify.channel]]\ncolumn = "contact_SA"\nwire = "feeder"\neta = 0.0\n[[identify.passage]]\nfile = "passage-1.csv"\n' >"$work/id-bad.toml"
+check identify-bad-wire 2 "$ANCAT" identify "$work/id-bad.toml" --out "$work/idb"
+expect_text identify-bad-wire "$work/err" "id-bad.toml:4: identify.channel[0].wire: must be"
+check identify-missing-column 2 "$ANCAT" identify "$work/id-bad.toml" --out "$work/idb" \
+  --set 'identify.channel=[{column = "nope", eta = 0.5}]'
+expect_text identify-missing-column "$work/err" "passage-1.csv:2: nope: no such column in the header"
+check identify-bad-method 2 "$ANCAT" identify "$source_dir/examples/identification/identify.toml" --out "$work/idb" \
+  --set identify.method=fft
+expect_text identify-bad-method "$work/err" "identify.method: must be"
+
 if [ "$failures" -ne 0 ]; then echo "$failures CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"
