@@ -4,6 +4,7 @@
 // modes and the Rayleigh α, β fitted to their damping ratios; the result in the damping
 // measurement format, ready for `ancat damping` and `ancat mc`.
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -54,32 +55,58 @@ int run_identify_command(const CommonOptions& options) {
              spec.channels.size(), spec.passages.size(), spec.method_name);
   for (const io::IdentifyPassage& passage : spec.passages) {
     const io::UpliftRecord record = io::read_uplift_record(passage.file, spec.time_column, columns);
+    // Groups identified together: every channel alone, or all of them at once (joint).
+    std::vector<std::vector<const io::IdentifyChannel*>> groups;
+    if (spec.joint) groups.emplace_back();
     for (const io::IdentifyChannel& channel : spec.channels) {
+      if (!spec.joint) groups.emplace_back();
+      groups.back().push_back(&channel);
+    }
+    for (const auto& group : groups) {
       PointPassage r;
-      r.channel = &channel;
       r.passage = passage.name;
+      const std::string wire = spec.joint ? "all" : damping::to_string(group.front()->wire);
+      const std::string point = spec.joint ? "joint" : group.front()->point;
+      const std::string eta = spec.joint ? "" : fmt::format("{:g}", group.front()->eta);
       try {
         identification::PreprocessSettings pre = spec.preprocess;
         if (passage.window_s) pre.window_s = passage.window_s;
-        r.signal = identification::prepare_signal(record.channels.at(channel.column), record.sample_rate_hz,
-                                                  record.start_s, pre);
-        const Eigen::Map<const Eigen::RowVectorXd> y(r.signal.values.data(),
-                                                     static_cast<Eigen::Index>(r.signal.values.size()));
-        const identification::SubspaceResult poles = identification::identify_poles(
-            {identification::Record(y)}, r.signal.sample_rate_hz, spec.subspace);
+        std::vector<identification::PreparedSignal> signals;
+        for (const io::IdentifyChannel* channel : group)
+          signals.push_back(identification::prepare_signal(record.channels.at(channel->column),
+                                                           record.sample_rate_hz, record.start_s, pre));
+        // A joint record spans the common part of the channels' windows (same sample grid).
+        double start = signals.front().start_s, end = signals.front().end_s;
+        for (const auto& signal : signals) {
+          start = std::max(start, signal.start_s);
+          end = std::min(end, signal.end_s);
+        }
+        const double rate = signals.front().sample_rate_hz;
+        const auto n = static_cast<Eigen::Index>(std::floor((end - start) * rate + 1e-6)) + 1;
+        if (n < 2) throw std::invalid_argument("the channels' windows do not overlap");
+        identification::Record y(static_cast<Eigen::Index>(signals.size()), n);
+        for (std::size_t c = 0; c < signals.size(); ++c) {
+          const auto offset = static_cast<std::size_t>(std::llround((start - signals[c].start_s) * rate));
+          for (Eigen::Index k = 0; k < n; ++k)
+            y(static_cast<Eigen::Index>(c), k) = signals[c].values[offset + static_cast<std::size_t>(k)];
+        }
+        r.signal = signals.front();
+        r.signal.start_s = start;
+        r.signal.end_s = end;
+        const identification::SubspaceResult poles = identification::identify_poles({y}, rate, spec.subspace);
         const std::vector<identification::PoleStatus> status =
             identification::classify_poles(poles, spec.criteria);
         for (std::size_t k = 0; k < poles.poles.size(); ++k) {
           const identification::Pole& p = poles.poles[k];
-          diagram << damping::to_string(channel.wire) << ',' << channel.point << ',' << passage.name << ','
-                  << p.order << ',' << fmt::format("{:.8g},{:.8g}", p.frequency_hz, p.damping_ratio) << ','
+          diagram << wire << ',' << point << ',' << passage.name << ',' << p.order << ','
+                  << fmt::format("{:.8g},{:.8g}", p.frequency_hz, p.damping_ratio) << ','
                   << identification::to_string(status[k]) << '\n';
         }
         r.modes = identification::select_modes(poles, status, spec.criteria);
         std::vector<double> f, zeta, weights;
         for (const identification::IdentifiedMode& m : r.modes) {
-          modes_csv << damping::to_string(channel.wire) << ',' << channel.point << ',' << channel.eta << ','
-                    << passage.name << ',' << m.representative_order << ','
+          modes_csv << wire << ',' << point << ',' << eta << ',' << passage.name << ','
+                    << m.representative_order << ','
                     << fmt::format("{:.8g},{:.8g},{},{:.4g},{:.4g}", m.frequency_hz, m.damping_ratio,
                                    m.stable_orders, m.damping_spread, m.frequency_spread)
                     << '\n';
@@ -97,7 +124,12 @@ int run_identify_command(const CommonOptions& options) {
       } catch (const std::invalid_argument& error) {
         r.failure = error.what();
       }
-      results.push_back(std::move(r));
+      // Every point of the group gets the group's fit (joint: one modal model, one α, β).
+      for (const io::IdentifyChannel* channel : group) {
+        PointPassage copy = r;
+        copy.channel = channel;
+        results.push_back(std::move(copy));
+      }
     }
   }
   core::write_file_atomically(out / "stabilisation.csv", diagram.str());

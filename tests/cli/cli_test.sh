@@ -245,5 +245,34 @@ check identify-bad-method 2 "$ANCAT" identify "$source_dir/examples/identificati
   --set identify.method=fft
 expect_text identify-bad-method "$work/err" "identify.method: must be"
 
+# Closed loop: a passage simulated with known Rayleigh damping (α = 0.2 1/s, β = 3e-4 s) on the
+# 3-span EN 50318 line, the pantograph lowered at 61 m so that the catenary then vibrates freely;
+# the uplift of six points, resampled to a uniform 2 ms grid, identified jointly (ERA) gives α and β
+# back within 10 %.
+check closed-loop-run 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/cl" --speed 20 \
+  --set layout.span_count=3 --set mesh.element_length_m=1.0 --set mesh.contact_element_length_m=1.0 \
+  --set run.time_step_s=2e-3 --set run.formulation=linearised --set run.planar=true \
+  --set damping.alpha_per_s=0.2 --set damping.beta_s=3e-4 \
+  --set "run.uplift_points_m=[20.0, 45.0, 75.0, 90.0, 100.0, 140.0]" \
+  --set 'run.pantograph=[{model = "en50318-2002", start_m = 60.0, lower_at_m = 61.0}]'
+/usr/bin/python3 -c "
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1]); t = f['time_s'][:]; u = f['point_uplift_m'][:]
+grid = np.arange(0.0, t[-1], 0.002)
+np.savetxt(sys.argv[2], np.column_stack([grid] + [np.interp(grid, t, row) for row in u]), delimiter=',',
+           header='time_s,' + ','.join('p%d' % k for k in range(len(u))), comments='')" \
+  "$work/cl/series.h5" "$work/cl/uplift.csv"
+{ printf '[identify]\nmethod = "era"\njoint = true\nrate_Hz = 50.0\nfrequency_range_Hz = [0.5, 10.0]\n'
+  printf 'window_s = [2.0, 10.7]\n'
+  for k in 0 1 2 3 4 5; do printf '[[identify.channel]]\ncolumn = "p%d"\neta = 0.5\n' "$k"; done
+  printf '[[identify.passage]]\nfile = "uplift.csv"\n'; } >"$work/cl/identify.toml"
+check closed-loop-identify 0 "$ANCAT" identify "$work/cl/identify.toml" --out "$work/cl/id"
+check closed-loop-recovers-alpha-beta 0 /usr/bin/python3 -c "
+import csv, sys
+r = next(csv.DictReader(open(sys.argv[1])))
+a, b = float(r['alpha_per_s']), float(r['beta_s'])
+print('closed loop: alpha %.4f (0.2), beta %.3e (3e-4), %s modes' % (a, b, r['modes']))
+assert abs(a / 0.2 - 1) < 0.10 and abs(b / 3e-4 - 1) < 0.10, (a, b)" "$work/cl/id/rayleigh.csv"
+
 if [ "$failures" -ne 0 ]; then echo "$failures CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <hdf5.h>
 
 #include "ancat/core/error.hpp"
@@ -43,8 +44,9 @@ void set_timing(UpliftRecord& record, const std::vector<double>& time, const std
   for (std::size_t k = 1; k < time.size(); ++k)
     if (!(std::abs(time[k] - time[k - 1] - dt) <= 1e-6 * dt + 1e-9 * std::abs(time[k])))
       throw core::ConfigError(source, lines.empty() ? 0 : lines[k], column,
-                              "not uniformly sampled (step " + std::to_string(time[k] - time[k - 1]) +
-                                  " s, mean " + std::to_string(dt) + " s)");
+                              fmt::format("not uniformly sampled (step {:.9g} s, mean {:.9g} s): resample "
+                                          "the record to a uniform time step first",
+                                          time[k] - time[k - 1], dt));
   record.start_s = time.front();
   record.sample_rate_hz = 1.0 / dt;
 }
@@ -175,6 +177,7 @@ IdentifySpec read_identify_spec(const ConfigDocument& document) {
                                        "identify.max_damping",
                                        "identify.min_stable_fraction",
                                        "identify.rayleigh_weights",
+                                       "identify.joint",
                                        "identify.channel",
                                        "identify.passage"});
   IdentifySpec spec;
@@ -240,6 +243,7 @@ IdentifySpec read_identify_spec(const ConfigDocument& document) {
   if (weights != "uniform" && weights != "scatter")
     section.fail("rayleigh_weights", "must be \"uniform\" or \"scatter\"");
   spec.weight_by_scatter = weights == "scatter";
+  spec.joint = section.boolean("joint", false);
 
   const std::vector<ConfigSection> channels = section.sections("channel");
   if (channels.empty()) section.fail("channel", "at least one [[identify.channel]] is required");

@@ -8,7 +8,9 @@
 ///               frequency_range_Hz ([0.5, 20]), min_order (2), max_order (40), order_step (2),
 ///               block_rows (0: automatic), frequency_tolerance (0.01), damping_tolerance (0.05),
 ///               min_mac (0.98), max_damping (0.1), min_stable_fraction (0.3),
-///               rayleigh_weights ("uniform" | "scatter": 1/spread² of ζ over the stable poles)
+///               rayleigh_weights ("uniform" | "scatter": 1/spread² of ζ over the stable poles),
+///               joint (false; true: all channels of a passage identified together, l > 1, which
+///               separates closely spaced modes by their shapes and gives one α, β per passage)
 ///   [[identify.channel]]  column (name in the records), point (e.g. "SA"), wire ("contact" |
 ///               "messenger" | "stitch"), eta (normalised position in [0, 1])
 ///   [[identify.passage]]  file (CSV or HDF5, relative to the TOML file), name (default "1", "2", …),
@@ -55,6 +57,7 @@ struct IdentifySpec {
   identification::SubspaceSettings subspace;      ///< method and orders
   identification::StabilityCriteria criteria;     ///< diagram and selection
   bool weight_by_scatter = false;                 ///< Rayleigh fit weights 1/spread(ζ)²
+  bool joint = false;                             ///< all channels of a passage in one identification (l > 1)
   std::string method_name = "era";                ///< as given
 };
 
