@@ -51,5 +51,9 @@ Command add_damping_command(CLI::App& app);
 Command add_mc_command(CLI::App& app);
 /// `ancat identify`: Rayleigh damping from measured uplift (issue #7).
 Command add_identify_command(CLI::App& app);
+/// `ancat plot DIR`: figures of a results folder (Python, matplotlib; issue #8).
+Command add_plot_command(CLI::App& app);
+/// `ancat report DIR`: the HTML report of a results folder (issue #8).
+Command add_report_command(CLI::App& app);
 
 }  // namespace ancat::app

@@ -69,6 +69,14 @@ RawStatistics raw_statistics(const simulation::RunResult& r, std::size_t p, doub
   return s;
 }
 
+/// Track positions of the supports and contact-wire droppers (for plots).
+nlohmann::json layout_of(const mesh::CatenaryMesh& catenary) {
+  std::vector<double> supports, droppers;
+  for (const auto& s : catenary.supports) supports.push_back(s.x_m);
+  for (const auto& d : catenary.droppers) droppers.push_back(d.x_m);
+  return {{"supports_x_m", supports}, {"droppers_x_m", droppers}};
+}
+
 int run_run_command(const RunCommandOptions& options) {
   const io::ConfigDocument document = io::ConfigDocument::load(options.common.file, options.common.overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
@@ -191,8 +199,9 @@ int run_run_command(const RunCommandOptions& options) {
       {"pantographs", pantographs},
       {"analysis",
        {{"range_m", {x0, x1}}, {"cutoffs_Hz", analysis.cutoffs_hz}, {"filter_order", analysis.filter_order}}},
-      {"uplift_max_m", uplift}};
-  io::write_series_hdf5(out / "series.h5", result, run.time_step_s);
+      {"uplift_max_m", uplift},
+      {"layout", layout_of(shaped.catenary)}};
+  io::write_series_hdf5(out / "series.h5", result, run.time_step_s, analysis.cutoffs_hz, analysis.filter_order);
   if (run_case.output_csv) io::write_series_csv(out / "series.csv", result);
   io::write_json(out / "summary.json", summary);
   fmt::print("{} steps, {} events, wall {:.1f} s for {:.3f} s simulated (real-time factor {:.3f})\n",

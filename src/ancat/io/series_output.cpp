@@ -8,6 +8,7 @@
 
 #include "ancat/core/atomic_file.hpp"
 #include "ancat/core/error.hpp"
+#include "ancat/postprocess/filters.hpp"
 #include "ancat/postprocess/resample.hpp"
 
 namespace ancat::io {
@@ -60,7 +61,7 @@ void write_matrix(hid_t parent, const std::string& name, const std::vector<std::
 }  // namespace
 
 void write_series_hdf5(const std::filesystem::path& path, const simulation::RunResult& result,
-                       double uniform_step_s) {
+                       double uniform_step_s, const std::vector<double>& cutoffs_hz, int filter_order) {
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   std::filesystem::path temporary = path;
@@ -79,6 +80,13 @@ void write_series_hdf5(const std::filesystem::path& path, const simulation::RunR
       const auto [grid, force] = postprocess::resample_uniform(result.t_s, result.force_N[p], uniform_step_s);
       write_dataset(group.get(), "uniform_time_s", grid, path);
       write_dataset(group.get(), "uniform_contact_force_N", force, path);
+      for (double cutoff : cutoffs_hz) {
+        if (!(cutoff < 0.45 / uniform_step_s) || force.size() < 8) continue;
+        std::ostringstream filtered;
+        filtered << "uniform_contact_force_" << cutoff << "Hz_N";
+        write_dataset(group.get(), filtered.str(),
+                      postprocess::lowpass_zero_phase(force, 1.0 / uniform_step_s, cutoff, filter_order), path);
+      }
     }
     write_matrix(file.get(), "support_uplift_m", result.support_uplift_m, path);
     write_dataset(file.get(), "uplift_points_x_m", result.uplift_points_x_m, path);
