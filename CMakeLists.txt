@@ -49,6 +49,7 @@ configure_file(src/ancat/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/anc
 add_subdirectory(src/ancat)
 if(ANCAT_BUILD_APPS)
   add_subdirectory(apps/ancat)
+  add_subdirectory(python)  # the Python package (pybind11, /usr/bin/python3)
 endif()
 add_subdirectory(tests)
 if(ANCAT_BUILD_BENCH)

@@ -1,0 +1,247 @@
+"""ancat: pantograph-catenary dynamic interaction with spatially distributed damping.
+
+The package runs the same commands as the `ancat` program, in this process (ancat._ancat), and
+returns their results as dicts and NumPy arrays. Errors are Python exceptions with the command
+line's messages: ConfigError (a ValueError: bad input, naming file, line and key), IoError (an
+OSError) and NumericalError (a RuntimeError: where and why a computation failed).
+
+    import ancat
+    line = ancat.load_config("examples/gardermoen-s25.toml", {"run.distance_m": 40})
+    result = ancat.run(line)                      # summary dict + time series as arrays
+    force = result["pantographs"][0]["contact_force_20Hz_N"]
+    profile = ancat.damping_profile(line.set("damping.model", "spatial"))
+
+Every function takes `out=` (the results folder; default a new temporary folder, kept and returned
+as result["out"]) and `quiet=` (default True: the program's console output is suppressed).
+"""
+
+import contextlib
+import csv
+import ctypes
+import json
+import os
+import tempfile
+
+import numpy as np
+
+from ._ancat import ConfigError, IoError, NumericalError, version  # noqa: F401
+from . import _ancat
+
+__all__ = ["Config", "ConfigError", "IoError", "NumericalError", "version", "load_config", "shape",
+           "elasticity", "run", "damping", "damping_profile", "campaign", "identify", "cli"]
+
+_libc = ctypes.CDLL(None)
+
+
+def _toml(value):
+    """A Python value in TOML syntax, for --set key=value."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float, np.integer, np.floating)):
+        return repr(float(value)) if isinstance(value, (float, np.floating)) else str(int(value))
+    if isinstance(value, str):
+        return json.dumps(value)
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return "[" + ", ".join(_toml(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k} = {_toml(v)}" for k, v in value.items()) + "}"
+    raise TypeError(f"cannot write {type(value).__name__} as a TOML value")
+
+
+@contextlib.contextmanager
+def _silenced(quiet):
+    """Sends the C++ side's stdout to /dev/null while quiet."""
+    if not quiet:
+        yield
+        return
+    import sys
+    sys.stdout.flush()
+    _libc.fflush(None)
+    saved = os.dup(1)
+    null = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(null, 1)
+    try:
+        yield
+    finally:
+        _libc.fflush(None)
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(null)
+
+
+def cli(*args, quiet=False):
+    """Runs `ancat <args>` in this process and returns its exit code (errors raise)."""
+    with _silenced(quiet):
+        return _ancat.cli([os.fspath(a) if isinstance(a, os.PathLike) else str(a) for a in args])
+
+
+class Config:
+    """A configuration file with key overrides (dotted keys, as `--set`)."""
+
+    def __init__(self, path, overrides=None):
+        self.path = os.fspath(path)
+        self.overrides = dict(overrides or {})
+
+    def set(self, key, value):
+        """Overrides `key` (e.g. "run.speed_kmh") and returns self."""
+        self.overrides[key] = value
+        return self
+
+    def copy(self, overrides=None):
+        """A copy with further overrides."""
+        merged = dict(self.overrides)
+        merged.update(overrides or {})
+        return Config(self.path, merged)
+
+    def set_arguments(self):
+        """The overrides as command-line arguments."""
+        out = []
+        for key, value in self.overrides.items():
+            out += ["--set", f"{key}={_toml(value)}"]
+        return out
+
+    def set_strings(self):
+        """The overrides as "key=value" strings."""
+        return [f"{k}={_toml(v)}" for k, v in self.overrides.items()]
+
+    def __repr__(self):
+        return f"Config({self.path!r}, {self.overrides!r})"
+
+
+def load_config(path, overrides=None):
+    """Reads and validates a catenary configuration (raises ConfigError naming file, line and key)."""
+    config = Config(path, overrides)
+    with _silenced(True):
+        _ancat.cli(["config", "--check", config.path] + config.set_arguments())
+    return config
+
+
+def _as_config(config):
+    return config if isinstance(config, Config) else Config(config)
+
+
+def _folder(out):
+    return os.fspath(out) if out is not None else tempfile.mkdtemp(prefix="ancat-")
+
+
+def read_csv(path):
+    """A CSV file as a dict of columns (NumPy float arrays where every value is a number)."""
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    columns = {}
+    for name in (rows[0].keys() if rows else []):
+        values = [r[name] for r in rows]
+        try:
+            columns[name] = np.array([float(v) if v != "" else np.nan for v in values])
+        except ValueError:
+            columns[name] = np.array(values)
+    return columns
+
+
+def _json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def shape(config, out=None, quiet=True):
+    """Shape finding: {"summary": shape.json, "droppers": columns, "geometry": columns, "out": dir}."""
+    config, out = _as_config(config), _folder(out)
+    cli("shape", config.path, "--out", out, *config.set_arguments(), quiet=quiet)
+    return {"out": out, "summary": _json(os.path.join(out, "shape.json")),
+            "droppers": read_csv(os.path.join(out, "droppers.csv")),
+            "geometry": read_csv(os.path.join(out, "geometry.csv"))}
+
+
+def elasticity(config, span=None, force_N=None, step_m=None, out=None, quiet=True):
+    """Static elasticity of a span: {"summary", "curve" (x_m, uplift_m, elasticity_mm_per_N), "out"}."""
+    config, out = _as_config(config), _folder(out)
+    extra = []
+    if span is not None:
+        extra += ["--span", span]
+    if force_N is not None:
+        extra += ["--force", force_N]
+    if step_m is not None:
+        extra += ["--step", step_m]
+    cli("elasticity", config.path, "--out", out, *extra, *config.set_arguments(), quiet=quiet)
+    return {"out": out, "summary": _json(os.path.join(out, "elasticity.json")),
+            "curve": read_csv(os.path.join(out, "elasticity.csv"))}
+
+
+def read_series(path):
+    """series.h5 of a run as nested dicts of NumPy arrays."""
+    import h5py
+    with h5py.File(path, "r") as f:
+        series = {"time_s": f["time_s"][:], "support_uplift_m": f["support_uplift_m"][:],
+                  "uplift_points_x_m": f["uplift_points_x_m"][:], "point_uplift_m": f["point_uplift_m"][:],
+                  "slack_droppers": f["slack_droppers"][:],
+                  "events": {k: f["events"][k][:] for k in f["events"].keys()}, "pantographs": []}
+        k = 0
+        while f"pantograph_{k}" in f:
+            group = f[f"pantograph_{k}"]
+            series["pantographs"].append({name: group[name][:] for name in group.keys()})
+            k += 1
+    return series
+
+
+def run(config, speed_kmh=None, out=None, quiet=True):
+    """A dynamic run: {"summary": summary.json, "series": series.h5 as arrays, "out": dir}.
+
+    result["pantographs"][k] merges the summary and the series of pantograph k (x_m,
+    contact_force_N, uniform_time_s, uniform_contact_force_N, contact_force_20Hz_N, ...).
+    """
+    config, out = _as_config(config), _folder(out)
+    extra = ["--speed", speed_kmh] if speed_kmh is not None else []
+    cli("run", config.path, "--out", out, *extra, *config.set_arguments(), quiet=quiet)
+    summary = _json(os.path.join(out, "summary.json"))
+    series = read_series(os.path.join(out, "series.h5"))
+    pantographs = []
+    for entry, data in zip(summary["pantographs"], series["pantographs"]):
+        merged = dict(entry)
+        merged.update(data)
+        for name, values in data.items():  # uniform_contact_force_20Hz_N → contact_force_20Hz_N
+            if name.startswith("uniform_contact_force_") and name.endswith("Hz_N"):
+                merged["contact_force_" + name[len("uniform_contact_force_"):]] = values
+        pantographs.append(merged)
+    return {"out": out, "summary": summary, "series": series, "pantographs": pantographs}
+
+
+def damping_profile(config, points=201):
+    """alpha(eta), beta(eta) of the three wires as NumPy arrays (directly, no files)."""
+    config = _as_config(config)
+    return _ancat.damping_profile(config.path, config.set_strings(), points)
+
+
+def damping(config, out=None, quiet=True):
+    """`ancat damping`: {"profile", "elements", "ratio", "points" (if measured): columns, "out"}."""
+    config, out = _as_config(config), _folder(out)
+    cli("damping", config.path, "--out", out, *config.set_arguments(), quiet=quiet)
+    result = {"out": out}
+    for name in ("profile", "elements", "ratio", "points"):
+        path = os.path.join(out, f"damping_{name}.csv")
+        if os.path.exists(path):
+            result[name] = read_csv(path)
+    return result
+
+
+def campaign(config, samples, seed=1, speeds=None, threads=1, out=None, resume=False, quiet=True):
+    """`ancat mc`: {"campaign": campaign.json, "samples": the samples.jsonl lines, "out": dir}."""
+    config, out = _as_config(config), _folder(out)
+    extra = ["--samples", samples, "--seed", seed, "--threads", threads]
+    if speeds is not None:
+        extra += ["--speeds", ",".join(f"{float(s):g}" for s in speeds)]
+    if resume:
+        extra.append("--resume")
+    cli("mc", config.path, "--out", out, *extra, *config.set_arguments(), quiet=quiet)
+    with open(os.path.join(out, "samples.jsonl")) as f:
+        lines = [json.loads(line) for line in f if line.strip()]
+    return {"out": out, "campaign": _json(os.path.join(out, "campaign.json")), "samples": lines}
+
+
+def identify(config, out=None, quiet=True):
+    """`ancat identify`: {"summary", "modes", "rayleigh", "stabilisation": columns, "out"}."""
+    config, out = _as_config(config), _folder(out)
+    cli("identify", config.path, "--out", out, *config.set_arguments(), quiet=quiet)
+    result = {"out": out, "summary": _json(os.path.join(out, "summary.json"))}
+    for name in ("modes", "rayleigh", "stabilisation", "damping", "zeta_curve"):
+        result[name] = read_csv(os.path.join(out, f"{name}.csv"))
+    return result

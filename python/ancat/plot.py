@@ -1,0 +1,349 @@
+"""Figures of an ancat results folder (matplotlib), for reports.
+
+    python -m ancat.plot DIR [--format png --format svg]      (or: ancat plot DIR)
+
+The kind of folder is recognised from its files:
+  run        summary.json + series.h5: contact force of each pantograph over distance (raw, each
+             analysis cut-off) with span and dropper marks; its amplitude spectrum; the statistics
+             table with the EN 50367 limits; steady-arm uplift in the section
+  shape      shape.json: static geometry of the wires; dropper lengths
+  elasticity elasticity.csv: the elasticity curve
+  damping    damping_profile.csv: alpha, beta along the span with the measurement points (mean and
+             standard deviation); the damping ratio zeta(f) of each point
+  mc         campaign.json: boxplots over the samples against speed and the variance against speed,
+             per pantograph and cut-off (the seed paper's Figures 13-18)
+  identify   stabilisation.csv: stabilisation diagram of each point and passage; the fitted zeta(f)
+             with the identified modes
+Figures go to DIR/figures/<name>.<format>.
+"""
+
+import argparse
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+matplotlib.rcParams["figure.max_open_warning"] = 0
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import read_csv, read_series  # noqa: E402
+
+STAT_LABELS = {"mean_N": "mean (N)", "std_N": "standard deviation (N)", "max_N": "maximum (N)",
+               "min_N": "minimum (N)", "stat_max_N": "Fm + 3σ (N)", "stat_min_N": "Fm − 3σ (N)",
+               "contact_loss_percent": "contact loss (%)"}
+
+
+def _json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def _figure(width=8.0, height=4.0):
+    fig, ax = plt.subplots(figsize=(width, height), dpi=100)
+    ax.grid(True, alpha=0.3)
+    return fig, ax
+
+
+def _marks(ax, layout, x0, x1):
+    """Supports (solid) and droppers (dotted) between x0 and x1."""
+    for x in layout.get("supports_x_m", []):
+        if x0 <= x <= x1:
+            ax.axvline(x, color="0.45", lw=0.8, zorder=0)
+    for x in layout.get("droppers_x_m", []):
+        if x0 <= x <= x1:
+            ax.axvline(x, color="0.75", lw=0.5, ls=":", zorder=0)
+
+
+def kind_of(folder):
+    """"run", "shape", "elasticity", "damping", "mc", "identify" or None."""
+    has = lambda name: os.path.exists(os.path.join(folder, name))  # noqa: E731
+    if has("campaign.json"):
+        return "mc"
+    if has("stabilisation.csv"):
+        return "identify"
+    if has("damping_profile.csv"):
+        return "damping"
+    if has("series.h5") and has("summary.json"):
+        return "run"
+    if has("shape.json"):
+        return "shape"
+    if has("elasticity.csv"):
+        return "elasticity"
+    return None
+
+
+def run_figures(folder):
+    summary = _json(os.path.join(folder, "summary.json"))
+    series = read_series(os.path.join(folder, "series.h5"))
+    layout = summary.get("layout", {})
+    x0, x1 = summary["analysis"]["range_m"]
+    speed = summary["settings"]["speed_kmh"] / 3.6
+    out = []
+    for k, (entry, data) in enumerate(zip(summary["pantographs"], series["pantographs"])):
+        t, force = data["uniform_time_s"], data["uniform_contact_force_N"]
+        x = entry["start_m"] + speed * t
+        fig, ax = _figure(10, 4)
+        ax.plot(x, force, color="0.7", lw=0.6, label="raw")
+        for name in sorted(data):
+            if name.startswith("uniform_contact_force_") and name.endswith("Hz_N"):
+                cutoff = name[len("uniform_contact_force_"):-len("Hz_N")]
+                ax.plot(x, data[name], lw=1.0, label=f"0–{cutoff} Hz")
+        _marks(ax, layout, x.min(), x.max())
+        ax.axvspan(x0, x1, color="tab:green", alpha=0.05, label="analysis section")
+        ax.set_xlabel("contact position (m)")
+        ax.set_ylabel("contact force (N)")
+        ax.set_title(f"Pantograph {k} ({entry['model']}), {summary['settings']['speed_kmh']:g} km/h")
+        ax.legend(loc="upper right", fontsize=8, ncol=4)
+        out.append((f"contact_force_p{k}", fig))
+
+        inside = (x >= x0) & (x <= x1)
+        segment = force[inside] - force[inside].mean() if inside.sum() > 16 else force - force.mean()
+        step = t[1] - t[0]
+        spectrum = 2.0 * np.abs(np.fft.rfft(segment)) / len(segment)
+        f = np.fft.rfftfreq(len(segment), step)
+        fig, ax = _figure(8, 4)
+        keep = (f > 0) & (f <= 200)
+        ax.semilogy(f[keep], spectrum[keep], lw=0.7)
+        for cutoff in summary["analysis"]["cutoffs_Hz"]:
+            ax.axvline(cutoff, color="tab:red", ls="--", lw=0.8)
+        span_frequency = speed / np.median(np.diff(layout["supports_x_m"])) if layout.get("supports_x_m") else None
+        if span_frequency:
+            ax.axvline(span_frequency, color="0.5", ls=":", lw=0.8, label=f"span passing {span_frequency:.2f} Hz")
+            ax.legend(fontsize=8)
+        ax.set_xlabel("frequency (Hz)")
+        ax.set_ylabel("amplitude (N)")
+        ax.set_title(f"Spectrum of the contact force, pantograph {k}, analysis section")
+        out.append((f"spectrum_p{k}", fig))
+
+    # Statistics with the EN 50367 limits.
+    rows, cells = [], []
+    for k, entry in enumerate(summary["pantographs"]):
+        for band, stats in entry["stats"].items():
+            if band == "en50367":
+                continue
+            rows.append(f"p{k} {band}")
+            cells.append([f"{stats['mean_N']:.1f}", f"{stats['std_N']:.1f}", f"{stats['max_N']:.1f}",
+                          f"{stats['min_N']:.1f}", f"{stats['stat_max_N']:.1f}", f"{stats['stat_min_N']:.1f}",
+                          f"{stats['contact_loss_percent']:.3f}"])
+        limits = entry["stats"].get("en50367")
+        if limits:
+            rows.append(f"p{k} EN 50367")
+            cells.append([f"≤ {limits['mean_target_N']:.1f}", "", "≤ 350", "", "", "> 0", ""])
+    fig, ax = plt.subplots(figsize=(9, 0.45 * (len(rows) + 2)), dpi=100)
+    ax.axis("off")
+    table = ax.table(cellText=cells, rowLabels=rows, loc="center",
+                     colLabels=["Fm (N)", "σ (N)", "max (N)", "min (N)", "Fm+3σ (N)", "Fm−3σ (N)", "loss (%)"])
+    table.auto_set_font_size(False)
+    table.set_fontsize(8)
+    ax.set_title("Contact-force statistics in the analysis section and the EN 50367 limits", fontsize=9)
+    out.append(("statistics", fig))
+
+    if summary.get("uplift_max_m"):
+        fig, ax = _figure(8, 3.5)
+        xs = [u["x_m"] for u in summary["uplift_max_m"]]
+        ax.bar(xs, [1e3 * u["uplift_max_m"] for u in summary["uplift_max_m"]], width=3.0)
+        ax.set_xlabel("support position (m)")
+        ax.set_ylabel("maximum steady-arm uplift (mm)")
+        ax.set_title("Steady-arm uplift in the analysis section")
+        out.append(("uplift", fig))
+    return out
+
+
+def shape_figures(folder):
+    out = []
+    geometry = read_csv(os.path.join(folder, "geometry.csv"))
+    fig, ax = _figure(10, 4)
+    for wire in sorted(set(geometry["wire"])):
+        mask = geometry["wire"] == wire
+        order = np.argsort(geometry["x_m"][mask])
+        ax.plot(geometry["x_m"][mask][order], geometry["z_m"][mask][order], lw=0.8, label=str(wire))
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("height z (m)")
+    ax.set_title("Static geometry after shape finding")
+    ax.legend(fontsize=8)
+    out.append(("geometry", fig))
+    droppers = read_csv(os.path.join(folder, "droppers.csv"))
+    fig, ax = _figure(10, 3.5)
+    ax.plot(droppers["x_m"], droppers["unstrained_length_m"], "o", ms=3, label="unstrained (to cut)")
+    ax.plot(droppers["x_m"], droppers["installed_length_m"], ".", ms=3, label="installed")
+    ax.set_xlabel("dropper position (m)")
+    ax.set_ylabel("length (m)")
+    ax.set_title("Dropper lengths")
+    ax.legend(fontsize=8)
+    out.append(("dropper_lengths", fig))
+    return out
+
+
+def elasticity_figures(folder):
+    curve = read_csv(os.path.join(folder, "elasticity.csv"))
+    fig, ax = _figure(8, 3.5)
+    ax.plot(curve["x_m"], curve["elasticity_mm_per_N"])
+    ax.set_xlabel("load position (m)")
+    ax.set_ylabel("elasticity (mm/N)")
+    ax.set_title("Static elasticity of the contact wire")
+    return [("elasticity", fig)]
+
+
+def damping_figures(folder):
+    profile = read_csv(os.path.join(folder, "damping_profile.csv"))
+    points_path = os.path.join(folder, "damping_points.csv")
+    points = read_csv(points_path) if os.path.exists(points_path) else None
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), dpi=100)
+    for ax, coefficient, unit in ((axes[0], "alpha", "1/s"), (axes[1], "beta", "s")):
+        for wire, color in (("contact", "tab:blue"), ("messenger", "tab:orange"), ("stitch", "tab:green")):
+            ax.plot(profile["eta"], profile[f"{coefficient}_{wire}"], color=color, label=wire)
+            if points is not None:
+                mask = points["wire"] == wire
+                mean = points[f"{coefficient}_mean_{'per_s' if coefficient == 'alpha' else 's'}"][mask]
+                std = points[f"{coefficient}_std_{'per_s' if coefficient == 'alpha' else 's'}"][mask]
+                ax.errorbar(points["eta"][mask], mean, yerr=std, fmt="o", ms=4, color=color, capsize=3)
+        ax.set_xlabel("normalised span position η")
+        ax.set_ylabel(f"{coefficient} ({unit})")
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle("Damping profiles along the span (lines) and the measurement points (mean ± σ)")
+    out = [("damping_profile", fig)]
+    ratio = read_csv(os.path.join(folder, "damping_ratio.csv"))
+    fig, ax = _figure(8, 4)
+    for name in ratio:
+        if name != "f_Hz":
+            ax.loglog(ratio["f_Hz"], ratio[name], lw=0.9, label=name)
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("damping ratio ζ")
+    ax.set_title("Rayleigh damping ratio ζ(f) = α/(4πf) + πβf of each point")
+    ax.legend(fontsize=7, ncol=2)
+    out.append(("damping_ratio", fig))
+    return out
+
+
+def mc_figures(folder):
+    campaign = _json(os.path.join(folder, "campaign.json"))
+    speeds = campaign["speeds_kmh"]
+    out = []
+    first = campaign["speeds"][f"{speeds[0]:g}"]["stochastic"]["pantographs"]  # {"0": {band: {stat: ...}}}
+    for p, entry in first.items():
+        for band in entry:
+            for stat in ("max_N", "std_N", "min_N", "contact_loss_percent"):
+                boxes, variances, found = [], [], []
+                for v in speeds:
+                    pantographs = campaign["speeds"][f"{v:g}"]["stochastic"]["pantographs"]
+                    if p not in pantographs or band not in pantographs[p] or stat not in pantographs[p][band]:
+                        continue
+                    s = pantographs[p][band][stat]
+                    boxes.append({"label": f"{v:g}", "med": s["median"], "q1": s["q1"], "q3": s["q3"],
+                                  "whislo": s["min"], "whishi": s["max"], "mean": s["mean"], "fliers": []})
+                    variances.append(s["variance"])
+                    found.append(v)
+                if not boxes:
+                    continue
+                fig, ax = _figure(7, 4)
+                ax.bxp(boxes, showmeans=True)
+                ax.set_xlabel("speed (km/h)")
+                ax.set_ylabel(STAT_LABELS.get(stat, stat))
+                ax.set_title(f"Pantograph {p}, {band}: {STAT_LABELS.get(stat, stat)} over "
+                             f"{campaign['speeds'][f'{found[0]:g}']['stochastic']['samples_ok']} samples")
+                out.append((f"boxplot_p{p}_{band}_{stat}", fig))
+                fig, ax = _figure(7, 3.5)
+                ax.plot(found, variances, "o-")
+                ax.set_xlabel("speed (km/h)")
+                ax.set_ylabel(f"variance of the {STAT_LABELS.get(stat, stat).split(' (')[0]}")
+                ax.set_title(f"Pantograph {p}, {band}: variance against speed")
+                out.append((f"variance_p{p}_{band}_{stat}", fig))
+    return out
+
+
+STATUS_STYLE = {"new": ("x", "0.7"), "f": ("+", "tab:orange"), "f+zeta": ("^", "tab:blue"),
+                "stable": ("o", "tab:green")}
+
+
+def identify_figures(folder):
+    poles = read_csv(os.path.join(folder, "stabilisation.csv"))
+    modes = read_csv(os.path.join(folder, "modes.csv"))
+    out = []
+    label = np.vectorize(lambda v: f"{int(v)}" if isinstance(v, float) and float(v).is_integer() else str(v))
+    pole_passages, mode_passages = label(poles["passage"]), label(modes["passage"]) if len(modes["passage"]) else []
+    keys = sorted(set(zip(poles["wire"], poles["point"], pole_passages)))
+    for wire, point, passage in keys:
+        mask = (poles["wire"] == wire) & (poles["point"] == point) & (pole_passages == passage)
+        fig, ax = _figure(8, 4.5)
+        for status, (marker, color) in STATUS_STYLE.items():
+            m = mask & (poles["status"] == status)
+            ax.scatter(poles["f_Hz"][m], poles["order"][m], marker=marker, s=14, color=color, label=status)
+        chosen = (modes["wire"] == wire) & (modes["point"] == point) & (mode_passages == passage)
+        for f in modes["f_Hz"][chosen]:
+            ax.axvline(f, color="tab:green", lw=0.6, alpha=0.6)
+        ax.set_xlabel("frequency (Hz)")
+        ax.set_ylabel("model order")
+        ax.set_title(f"Stabilisation diagram: {wire} {point}, passage {passage}")
+        ax.legend(fontsize=7, loc="lower right")
+        out.append((f"stabilisation_{wire}_{point}_{passage}", fig))
+    curve = read_csv(os.path.join(folder, "zeta_curve.csv"))
+    fig, ax = _figure(8, 4.5)
+    for name in curve:
+        if name != "f_Hz":
+            ax.plot(curve["f_Hz"], curve[name], lw=0.7, alpha=0.8)
+    ax.scatter(modes["f_Hz"], modes["zeta"], s=10, color="k", zorder=3, label="identified modes")
+    top = max(modes["f_Hz"].max() * 1.5, 5.0) if len(modes["f_Hz"]) else 20.0
+    ax.set_xlim(0, top)
+    ax.set_ylim(0, max(0.02, 1.3 * modes["zeta"].max()) if len(modes["zeta"]) else 0.05)
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("damping ratio ζ")
+    ax.set_title("Identified modes and the fitted Rayleigh ζ(f) of each point and passage")
+    ax.legend(fontsize=8)
+    out.append(("zeta_fits", fig))
+    return out
+
+
+MAKERS = {"run": run_figures, "shape": shape_figures, "elasticity": elasticity_figures,
+          "damping": damping_figures, "mc": mc_figures, "identify": identify_figures}
+
+
+def figures(folder):
+    """The (name, matplotlib Figure) pairs for a results folder; ValueError if it is not one."""
+    kind = kind_of(folder)
+    if kind is None:
+        raise ValueError(f"{folder}: not an ancat results folder (no summary.json + series.h5, shape.json, "
+                         "elasticity.csv, damping_profile.csv, campaign.json or stabilisation.csv)")
+    found = MAKERS[kind](folder)
+    if kind == "shape" and os.path.exists(os.path.join(folder, "elasticity.csv")):
+        found += elasticity_figures(folder)
+    return found
+
+
+def plot(folder, formats=("png", "svg")):
+    """Writes every figure of `folder` to folder/figures/ and returns the file paths."""
+    target = os.path.join(folder, "figures")
+    os.makedirs(target, exist_ok=True)
+    written = []
+    for name, fig in figures(folder):
+        fig.tight_layout()
+        for fmt in formats:
+            path = os.path.join(target, f"{name}.{fmt}")
+            temporary = path + f".tmp.{os.getpid()}.{fmt}"
+            fig.savefig(temporary, format=fmt)
+            os.replace(temporary, path)  # atomically: never a half-written figure
+            written.append(path)
+        plt.close(fig)
+    return written
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="ancat plot", description="Figures of an ancat results folder.")
+    parser.add_argument("folder")
+    parser.add_argument("--format", action="append", choices=["png", "svg"], help="png, svg (default both)")
+    args = parser.parse_args(argv)
+    try:
+        written = plot(args.folder, tuple(args.format or ("png", "svg")))
+    except (ValueError, OSError, KeyError) as error:
+        print(f"ancat: {error}", file=sys.stderr)
+        return 2
+    print(f"{len(written)} file(s) in {os.path.join(args.folder, 'figures')}/")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

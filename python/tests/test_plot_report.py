@@ -1,0 +1,82 @@
+"""Figures and the HTML report; the report is rendered by headless Chromium."""
+import os
+import re
+import shutil
+import subprocess
+
+import pytest
+
+import ancat
+from ancat import plot, report
+from conftest import GARDERMOEN, MEASUREMENTS, executable
+
+
+def names(folder):
+    return sorted(os.path.splitext(f)[0] for f in os.listdir(os.path.join(folder, "figures")) if f.endswith(".png"))
+
+
+def test_run_figures(run_result):
+    written = plot.plot(run_result["out"])
+    assert {"contact_force_p0", "spectrum_p0", "statistics"} <= set(names(run_result["out"]))
+    for path in written:
+        assert os.path.getsize(path) > 2000
+        if path.endswith(".svg"):
+            assert "<svg" in open(path).read(2000)
+
+
+def test_damping_shape_mc_identify_figures(tmp_path, campaign_result, identify_result):
+    d = ancat.damping(ancat.Config(GARDERMOEN, {"damping.model": "spatial", "damping.measurements": MEASUREMENTS}),
+                      out=tmp_path / "d")["out"]
+    plot.plot(d, ("png",))
+    assert names(d) == ["damping_profile", "damping_ratio"]
+    plot.plot(campaign_result["out"], ("png",))
+    assert "boxplot_p0_20Hz_max_N" in names(campaign_result["out"])
+    assert "variance_p0_200Hz_max_N" in names(campaign_result["out"])
+    plot.plot(identify_result["out"], ("png",))
+    assert "zeta_fits" in names(identify_result["out"])
+    assert "stabilisation_contact_SA_1" in names(identify_result["out"])
+
+
+def test_ancat_plot_command(run_result):
+    done = executable("plot", run_result["out"], "--format", "png")
+    assert done.returncode == 0, done.stderr
+    not_results = executable("plot", os.path.dirname(run_result["out"]))
+    assert not_results.returncode == 2 and "not an ancat results folder" in not_results.stderr
+
+
+def render(path):
+    """The DOM of `path` after loading in headless Chromium (scripts run)."""
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    assert chromium, "chromium is installed by scripts/install-deps"
+    done = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=5000",
+                           "--dump-dom", "file://" + os.path.abspath(path)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    return done.stdout
+
+
+def test_run_report_renders_with_its_figures_tables_and_provenance(run_result):
+    done = executable("report", run_result["out"])
+    assert done.returncode == 0, done.stderr
+    dom = render(os.path.join(run_result["out"], "report.html"))
+    decoded = re.search(r'id="decoded">(\d+) of (\d+)<', dom)
+    assert decoded, "the page's script did not run"
+    assert int(decoded.group(1)) == int(decoded.group(2)) >= 3  # every figure decoded
+    assert re.search(r'<table id="statistics">.*?20Hz.*?</table>', dom, re.S)
+    assert '<table id="en50367">' in dom
+    assert re.search(r"input SHA-256</td><td>[0-9a-f]{64}<", dom)
+    assert '<pre id="input">' in dom and "EN 50318:2002 reference catenary" in dom
+    assert "http://" not in dom.replace("http://www.w3.org", "")  # self-contained
+
+
+def test_identify_and_mc_reports_render(campaign_result, identify_result):
+    for folder, table in ((identify_result["out"], "rayleigh"), (campaign_result["out"], "campaign")):
+        path = report.report(folder)
+        dom = render(path)
+        assert f'<table id="{table}">' in dom
+        decoded = re.search(r'id="decoded">(\d+) of (\d+)<', dom)
+        assert decoded and int(decoded.group(1)) == int(decoded.group(2)) > 0
+
+
+def test_report_of_a_non_results_folder_fails_cleanly(tmp_path):
+    with pytest.raises(ValueError, match="not an ancat results folder"):
+        report.report(str(tmp_path))
