@@ -15,6 +15,7 @@
 #include "ancat/io/json_output.hpp"
 #include "ancat/io/run_config.hpp"
 #include "ancat/io/series_output.hpp"
+#include "ancat/io/vtk_output.hpp"
 #include "ancat/postprocess/resample.hpp"
 #include "ancat/postprocess/statistics.hpp"
 #include "ancat/simulation/interaction_run.hpp"
@@ -98,7 +99,25 @@ int run_run_command(const RunCommandOptions& options) {
                  std::string(static_cast<std::size_t>(40 - filled), '.').c_str(), 100.0 * fraction);
     std::fflush(stderr);
   };
-  const simulation::RunResult result = simulation::run_interaction(shaped, run, progress);
+  // ParaView snapshots as the run goes (none unless run.vtk_every_s > 0).
+  std::unique_ptr<io::VtkSeries> vtk;
+  double next_snapshot = 0.0;
+  std::vector<double> head_static;
+  const auto observe = [&](const dynamics::State& state, const simulation::RunResult& so_far) {
+    if (run_case.vtk_every_s <= 0.0 || state.t < next_snapshot - 1e-12) return;
+    if (!vtk) {
+      vtk = std::make_unique<io::VtkSeries>(out, shaped.system, shaped.catenary, shaped.shape.q,
+                                            run_case.vtk_scale);
+      for (const auto& heads : so_far.head_z_m) head_static.push_back(heads.back());
+    }
+    std::vector<io::PantographSnapshot> heads;
+    for (std::size_t p = 0; p < so_far.x_m.size(); ++p)
+      heads.push_back(
+          {so_far.x_m[p].back(), so_far.head_z_m[p].back(), head_static[p], so_far.force_N[p].back()});
+    vtk->write(state.t, state.q, heads);
+    next_snapshot += run_case.vtk_every_s;
+  };
+  const simulation::RunResult result = simulation::run_interaction(shaped, run, progress, observe);
   if (terminal) std::fprintf(stderr, "\r%60s\r", "");
 
   const double simulated = result.t_s.empty() ? 0.0 : result.t_s.back();
@@ -201,14 +220,16 @@ int run_run_command(const RunCommandOptions& options) {
        {{"range_m", {x0, x1}}, {"cutoffs_Hz", analysis.cutoffs_hz}, {"filter_order", analysis.filter_order}}},
       {"uplift_max_m", uplift},
       {"layout", layout_of(shaped.catenary)}};
-  io::write_series_hdf5(out / "series.h5", result, run.time_step_s, analysis.cutoffs_hz, analysis.filter_order);
+  io::write_series_hdf5(out / "series.h5", result, run.time_step_s, analysis.cutoffs_hz,
+                        analysis.filter_order);
   if (run_case.output_csv) io::write_series_csv(out / "series.csv", result);
   io::write_json(out / "summary.json", summary);
   fmt::print("{} steps, {} events, wall {:.1f} s for {:.3f} s simulated (real-time factor {:.3f})\n",
              result.steps, result.events.size(), result.wall_time_s, simulated,
              result.wall_time_s > 0.0 ? simulated / result.wall_time_s : 0.0);
-  fmt::print("results in {}/ (summary.json, series.h5{})\n", out.string(),
-             run_case.output_csv ? ", series.csv" : "");
+  fmt::print("results in {}/ (summary.json, series.h5{}{})\n", out.string(),
+             run_case.output_csv ? ", series.csv" : "",
+             vtk ? fmt::format(", vtk/run.pvd with {} snapshots", vtk->count()) : "");
   if (!result.completed) throw core::NumericalError(result.message);
   return 0;
 }

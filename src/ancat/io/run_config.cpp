@@ -103,13 +103,16 @@ std::shared_ptr<const damping::DampingModel> spatial_damping_model(const Damping
 
 const std::set<std::string>& run_section_keys() {
   static const std::set<std::string> keys{
-      "run.speed_kmh",        "run.distance_m",         "run.time_step_s",         "run.integrator",
-      "run.hht_alpha",        "run.rho_infinity",       "run.contact_tolerance_m", "run.newton_tolerance_m",
-      "run.output_csv",       "run.pantograph",         "run.formulation",         "damping.model",
-      "damping.alpha_per_s",  "damping.beta_s",         "run.uplift_points_m",     "run.planar",
-      "analysis.spans",       "analysis.range_m",       "analysis.cutoffs_Hz",     "analysis.filter_order",
-      "damping.measurements", "damping.smoothing_p",    "damping.symmetric_part",  "damping.seed",
-      "damping.sample",       "damping.spline_weights", "damping.distribution"};
+      "run.speed_kmh",           "run.distance_m",         "run.time_step_s",
+      "run.integrator",          "run.hht_alpha",          "run.rho_infinity",
+      "run.contact_tolerance_m", "run.newton_tolerance_m", "run.output_csv",
+      "run.vtk_every_s",         "run.vtk_scale",          "run.pantograph",
+      "run.formulation",         "damping.model",          "damping.alpha_per_s",
+      "damping.beta_s",          "run.uplift_points_m",    "run.planar",
+      "analysis.spans",          "analysis.range_m",       "analysis.cutoffs_Hz",
+      "analysis.filter_order",   "damping.measurements",   "damping.smoothing_p",
+      "damping.symmetric_part",  "damping.seed",           "damping.sample",
+      "damping.spline_weights",  "damping.distribution"};
   return keys;
 }
 
@@ -146,6 +149,10 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
   if (!(run.step.tolerance > 0.0 && run.step.tolerance <= 1e-5))
     section.fail("newton_tolerance_m", "must be in (0, 1e-5] m");
   result.output_csv = section.boolean("output_csv", false);
+  result.vtk_every_s = section.number("vtk_every_s", 0.0);
+  if (!(result.vtk_every_s >= 0.0)) section.fail("vtk_every_s", "must be >= 0 (0: no ParaView output)");
+  result.vtk_scale = section.number("vtk_scale", 20.0);
+  if (!(result.vtk_scale > 0.0)) section.fail("vtk_scale", "must be > 0");
   run.uplift_points_m = section.numbers("uplift_points_m", {});
   for (double x : run.uplift_points_m)
     if (!(x >= 0.0 && x <= catenary.length()))

@@ -5,7 +5,8 @@
 ///   [run]     speed_kmh (300), distance_m (leading pantograph to the last span), time_step_s (5e-4),
 ///             integrator ("hht" | "newmark" | "generalized_alpha"), hht_alpha (−0.05),
 ///             rho_infinity (0.8), contact_tolerance_m (1e-6), newton_tolerance_m (1e-7),
-///             formulation ("nonlinear" | "linearised"), uplift_points_m ([]), output_csv (false);
+///             formulation ("nonlinear" | "linearised"), uplift_points_m ([]), output_csv (false),
+///             vtk_every_s (0: no ParaView output), vtk_scale (20: displacement exaggeration);
 ///             the mesh comes from [mesh]
 ///   [[run.pantograph]]  model (preset "en50318-2002" | "dsa380"), start_m (first: the second
 ///             support; others required), and any of masses_kg, stiffness_N_per_m,
@@ -66,10 +67,12 @@ std::shared_ptr<const damping::DampingModel> spatial_damping_model(const Damping
 
 /// Run settings and output choices.
 struct RunCase {
-  simulation::RunSpec run;  ///< the run
-  AnalysisSpec analysis;    ///< statistics section and filters
-  DampingSpec damping;      ///< damping section
-  bool output_csv = false;  ///< also write series.csv
+  simulation::RunSpec run;   ///< the run
+  AnalysisSpec analysis;     ///< statistics section and filters
+  DampingSpec damping;       ///< damping section
+  bool output_csv = false;   ///< also write series.csv
+  double vtk_every_s = 0.0;  ///< ParaView snapshots every this many seconds (0: none)
+  double vtk_scale = 20.0;   ///< displacement exaggeration in the snapshots
 };
 
 /// Reads and validates the run settings for `catenary`; `speed_override_kmh` > 0 replaces

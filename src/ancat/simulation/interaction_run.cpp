@@ -33,7 +33,7 @@ VectorX preload(assembly::System& system, const contact::ContactWire& wire,
 }  // namespace
 
 RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
-                          const std::function<void(double)>& progress) {
+                          const std::function<void(double)>& progress, const RunObserver& observe) {
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
   assembly::System& system = shaped.system;
@@ -124,6 +124,7 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
     result.slack_droppers.push_back(slack);
   };
   record(state);
+  if (observe) observe(state, result);
   result.static_contact_force_N = result.force_N.empty() ? 0.0 : result.force_N[0].front();
 
   // Contact state of each pantograph; it switches only at a located event, so a state landed on
@@ -188,6 +189,7 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
     state = next;
     ++result.steps;
     record(state);
+    if (observe) observe(state, result);
     if (progress && state.t - reported >= 0.01 * end_time) {
       reported = state.t;
       progress(state.t / end_time);

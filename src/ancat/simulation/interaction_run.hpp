@@ -79,9 +79,14 @@ struct RunResult {
   double wall_time_s = 0.0;             ///< run time without shape finding (s)
 };
 
+/// Called after every accepted step (and at t = 0) with the state (catenary DOFs first, then the
+/// pantographs') and the result so far (its last entries belong to this state).
+using RunObserver = std::function<void(const dynamics::State&, const RunResult&)>;
+
 /// Runs the interaction on a shape-found catenary (its system is used and left unloaded).
-/// `progress` (may be empty) is called with the fraction done.
+/// `progress` (may be empty) is called with the fraction done, `observe` (may be empty) after
+/// every accepted step.
 RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
-                          const std::function<void(double)>& progress = {});
+                          const std::function<void(double)>& progress = {}, const RunObserver& observe = {});
 
 }  // namespace ancat::simulation
