@@ -160,7 +160,12 @@ def shape_figures(folder):
     for wire in sorted(set(geometry["wire"])):
         mask = geometry["wire"] == wire
         order = np.argsort(geometry["x_m"][mask])
-        ax.plot(geometry["x_m"][mask][order], geometry["z_m"][mask][order], lw=0.8, label=str(wire))
+        x, z = geometry["x_m"][mask][order], geometry["z_m"][mask][order]
+        if len(x) > 2:  # separate pieces (the stitch wires) are not joined across their gaps
+            gaps = np.diff(x)
+            breaks = np.where(gaps > 5.0 * np.median(gaps))[0] + 1
+            x, z = np.insert(x, breaks, np.nan), np.insert(z, breaks, np.nan)
+        ax.plot(x, z, lw=0.8, label=str(wire))
     ax.set_xlabel("x (m)")
     ax.set_ylabel("height z (m)")
     ax.set_title("Static geometry after shape finding")
