@@ -45,7 +45,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLAT
 configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)
 ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/json_output.cpp io/catenary_config.cpp
-  io/run_config.cpp io/damping_data.cpp io/identify_config.cpp io/series_output.cpp io/vtk_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
+  io/run_config.cpp io/csv_fields.cpp io/damping_data.cpp io/identify_config.cpp io/series_output.cpp io/vtk_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
   DEPENDS ancat::simulation ancat::campaign ancat::postprocess ancat::identification tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json HDF5::HDF5)
 
 ancat_test(ancat_linalg_test SOURCES linalg/linear_solver_test.cpp DEPENDS ancat::linalg LABEL unit)

@@ -6,38 +6,9 @@
 #include <sstream>
 
 #include "ancat/core/error.hpp"
+#include "ancat/io/csv_fields.hpp"
 
 namespace ancat::io {
-
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream stream(line);
-  while (std::getline(stream, field, ',')) {
-    const auto first = field.find_first_not_of(" \t\r");
-    const auto last = field.find_last_not_of(" \t\r");
-    fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
-  }
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
-
-double number(const std::string& text, const std::string& source, int line, const std::string& column) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(value))
-    throw core::ConfigError(source, line, column, "expected a number, got '" + text + "'");
-  return value;
-}
-
-}  // namespace
 
 namespace {
 
@@ -53,7 +24,7 @@ damping::Wire wire_named(const std::string& text, const std::string& source, int
 }
 
 double non_negative(const std::string& text, const std::string& source, int line, const std::string& column) {
-  const double value = number(text, source, line, column);
+  const double value = csv_number(text, source, line, column);
   if (value < 0.0) throw core::ConfigError(source, line, column, "must be >= 0");
   return value;
 }
@@ -72,7 +43,7 @@ damping::DampingMeasurements parse_damping_measurements(const std::string& text,
   while (std::getline(stream, line)) {
     ++number_of_line;
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    std::vector<std::string> fields = split(line);
+    std::vector<std::string> fields = split_csv_line(line);
     if (columns.empty()) {
       weighted = !fields.empty() && fields.back() == "weight";
       if (weighted) fields.pop_back();
@@ -92,12 +63,12 @@ damping::DampingMeasurements parse_damping_measurements(const std::string& text,
           "expected " + std::to_string(columns.size()) + " fields, got " + std::to_string(fields.size()));
     const damping::Wire wire = wire_named(fields[0], source, number_of_line);
     if (fields[1].empty()) throw core::ConfigError(source, number_of_line, "point", "must not be empty");
-    const double eta = number(fields[2], source, number_of_line, "eta");
+    const double eta = csv_number(fields[2], source, number_of_line, "eta");
     if (!(eta >= 0.0 && eta <= 1.0))
       throw core::ConfigError(source, number_of_line, "eta", "must be in [0, 1]");
     double weight = 1.0;
     if (weighted) {
-      weight = number(fields.back(), source, number_of_line, "weight");
+      weight = csv_number(fields.back(), source, number_of_line, "weight");
       if (!(weight > 0.0)) throw core::ConfigError(source, number_of_line, "weight", "must be > 0");
     }
     const auto key = std::make_pair(static_cast<int>(wire), fields[1]);
@@ -130,7 +101,7 @@ damping::DampingMeasurements parse_damping_measurements(const std::string& text,
       point.beta_stated = damping::MeanDeviation{non_negative(fields[5], source, number_of_line, columns[5]),
                                                  non_negative(fields[6], source, number_of_line, columns[6])};
     } else {
-      number(fields[3], source, number_of_line, "passage");
+      csv_number(fields[3], source, number_of_line, "passage");
       point.alpha.push_back(non_negative(fields[4], source, number_of_line, "alpha_per_s"));
       point.beta.push_back(non_negative(fields[5], source, number_of_line, "beta_s"));
     }

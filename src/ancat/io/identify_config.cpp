@@ -8,6 +8,7 @@
 #include <hdf5.h>
 
 #include "ancat/core/error.hpp"
+#include "ancat/io/csv_fields.hpp"
 
 namespace ancat::io {
 
@@ -18,19 +19,6 @@ std::optional<std::pair<double, double>> window_of(const ConfigSection& section)
   const std::vector<double> w = section.numbers("window_s", {});
   if (w.size() != 2 || !(w[1] > w[0])) section.fail("window_s", "must be [t0, t1] with t1 > t0 (s)");
   return std::pair{w[0], w[1]};
-}
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream stream(line);
-  while (std::getline(stream, field, ',')) {
-    const auto first = field.find_first_not_of(" \t\r");
-    const auto last = field.find_last_not_of(" \t\r");
-    fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
-  }
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
 }
 
 /// Checks uniform sampling and fills start and rate.
@@ -65,7 +53,7 @@ UpliftRecord read_csv_record(const std::filesystem::path& path, const std::strin
   while (std::getline(file, line)) {
     ++number;
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    const std::vector<std::string> fields = split_csv(line);
+    const std::vector<std::string> fields = split_csv_line(line);
     if (header.empty()) {
       header = fields;
       std::vector<std::string> wanted{time_column};
@@ -84,16 +72,7 @@ UpliftRecord read_csv_record(const std::filesystem::path& path, const std::strin
           "expected " + std::to_string(header.size()) + " fields, got " + std::to_string(fields.size()));
     for (std::size_t c = 0; c < index.size(); ++c) {
       const std::string& text = fields[static_cast<std::size_t>(index[c])];
-      std::size_t used = 0;
-      double v = 0.0;
-      try {
-        v = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (text.empty() || used != text.size() || !std::isfinite(v))
-        throw core::ConfigError(source, number, header[static_cast<std::size_t>(index[c])],
-                                "expected a number, got '" + text + "'");
+      const double v = csv_number(text, source, number, header[static_cast<std::size_t>(index[c])]);
       values[c].push_back(v);
     }
     lines.push_back(number);
