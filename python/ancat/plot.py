@@ -247,6 +247,20 @@ def mc_figures(folder):
                     continue
                 fig, ax = _figure(7, 4)
                 ax.bxp(boxes, showmeans=True)
+                # The reference runs at each speed (the seed's Figures 11-12: constant against the
+                # mean spatial damping).
+                for kind, marker, color in (("constant", "s", "tab:red"), ("mean_spatial", "D", "tab:purple")):
+                    xs, ys = [], []
+                    for position, v in enumerate(found, start=1):
+                        reference = campaign["speeds"][f"{v:g}"].get(kind, {})
+                        runs = reference.get("pantographs", [])
+                        if reference.get("status") == "ok" and int(p) < len(runs) and band in runs[int(p)]["stats"]:
+                            xs.append(position)
+                            ys.append(runs[int(p)]["stats"][band][stat])
+                    if xs:
+                        ax.plot(xs, ys, marker, color=color, ms=5, label=kind.replace("_", " "))
+                if ax.get_legend_handles_labels()[0]:
+                    ax.legend(fontsize=7)
                 ax.set_xlabel("speed (km/h)")
                 ax.set_ylabel(STAT_LABELS.get(stat, stat))
                 ax.set_title(f"Pantograph {p}, {band}: {STAT_LABELS.get(stat, stat)} over "
