@@ -146,6 +146,7 @@ nlohmann::json summarise(const std::vector<nlohmann::json>& samples, const McOpt
   return {{"ancat_version", version_string},
           {"command", "mc"},
           {"input", input},
+          {"damping_measurements", damping_spec.measurements.source},
           {"samples", options.samples},
           {"seed", options.seed},
           {"distribution", damping_spec.distribution == damping::CoefficientDistribution::lognormal

@@ -202,6 +202,8 @@ int run_run_command(const RunCommandOptions& options) {
         {"planar", run.planar},
         {"rayleigh_alpha_per_s", run.rayleigh_alpha_per_s},
         {"rayleigh_beta_s", run.rayleigh_beta_s},
+        {"damping_model", run_case.damping.model},
+        {"damping_measurements", run_case.damping.measurements.source},
         {"contact_tolerance_m", run.contact_tolerance_m},
         {"contact_element_length_m", input.spec.mesh.contact_element_length_m},
         {"element_length_m", input.spec.mesh.element_length_m}}},

@@ -146,6 +146,10 @@ def report(folder):
     if source:
         shown, digest, text = _file_provenance(source, folder)
         provenance += [["input file", shown], ["input SHA-256", digest]]
+        measurements = summary.get("damping_measurements") or summary.get("settings", {}).get("damping_measurements")
+        if measurements:
+            shown_m, digest_m, _ = _file_provenance(measurements, os.path.dirname(shown))
+            provenance += [["damping measurements", shown_m], ["measurements SHA-256", digest_m]]
         if summary.get("overrides"):
             provenance.append(["overrides (--set)", "; ".join(summary["overrides"])])
         if text is not None:

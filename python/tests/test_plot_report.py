@@ -73,6 +73,8 @@ def test_identify_and_mc_reports_render(campaign_result, identify_result):
         path = report.report(folder)
         dom = render(path)
         assert f'<table id="{table}">' in dom
+        if table == "campaign":  # the damping measurements behind the samples, with their hash
+            assert re.search(r"measurements SHA-256</td><td>[0-9a-f]{64}<", dom)
         decoded = re.search(r'id="decoded">(\d+) of (\d+)<', dom)
         assert decoded and int(decoded.group(1)) == int(decoded.group(2)) > 0
 

@@ -1,0 +1,36 @@
+#!/usr/bin/python3
+"""Markdown tables of a Section V campaign (campaign.json of ancat mc): per speed, pantograph and
+cut-off, the spread of σ, max and min over the stochastic samples, with the reference runs.
+
+Usage: /usr/bin/python3 examples/paper/section5_table.py OUT_DIR/campaign.json
+"""
+import json
+import sys
+
+NAMES = {"0": "leading", "1": "trailing"}
+
+
+def main():
+    campaign = json.load(open(sys.argv[1]))
+    print("| speed | pantograph | band | statistic | constant | mean spatial | samples | mean | std | variance "
+          "| min | median | max | MC error |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for speed in campaign["speeds_kmh"]:
+        entry = campaign["speeds"][f"{speed:g}"]
+        for p, bands in entry["stochastic"]["pantographs"].items():
+            for band in ("20Hz", "200Hz"):
+                for stat, label in (("std_N", "σ (N)"), ("max_N", "max (N)"), ("min_N", "min (N)"),
+                                    ("contact_loss_percent", "loss (%)")):
+                    s = bands[band][stat]
+                    refs = []
+                    for kind in ("constant", "mean_spatial"):
+                        run = entry.get(kind, {})
+                        refs.append(f"{run['pantographs'][int(p)]['stats'][band][stat]:.3f}"
+                                    if run.get("status") == "ok" else "")
+                    print(f"| {speed:g} | {NAMES.get(p, p)} | {band} | {label} | {refs[0]} | {refs[1]} | {s['count']} | "
+                          f"{s['mean']:.3f} | {s['std']:.3f} | {s['variance']:.4f} | {s['min']:.3f} | "
+                          f"{s['median']:.3f} | {s['max']:.3f} | {s['standard_error']:.3f} |")
+
+
+if __name__ == "__main__":
+    main()
