@@ -75,6 +75,19 @@ int run_identify_command(const CommonOptions& options) {
         for (const io::IdentifyChannel* channel : group)
           signals.push_back(identification::prepare_signal(record.channels.at(channel->column),
                                                            record.sample_rate_hz, record.start_s, pre));
+        if (group.size() > 1 && !pre.window_s) {
+          // Automatic windows differ per channel: cut every channel from the latest start, so that
+          // all decimated samples lie on one grid.
+          double latest = signals.front().start_s;
+          for (const auto& signal : signals) latest = std::max(latest, signal.start_s);
+          const std::size_t samples = record.channels.at(group.front()->column).size();
+          pre.window_s =
+              std::pair{latest, record.start_s + static_cast<double>(samples - 1) / record.sample_rate_hz};
+          signals.clear();
+          for (const io::IdentifyChannel* channel : group)
+            signals.push_back(identification::prepare_signal(record.channels.at(channel->column),
+                                                             record.sample_rate_hz, record.start_s, pre));
+        }
         // A joint record spans the common part of the channels' windows (same sample grid).
         double start = signals.front().start_s, end = signals.front().end_s;
         for (const auto& signal : signals) {

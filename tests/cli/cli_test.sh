@@ -273,6 +273,16 @@ r = next(csv.DictReader(open(sys.argv[1])))
 a, b = float(r['alpha_per_s']), float(r['beta_s'])
 print('closed loop: alpha %.4f (0.2), beta %.3e (3e-4), %s modes' % (a, b, r['modes']))
 assert abs(a / 0.2 - 1) < 0.10 and abs(b / 3e-4 - 1) < 0.10, (a, b)" "$work/cl/id/rayleigh.csv"
+# The same with automatic windows: each channel's differs, the joint record starts at the latest.
+grep -v '^window_s' "$work/cl/identify.toml" >"$work/cl/identify-auto.toml"
+check closed-loop-automatic-window 0 "$ANCAT" identify "$work/cl/identify-auto.toml" --out "$work/cl/ida" \
+  --set identify.threshold=0.95 --set identify.guard_s=0.5
+check closed-loop-automatic-window-recovers 0 /usr/bin/python3 -c "
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+a, b = float(rows[0]['alpha_per_s']), float(rows[0]['beta_s'])
+assert len({r['window_start_s'] for r in rows}) == 1  # one joint window
+assert abs(a / 0.2 - 1) < 0.10 and abs(b / 3e-4 - 1) < 0.10, (a, b)" "$work/cl/ida/rayleigh.csv"
 
 if [ "$failures" -ne 0 ]; then echo "$failures CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"
