@@ -127,9 +127,11 @@ def _folder(out):
 def read_csv(path):
     """A CSV file as a dict of columns (NumPy float arrays where every value is a number)."""
     with open(path, newline="") as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+        reader = csv.DictReader(line for line in f if not line.startswith("#"))
+        rows = list(reader)
+        names = reader.fieldnames or []
     columns = {}
-    for name in (rows[0].keys() if rows else []):
+    for name in names:  # a header without rows gives empty columns
         values = [r[name] for r in rows]
         try:
             columns[name] = np.array([float(v) if v != "" else np.nan for v in values])

@@ -96,3 +96,13 @@ def test_python_m_ancat_is_the_command_line(tmp_path):
     cli = executable("config", "--check", EN50318, "--set", "layout.span_count=0")
     assert done.returncode == cli.returncode == 2
     assert done.stderr == cli.stderr
+
+
+def test_read_csv_keeps_the_columns_of_an_empty_table(tmp_path):
+    path = tmp_path / "modes.csv"
+    path.write_text("# comment\nwire,point,f_Hz\n")
+    columns = ancat.read_csv(path)
+    assert list(columns) == ["wire", "point", "f_Hz"] and len(columns["f_Hz"]) == 0
+    path.write_text("wire,point,f_Hz\ncontact,SA,1.5\n")
+    columns = ancat.read_csv(path)
+    assert columns["f_Hz"][0] == 1.5 and columns["point"][0] == "SA"
