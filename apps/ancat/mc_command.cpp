@@ -1,7 +1,9 @@
 // `ancat mc FILE --samples N [--seed S] [--threads T] [--speeds 160,190,...] [--resume] --out DIR`:
 // Monte Carlo over the stochastic damping of issue #6. Per speed: the constant-damping and the
 // mean-spatial-damping reference runs, then N stochastic samples. Every finished run is appended
-// to DIR/samples.jsonl at once; --resume skips what is there; DIR/campaign.json summarises.
+// to DIR/samples.jsonl at once, after a first line that records the campaign's identity (input
+// SHA-256, overrides, resolved settings); --resume refuses a different identity and skips what is
+// there; DIR/campaign.json summarises.
 
 #include <chrono>
 #include <cmath>
@@ -27,6 +29,7 @@
 #include "ancat/core/version.hpp"
 #include "ancat/damping/spatial_damping.hpp"
 #include "ancat/damping/stochastic_damping.hpp"
+#include "ancat/io/campaign_identity.hpp"
 #include "ancat/io/catenary_config.hpp"
 #include "ancat/io/json_output.hpp"
 #include "ancat/io/run_config.hpp"
@@ -189,21 +192,43 @@ int run_mc_command(const McOptions& options) {
   const std::filesystem::path out = results_folder(options.common, "mc");
   std::filesystem::create_directories(out);
   const std::filesystem::path samples_path = out / "samples.jsonl";
+  const nlohmann::json identity =
+      io::campaign_identity(document, options.common.file, base, input.spec, options.seed);
   std::set<std::string> done;
-  if (std::filesystem::exists(samples_path)) {
+  const bool resuming = std::filesystem::exists(samples_path);
+  if (session) session->barrier();  // every rank has looked before rank 0 creates the file
+  if (resuming) {
     if (!options.resume)
       throw core::ConfigError(
           "--out", 0, "out",
           samples_path.string() + " exists: pass --resume to continue it, or another --out");
+    // The first line records the campaign; a different one goes to a different folder.
+    std::string first;
+    {
+      std::ifstream file(samples_path);
+      std::getline(file, first);
+    }
+    const nlohmann::json header = nlohmann::json::parse(first, nullptr, false);
+    if (header.is_discarded() || !header.is_object() || !header.contains("campaign"))
+      throw core::ConfigError("--resume", 0, "resume",
+                              samples_path.string() +
+                                  " has no campaign record on its first line (begun by an older ancat), so its "
+                                  "settings cannot be checked: start the campaign in another --out");
+    if (const auto difference = io::campaign_difference(header["campaign"], identity))
+      throw core::ConfigError("--resume", 0, "resume",
+                              "refused: " + *difference + " (" + samples_path.string() +
+                                  "); a different campaign goes to a different --out");
     // Keep the complete lines; a line cut by the interruption is dropped (its run is redone).
     const std::vector<nlohmann::json> kept = read_samples(samples_path);
-    std::string text;
+    std::string text = header.dump() + "\n";
     for (const nlohmann::json& s : kept) {
       done.insert(key_of(s["speed_kmh"].get<double>(), s["kind"], s["index"].get<int>()));
       text += s.dump() + "\n";
     }
     if (session) session->barrier();  // every rank has read the file before rank 0 rewrites it
     if (rank == 0) core::write_file_atomically(samples_path, text);
+  } else if (rank == 0) {
+    core::write_file_atomically(samples_path, nlohmann::json{{"campaign", identity}}.dump() + "\n");
   }
   if (session) session->barrier();
   std::vector<Task> tasks;
@@ -288,8 +313,9 @@ int run_mc_command(const McOptions& options) {
   if (!write_failure.empty()) throw core::IoError(write_failure);
   if (session) session->barrier();  // all runs of all ranks are in samples.jsonl
   if (rank != 0) return 0;
-  const nlohmann::json summary =
+  nlohmann::json summary =
       summarise(read_samples(samples_path), options, speeds, document.source_name(), damping_spec);
+  summary["identity"] = identity;
   io::write_json(out / "campaign.json", summary);
   fmt::print(
       "standard deviation of the 0-20 Hz contact force over the stochastic samples (mean ± MC error):\n");

@@ -226,7 +226,7 @@ def damping(config, out=None, quiet=True):
 
 
 def campaign(config, samples, seed=1, speeds=None, threads=1, out=None, resume=False, quiet=True):
-    """`ancat mc`: {"campaign": campaign.json, "samples": the samples.jsonl lines, "out": dir}."""
+    """`ancat mc`: {"campaign": campaign.json, "samples": the runs of samples.jsonl, "out": dir}."""
     config, out = _as_config(config), _folder(out)
     extra = ["--samples", samples, "--seed", seed, "--threads", threads]
     if speeds is not None:
@@ -236,6 +236,7 @@ def campaign(config, samples, seed=1, speeds=None, threads=1, out=None, resume=F
     cli("mc", config.path, "--out", out, *extra, *config.set_arguments(), quiet=quiet)
     with open(os.path.join(out, "samples.jsonl")) as f:
         lines = [json.loads(line) for line in f if line.strip()]
+    lines = [line for line in lines if "kind" in line]  # the first line records the campaign
     return {"out": out, "campaign": _json(os.path.join(out, "campaign.json")), "samples": lines}
 
 

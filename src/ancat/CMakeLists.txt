@@ -1,5 +1,6 @@
 # Modules in dependency order (docs/adr/0002-module-order.md).
-ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp DEPENDS Eigen3::Eigen)
+find_package(OpenSSL 3 REQUIRED)  # SHA-256 of inputs (provenance, campaign identity)
+ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp core/sha256.cpp DEPENDS Eigen3::Eigen OpenSSL::Crypto)
 ancat_module(linalg
   SOURCES linalg/sparse_matrix.cpp linalg/linear_solver.cpp linalg/banded_solvers.cpp linalg/sparse_solvers.cpp
     linalg/skyline_cholesky.cpp linalg/skyline_lu.cpp linalg/windowed_vector.cpp
@@ -45,7 +46,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLAT
 configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)
 ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/json_output.cpp io/catenary_config.cpp
-  io/run_config.cpp io/csv_fields.cpp io/damping_data.cpp io/identify_config.cpp io/series_output.cpp io/vtk_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
+  io/run_config.cpp io/campaign_identity.cpp io/csv_fields.cpp io/damping_data.cpp io/identify_config.cpp io/series_output.cpp io/vtk_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
   DEPENDS ancat::simulation ancat::campaign ancat::postprocess ancat::identification tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json HDF5::HDF5)
 
 ancat_test(ancat_linalg_test SOURCES linalg/linear_solver_test.cpp DEPENDS ancat::linalg LABEL unit)
@@ -65,5 +66,6 @@ ancat_test(ancat_identification_test
   SOURCES identification/subspace_test.cpp identification/rayleigh_fit_test.cpp
   DEPENDS ancat::identification LABEL verification)
 ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp io/catenary_config_test.cpp io/damping_data_test.cpp
+  io/campaign_identity_test.cpp
   DEPENDS ancat::io LABEL unit)
 target_compile_definitions(ancat_io_test PRIVATE ANCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -163,24 +163,53 @@ check mc-replay-identical 0 /usr/bin/python3 -c "
 import json, sys
 run = json.load(open(sys.argv[1]))['pantographs'][0]['stats']['20Hz']
 lines = [json.loads(l) for l in open(sys.argv[2])]
-line = [l for l in lines if l['kind'] == 'stochastic' and l['index'] == 1 and l['speed_kmh'] == 250.0][0]
+assert 'campaign' in lines[0] and lines[0]['campaign']['seed'] == 3, lines[0]
+line = [l for l in lines if l.get('kind') == 'stochastic' and l['index'] == 1 and l['speed_kmh'] == 250.0][0]
 mc = line['pantographs'][0]['stats']['20Hz']
 assert all(run[k] == mc[k] for k in mc), (run, mc)
 print('replayed sample identical')" "$work/replay/summary.json" "$work/mc1/samples.jsonl"
-[ "$(wc -l <"$work/mc1/samples.jsonl")" -eq 8 ] || { echo "FAIL mc: not 8 sample lines"; failures=$((failures + 1)); }
+[ "$(wc -l <"$work/mc1/samples.jsonl")" -eq 9 ] || { echo "FAIL mc: not a campaign line and 8 sample lines"; failures=$((failures + 1)); }
 mkdir -p "$work/mc3"
-head -n 3 "$work/mc1/samples.jsonl" >"$work/mc3/samples.jsonl"
+head -n 4 "$work/mc1/samples.jsonl" >"$work/mc3/samples.jsonl"
 printf '{"speed_kmh":250.0,"kind":"stoch' >>"$work/mc3/samples.jsonl"
 check mc-resume 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc3" --resume "${mc_args[@]}"
 expect_text mc-resume "$work/out" "5 run(s) to do (3 already in samples.jsonl)"
 check mc-resume-identical 0 cmp "$work/mc1/campaign.json" "$work/mc3/campaign.json"
+# --resume refuses anything that would mix settings into the campaign, and says what differs; the
+# campaign's files are left as they were.
+cp "$work/mc3/samples.jsonl" "$work/mc3-before.jsonl"
+check mc-resume-changed-setting 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc3" --resume \
+  "${mc_args[@]}" --set run.distance_m=3
+expect_text mc-resume-changed-setting "$work/err" "refused: run.distance_m is 3 here but 4 in the campaign"
+check mc-resume-changed-seed 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc3" --resume \
+  --samples 2 --seed 4 "${mc_args[@]:4}"
+expect_text mc-resume-changed-seed "$work/err" "refused: the seed is 4 here but 3 in the campaign"
+cp "$source_dir/examples/en50318-2002.toml" "$work/edited.toml"
+echo "# a comment changes the file, not the settings" >>"$work/edited.toml"
+mkdir -p "$work/mc4" && cp "$work/mc3/samples.jsonl" "$work/mc4/samples.jsonl"
+check mc-resume-changed-file 2 "$ANCAT" mc "$work/edited.toml" --out "$work/mc4" --resume "${mc_args[@]}"
+expect_text mc-resume-changed-file "$work/err" "refused: the input file differs from the campaign's (SHA-256"
+cp "$source_dir/examples/damping-measurements-example.csv" "$work/dm.csv"
+check mc-references 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc6" \
+  "${mc_args[@]:2}" --samples 0 --set "damping.measurements=$work/dm.csv"
+sed -i '2s/0.01816/0.01817/' "$work/dm.csv"
+check mc-resume-changed-measurements 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc6" \
+  --resume "${mc_args[@]:2}" --samples 0 --set "damping.measurements=$work/dm.csv"
+expect_text mc-resume-changed-measurements "$work/err" "refused: the damping measurements differ (SHA-256"
+check mc-resume-left-alone 0 cmp "$work/mc3/samples.jsonl" "$work/mc3-before.jsonl"
+check mc-resume-more-samples 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc3" --resume \
+  "${mc_args[@]:2}" --samples 3
+expect_text mc-resume-more-samples "$work/out" "2 run(s) to do (8 already in samples.jsonl)"
+tail -n +2 "$work/mc1/samples.jsonl" >"$work/mc5.jsonl" && mkdir -p "$work/mc5" && mv "$work/mc5.jsonl" "$work/mc5/samples.jsonl"
+check mc-resume-no-record 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc5" --resume "${mc_args[@]}"
+expect_text mc-resume-no-record "$work/err" "has no campaign record on its first line"
 # A failing sample is recorded with its reason and the campaign goes on (here every run fails: the
 # nonlinear Newton cannot reach 1e-30 m).
 check mc-failing-samples 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mcf" "${mc_args[@]}" \
   --set run.formulation=nonlinear --set run.newton_tolerance_m=1e-30
 check mc-failures-recorded 0 /usr/bin/python3 -c "
 import json, sys
-lines = [json.loads(l) for l in open(sys.argv[1] + '/samples.jsonl')]
+lines = [json.loads(l) for l in open(sys.argv[1] + '/samples.jsonl')][1:]
 assert len(lines) == 8 and all(l['status'] == 'failed' and 'Newton' in l['message'] for l in lines), lines[0]
 c = json.load(open(sys.argv[1] + '/campaign.json'))
 assert c['speeds']['200']['stochastic']['samples_failed'] == 2

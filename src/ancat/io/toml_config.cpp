@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "ancat/core/error.hpp"
 
 namespace ancat::io {
@@ -43,7 +45,51 @@ void collect_leaf_keys(const toml::table& table, const std::string& prefix,
   }
 }
 
+/// A value in a layout-independent text form (see ConfigDocument::values).
+std::string value_text(const toml::node& node) {
+  if (const auto* value = node.as_integer()) return std::to_string(value->get());
+  if (const auto* value = node.as_floating_point()) return fmt::format("{}", value->get());
+  if (const auto* value = node.as_boolean()) return value->get() ? "true" : "false";
+  if (const auto* value = node.as_string()) return fmt::format("\"{}\"", value->get());
+  if (const auto* array = node.as_array()) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < array->size(); ++i)
+      text += (i ? ", " : "") + value_text((*array)[i]);
+    return text + "]";
+  }
+  std::ostringstream other;  // dates and times
+  node.visit([&other](const auto& value) {
+    if constexpr (toml::is_date<decltype(value)> || toml::is_time<decltype(value)> ||
+                  toml::is_date_time<decltype(value)>)
+      other << value;
+  });
+  return other.str();
+}
+
+/// Leaves of `node` under `key`, tables and arrays of tables entered.
+void collect_values(const toml::node& node, const std::string& key,
+                    std::vector<std::pair<std::string, std::string>>& out) {
+  if (const toml::table* table = node.as_table()) {
+    for (const auto& [name, child] : *table)
+      collect_values(child, key.empty() ? std::string(name.str()) : key + "." + std::string(name.str()), out);
+    return;
+  }
+  if (const toml::array* array = node.as_array(); array && !array->empty() && array->is_array_of_tables()) {
+    for (std::size_t i = 0; i < array->size(); ++i)
+      collect_values((*array)[i], key + "[" + std::to_string(i) + "]", out);
+    return;
+  }
+  out.emplace_back(key, value_text(node));
+}
+
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> ConfigDocument::values() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  collect_values(table_, "", out);
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 const toml::node* ConfigSection::find(std::string_view key) const {
   if (!table_) return nullptr;

@@ -94,6 +94,11 @@ class ConfigDocument {
   const std::string& source_name() const { return source_; }
   /// The overrides as given.
   const std::vector<std::string>& overrides() const { return overrides_; }
+  /// Every value of the document (file with the overrides applied) as (dotted key, value text),
+  /// sorted by key; arrays of tables are entered as `key[i].name`. Numbers are written in their
+  /// shortest round-trip form (1 and 1.0 read the same), strings quoted: two documents that
+  /// configure the same thing give the same list whatever their layout and comments.
+  std::vector<std::pair<std::string, std::string>> values() const;
 
  private:
   friend class ConfigSection;

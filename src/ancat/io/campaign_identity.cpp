@@ -1,0 +1,130 @@
+#include "ancat/io/campaign_identity.hpp"
+
+#include <set>
+
+#include "ancat/core/sha256.hpp"
+
+namespace ancat::io {
+
+namespace {
+
+constexpr int kIdentityFormat = 1;
+
+std::string shown(const nlohmann::json& value) {
+  return value.is_string() ? value.get<std::string>() : value.dump();
+}
+
+std::string short_hash(const nlohmann::json& value) {
+  return value.is_string() ? value.get<std::string>().substr(0, 12) + "…" : "none";
+}
+
+/// First key of two flat objects whose values differ, described with `label`.
+std::optional<std::string> first_differing_key(const nlohmann::json& recorded, const nlohmann::json& now,
+                                               const std::string& label) {
+  std::set<std::string> keys;
+  for (const auto& [key, value] : recorded.items()) keys.insert(key);
+  for (const auto& [key, value] : now.items()) keys.insert(key);
+  for (const std::string& key : keys) {
+    const bool in_recorded = recorded.contains(key), in_now = now.contains(key);
+    if (in_recorded && in_now && recorded[key] == now[key]) continue;
+    if (!in_recorded) return label + key + " is " + shown(now[key]) + " here but not set in the campaign";
+    if (!in_now) return label + key + " is not set here but " + shown(recorded[key]) + " in the campaign";
+    return label + key + " is " + shown(now[key]) + " here but " + shown(recorded[key]) + " in the campaign";
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+nlohmann::json resolved_run_settings(const RunCase& run_case, const model::CatenarySpec& catenary) {
+  const simulation::RunSpec& run = run_case.run;
+  const DampingSpec& damping = run_case.damping;
+  nlohmann::json pantographs = nlohmann::json::array();
+  for (const simulation::PantographPlacement& p : run.pantographs)
+    pantographs.push_back({{"model", p.spec.name},
+                           {"start_m", p.start_x_m},
+                           {"lower_at_m", std::isfinite(p.lower_at_m) ? nlohmann::json(p.lower_at_m) : nullptr},
+                           {"masses_kg", p.spec.masses_kg},
+                           {"stiffness_N_per_m", p.spec.stiffness_N_per_m},
+                           {"damping_Ns_per_m", p.spec.damping_Ns_per_m},
+                           {"static_force_N", p.spec.static_force_N},
+                           {"aero_N", {p.spec.aero_a0_N, p.spec.aero_a1_N_per_kmh, p.spec.aero_a2_N_per_kmh2}},
+                           {"contact_stiffness_N_per_m", p.spec.contact_stiffness_N_per_m}});
+  return {
+      {"speed_kmh", run.speed_kmh},
+      {"distance_m", run.distance_m},
+      {"time_step_s", run.time_step_s},
+      {"integrator", run.integrator.name},
+      {"alpha_m", run.integrator.alpha_m},
+      {"alpha_f", run.integrator.alpha_f},
+      {"formulation", run.formulation == simulation::Formulation::nonlinear ? "nonlinear" : "linearised"},
+      {"planar", run.planar},
+      {"contact_tolerance_m", run.contact_tolerance_m},
+      {"newton_tolerance_m", run.step.tolerance},
+      {"element_length_m", catenary.mesh.element_length_m},
+      {"contact_element_length_m", catenary.mesh.contact_element_length_m},
+      {"pantographs", pantographs},
+      {"damping_model", damping.model},
+      {"rayleigh_alpha_per_s", damping.alpha_per_s},
+      {"rayleigh_beta_s", damping.beta_s},
+      {"smoothing_p", damping.smoothing_p ? nlohmann::json(*damping.smoothing_p) : nullptr},
+      {"symmetric_part", damping.symmetric_part},
+      {"spline_weights",
+       damping.spline_weights == damping::SplineWeights::inverse_variance ? "inverse_variance" : "stated"},
+      {"distribution", damping.distribution == damping::CoefficientDistribution::lognormal ? "lognormal"
+                                                                                            : "truncated_normal"},
+      {"analysis_range_m", {run_case.analysis.start_m, run_case.analysis.end_m}},
+      {"cutoffs_Hz", run_case.analysis.cutoffs_hz},
+      {"filter_order", run_case.analysis.filter_order}};
+}
+
+nlohmann::json campaign_identity(const ConfigDocument& document, const std::filesystem::path& input_file,
+                                 const RunCase& run_case, const model::CatenarySpec& catenary,
+                                 std::uint64_t seed) {
+  nlohmann::json settings = resolved_run_settings(run_case, catenary);
+  settings.erase("speed_kmh");      // the campaign's speeds
+  settings.erase("damping_model");  // the campaign runs every model
+  nlohmann::json values = nlohmann::json::object();
+  for (const auto& [key, text] : document.values()) values[key] = text;
+  const std::string& measurements = run_case.damping.measurements.source;
+  return {{"format", kIdentityFormat},
+          {"input", document.source_name()},
+          {"input_sha256", core::sha256_hex_of_file(input_file)},
+          {"overrides", document.overrides()},
+          {"seed", seed},
+          {"damping_measurements",
+           measurements.empty() ? nlohmann::json(nullptr)
+                                : nlohmann::json{{"file", measurements},
+                                                 {"sha256", core::sha256_hex_of_file(measurements)}}},
+          {"settings", settings},
+          {"values", values}};
+}
+
+std::optional<std::string> campaign_difference(const nlohmann::json& recorded, const nlohmann::json& now) {
+  if (!recorded.is_object() || recorded.value("format", 0) != kIdentityFormat)
+    return "the campaign's record is of another format (" + shown(recorded.value("format", nlohmann::json())) +
+           ")";
+  if (recorded.value("seed", nlohmann::json()) != now["seed"])
+    return "the seed is " + shown(now["seed"]) + " here but " + shown(recorded.value("seed", nlohmann::json())) +
+           " in the campaign";
+  if (auto d = first_differing_key(recorded.value("values", nlohmann::json::object()), now["values"], ""))
+    return d;
+  if (auto d = first_differing_key(recorded.value("settings", nlohmann::json::object()), now["settings"],
+                                   "the resolved setting "))
+    return d;
+  const nlohmann::json recorded_measurements = recorded.value("damping_measurements", nlohmann::json());
+  const nlohmann::json& now_measurements = now["damping_measurements"];
+  const auto hash_of = [](const nlohmann::json& m) { return m.is_object() ? m["sha256"] : nlohmann::json(); };
+  if (hash_of(recorded_measurements) != hash_of(now_measurements))
+    return "the damping measurements differ (SHA-256 " + short_hash(hash_of(now_measurements)) + " here, " +
+           short_hash(hash_of(recorded_measurements)) + " in the campaign)";
+  if (recorded.value("input_sha256", nlohmann::json()) != now["input_sha256"])
+    return "the input file differs from the campaign's (SHA-256 " + short_hash(now["input_sha256"]) +
+           " here, " + short_hash(recorded.value("input_sha256", nlohmann::json())) + " in the campaign)";
+  if (recorded.value("overrides", nlohmann::json()) != now["overrides"])
+    return "the --set overrides are " + now["overrides"].dump() + " here but " +
+           recorded.value("overrides", nlohmann::json()).dump() + " in the campaign";
+  return std::nullopt;
+}
+
+}  // namespace ancat::io
