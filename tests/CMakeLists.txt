@@ -5,11 +5,20 @@ ancat_test(ancat_verification_test
   DEPENDS ancat::simulation ancat::io LABEL verification)
 target_compile_definitions(ancat_verification_test PRIVATE ANCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The module graph: CMake DEPENDS = the includes, no cycle, ADR 0002's table (issue #13).
+add_test(NAME design.module_graph
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/design/module_graph_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(design.module_graph PROPERTIES LABELS unit)
+
 if(ANCAT_BUILD_APPS)
   # Command-line behaviour: help, version, exit codes, one-line errors.
   add_test(NAME cli.behaviour COMMAND ${CMAKE_COMMAND} -E env ANCAT=$<TARGET_FILE:ancat>
            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.behaviour PROPERTIES LABELS integration)
+  # Every example of examples/README.md at short settings.
+  add_test(NAME examples.short COMMAND ${CMAKE_COMMAND} -E env ANCAT=$<TARGET_FILE:ancat>
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples_test.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(examples.short PROPERTIES LABELS integration)
 endif()
 
 ancat_test(ancat_dynamics_verification_test SOURCES dynamics/interaction_test.cpp

@@ -1,16 +1,12 @@
 # The commands as a library (the executable and the Python package share them), then the executable.
 add_library(ancat_cli STATIC cli.cpp command.cpp static_command.cpp shape_command.cpp elasticity_command.cpp
-  run_command.cpp run_figures.cpp validate_command.cpp damping_command.cpp mc_command.cpp identify_command.cpp
-  plot_command.cpp config_command.cpp catenary_output.cpp ${CMAKE_CURRENT_BINARY_DIR}/en50318_case.cpp)
+  run_command.cpp validate_command.cpp damping_command.cpp mc_command.cpp identify_command.cpp
+  plot_command.cpp config_command.cpp catenary_output.cpp)
 target_include_directories(ancat_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ancat_cli PUBLIC ancat::io ancat::campaign ancat::campaign_mpi ancat::simulation ancat::postprocess
-  ancat::identification CLI11::CLI11 fmt::fmt PRIVATE ancat_build_flags)
+target_link_libraries(ancat_cli PUBLIC ancat::io ancat::campaign ancat::validation ancat::simulation
+  ancat::postprocess ancat::identification CLI11::CLI11 fmt::fmt PRIVATE ancat_build_flags)
 target_compile_definitions(ancat_cli PRIVATE ANCAT_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
 
 add_executable(ancat main.cpp)
 target_link_libraries(ancat PRIVATE ancat_cli ancat_build_flags)
 
-# The EN 50318:2002 case of `ancat validate`, built in from the example file.
-file(READ ${PROJECT_SOURCE_DIR}/examples/en50318-2002.toml EN50318_CASE)
-configure_file(en50318_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/en50318_case.cpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/en50318-2002.toml)

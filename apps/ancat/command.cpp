@@ -1,6 +1,10 @@
 #include "command.hpp"
 
+#include <sstream>
+
 #include <CLI/CLI.hpp>
+
+#include "ancat/core/error.hpp"
 
 namespace ancat::app {
 
@@ -19,6 +23,26 @@ std::filesystem::path results_folder(const CommonOptions& options, const std::st
   const std::string stem =
       options.file.empty() ? fallback_stem : std::filesystem::path(options.file).stem().string();
   return std::filesystem::path("results") / stem;
+}
+
+std::vector<double> parse_speed_list(const std::string& text, double fallback) {
+  if (text.empty()) return {fallback};
+  std::vector<double> speeds;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !(value > 0.0 && value < 600.0))
+      throw core::ConfigError("--speeds", 0, "speeds", "'" + item + "' is not a speed in (0, 600) km/h");
+    speeds.push_back(value);
+  }
+  return speeds;
 }
 
 }  // namespace ancat::app

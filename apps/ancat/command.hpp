@@ -26,6 +26,10 @@ void add_common_options(CLI::App& command, CommonOptions& options, bool file_req
 /// The results folder: --out, or results/<stem of FILE, or `fallback_stem`>.
 std::filesystem::path results_folder(const CommonOptions& options, const std::string& fallback_stem);
 
+/// The speeds (km/h) of a comma-separated `--speeds` list, each in (0, 600); `fallback` alone when
+/// the list is empty. Throws core::ConfigError naming `--speeds`.
+std::vector<double> parse_speed_list(const std::string& text, double fallback);
+
 /// A registered subcommand: its parsed CLI object and the function that runs it (returns the exit
 /// code; throws core::ConfigError / IoError / NumericalError).
 struct Command {

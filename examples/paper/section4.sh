@@ -15,6 +15,8 @@ cd "$(dirname "$0")/../.."
 out=${1:-results/section4}
 jobs=${2:-2}
 ancat=${ANCAT:-build/release/apps/ancat/ancat}
+# ANCAT_EXAMPLE_SET="key=value ...": extra --set overrides for every run (CI runs the example short).
+extra=(); for kv in ${ANCAT_EXAMPLE_SET:-}; do extra+=(--set "$kv"); done
 mkdir -p "$out"
 common=(--set run.formulation=linearised --set "analysis.spans=[6, 13]"
         --set "damping.measurements=$PWD/examples/damping-measurements-example.csv")
@@ -31,10 +33,10 @@ run_case() {
   [ -f "$out/$name/summary.json" ] && return 0
   local grid=("${low[@]}"); [ "$settings" = high ] && grid=("${high[@]}")
   "$ancat" run examples/gardermoen-s25.toml --speed "$speed" --out "$out/$name" "${common[@]}" "${grid[@]}" \
-    --set damping.model=$model > "$out/$name.log" 2>&1 || echo "run $name failed (see $out/$name.log)"
+    --set damping.model=$model "${extra[@]}" > "$out/$name.log" 2>&1 || echo "run $name failed (see $out/$name.log)"
 }
 export -f run_case
-export out ancat
+export out ancat ANCAT_EXAMPLE_SET
 running=0
 for c in "${cases[@]}"; do
   run_case "$c" &

@@ -13,8 +13,10 @@ samples=${2:-300}
 speeds=${3:-160,190,220,250,280}
 threads=${4:-2}
 ancat=${ANCAT:-build/release/apps/ancat/ancat}
+# ANCAT_EXAMPLE_SET="key=value ...": extra --set overrides for every run (CI runs the example short).
+extra=(); for kv in ${ANCAT_EXAMPLE_SET:-}; do extra+=(--set "$kv"); done
 resume=()
 [ -f "$out/samples.jsonl" ] && resume=(--resume)
 exec "$ancat" mc examples/gardermoen-s25.toml --samples "$samples" --speeds "$speeds" --threads "$threads" \
   --seed 2024 --out "$out" "${resume[@]}" --set run.formulation=linearised --set "analysis.spans=[6, 13]" \
-  --set "damping.measurements=$PWD/examples/damping-measurements-example.csv"
+  --set "damping.measurements=$PWD/examples/damping-measurements-example.csv" "${extra[@]}"

@@ -9,6 +9,8 @@ cd "$(dirname "$0")/../.."
 out=${1:-results/table1}
 shift || true
 ancat=${ANCAT:-build/release/apps/ancat/ancat}
+# ANCAT_EXAMPLE_SET="key=value ...": extra --set overrides for every run (CI runs the example short).
+extra=(); for kv in ${ANCAT_EXAMPLE_SET:-}; do extra+=(--set "$kv"); done
 mkdir -p "$out"
 # One pantograph: drop the trailing one from the example and start the leading one in span 0.
 /usr/bin/python3 - examples/gardermoen-s25.toml "$out/gardermoen-160.toml" <<'PY'
@@ -25,7 +27,7 @@ for formulation in nonlinear linearised; do
   [ -f "$out/$formulation/summary.json" ] && continue  # done before
   "$ancat" run "$out/gardermoen-160.toml" --speed 160 --out "$out/$formulation" \
     --set run.formulation=$formulation --set run.distance_m=900 --set "analysis.spans=[2, 17]" \
-    --set "analysis.cutoffs_Hz=[5.0, 20.0]" "$@" > "$out/$formulation.log"
+    --set "analysis.cutoffs_Hz=[5.0, 20.0]" "$@" "${extra[@]}" > "$out/$formulation.log"
 done
 /usr/bin/python3 - "$out" <<'PY'
 import json, sys

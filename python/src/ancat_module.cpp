@@ -33,14 +33,8 @@ py::dict damping_profile(const std::string& file, const std::vector<std::string>
   if (points < 2) throw std::invalid_argument("points must be >= 2");
   const ancat::io::ConfigDocument document = ancat::io::ConfigDocument::load(file, overrides);
   const ancat::io::CatenaryCase input = ancat::io::read_catenary_case(document);
-  const ancat::io::DampingSpec spec = ancat::io::read_damping_spec(document, input.spec);
-  ancat::damping::DampingProfile profile;
-  profile.contact = profile.messenger = profile.stitch =
-      ancat::damping::WireProfile::constant(spec.alpha_per_s, spec.beta_s);
-  if (spec.model != "constant")
-    profile = std::dynamic_pointer_cast<const ancat::damping::SpatialDamping>(
-                  ancat::io::spatial_damping_model(spec, input.spec))
-                  ->profile();
+  const ancat::damping::DampingSpec spec = ancat::io::read_damping_spec(document);
+  const ancat::damping::DampingProfile profile = ancat::damping::make_model(spec, input.spec)->profile();
   py::dict out;
   std::vector<double> eta;
   for (int i = 0; i < points; ++i) eta.push_back(static_cast<double>(i) / (points - 1));
@@ -55,7 +49,7 @@ py::dict damping_profile(const std::string& file, const std::vector<std::string>
     out[("alpha_" + ancat::damping::to_string(wire)).c_str()] = array(alpha);
     out[("beta_" + ancat::damping::to_string(wire)).c_str()] = array(beta);
   }
-  out["model"] = spec.model;
+  out["model"] = ancat::damping::to_string(spec.kind);
   return out;
 }
 

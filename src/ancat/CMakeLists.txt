@@ -7,48 +7,63 @@ ancat_module(linalg
   DEPENDS ancat::core ${LAPACK_LIBRARIES})
 ancat_module(postprocess SOURCES postprocess/filters.cpp postprocess/statistics.cpp postprocess/resample.cpp
   postprocess/en50318_reference.cpp postprocess/en50367.cpp
-  DEPENDS ancat::core)
+  DEPENDS)
 find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (Student t quantiles)
 ancat_module(identification
   SOURCES identification/subspace.cpp identification/stabilisation.cpp identification/rayleigh_fit.cpp
-    identification/preprocess.cpp
-  DEPENDS ancat::postprocess Boost::headers)
-ancat_module(model SOURCES model/wire_spec.cpp model/catenary_spec.cpp DEPENDS ancat::core)
+    identification/preprocess.cpp identification/identification_study.cpp
+  DEPENDS ancat::postprocess ancat::damping Boost::headers fmt::fmt)
+ancat_module(model SOURCES model/wire_spec.cpp model/catenary_spec.cpp DEPENDS)
 ancat_module(elements SOURCES elements/ancf_beam.cpp elements/axial_bar.cpp DEPENDS ancat::core)
 ancat_module(mesh SOURCES mesh/dof_map.cpp mesh/wire_mesh.cpp mesh/catenary_mesh.cpp
-  DEPENDS ancat::elements ancat::model)
-ancat_module(assembly SOURCES assembly/system.cpp DEPENDS ancat::mesh ancat::linalg)
+  DEPENDS ancat::core ancat::elements ancat::model)
+ancat_module(assembly SOURCES assembly/system.cpp DEPENDS ancat::core ancat::linalg ancat::mesh)
 ancat_module(statics SOURCES statics/newton_solver.cpp statics/modal_analysis.cpp statics/shape_finding.cpp
-  statics/catenary_shape.cpp statics/elasticity.cpp
-  DEPENDS ancat::assembly Spectra::Spectra)
-ancat_module(pantograph SOURCES pantograph/pantograph.cpp DEPENDS ancat::core)
+  statics/catenary_shape.cpp statics/elasticity.cpp statics/wire_analysis.cpp
+  DEPENDS ancat::assembly ancat::contact ancat::core ancat::linalg ancat::mesh ancat::model Spectra::Spectra)
+ancat_module(pantograph SOURCES pantograph/pantograph.cpp DEPENDS Eigen3::Eigen)
 ancat_module(contact SOURCES contact/contact_wire.cpp DEPENDS ancat::assembly)
 ancat_module(damping SOURCES damping/rayleigh.cpp damping/smoothing_spline.cpp damping/damping_profile.cpp
-  damping/spatial_damping.cpp damping/stochastic_damping.cpp DEPENDS ancat::assembly)
+  damping/spatial_damping.cpp damping/stochastic_damping.cpp damping/damping_spec.cpp
+  DEPENDS ancat::assembly ancat::core ancat::mesh ancat::model)
 ancat_module(dynamics SOURCES dynamics/generalized_alpha.cpp dynamics/event_location.cpp DEPENDS ancat::core)
 ancat_module(simulation
   SOURCES simulation/shaped_catenary.cpp simulation/linear_droppers.cpp simulation/fused_matrices.cpp
     simulation/interaction_problem.cpp
     simulation/interaction_solve.cpp simulation/interaction_run.cpp
-  DEPENDS ancat::statics ancat::pantograph ancat::contact ancat::damping ancat::dynamics fmt::fmt)
-find_package(Threads REQUIRED)
-ancat_module(campaign SOURCES campaign/sample_statistics.cpp campaign/task_pool.cpp
-  DEPENDS ancat::simulation Threads::Threads)
+  DEPENDS ancat::assembly ancat::contact ancat::core ancat::damping ancat::dynamics ancat::linalg ancat::mesh
+    ancat::model ancat::pantograph ancat::statics fmt::fmt)
 # MPI is optional (scripts/install-deps installs Open MPI); without it `ancat mc` runs on threads only.
 find_package(MPI COMPONENTS C)
 if(MPI_C_FOUND)
-  ancat_module(campaign_mpi SOURCES campaign/mpi/mpi_session.cpp DEPENDS ancat::core MPI::MPI_C)
+  ancat_module(campaign_mpi SOURCES campaign/mpi/mpi_session.cpp DEPENDS MPI::MPI_C)
   target_compile_definitions(ancat_campaign_mpi PRIVATE ANCAT_HAVE_MPI)
 else()
-  ancat_module(campaign_mpi SOURCES campaign/mpi/mpi_session.cpp DEPENDS ancat::core)
+  ancat_module(campaign_mpi SOURCES campaign/mpi/mpi_session.cpp DEPENDS)
 endif()
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLATE)
 configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)
-ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/json_output.cpp io/catenary_config.cpp
-  io/run_config.cpp io/campaign_identity.cpp io/csv_fields.cpp io/damping_data.cpp io/identify_config.cpp io/series_output.cpp io/vtk_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
-  DEPENDS ancat::simulation ancat::campaign ancat::postprocess ancat::identification tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json HDF5::HDF5)
+ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/wire_output.cpp io/json_output.cpp io/catenary_config.cpp
+  io/run_config.cpp io/run_statistics.cpp io/run_summary.cpp io/csv_fields.cpp io/damping_data.cpp io/damping_output.cpp io/identify_config.cpp io/identify_output.cpp io/series_output.cpp io/vtk_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
+  DEPENDS ancat::assembly ancat::core ancat::damping ancat::identification ancat::mesh ancat::model
+    ancat::postprocess ancat::simulation ancat::statics tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+    HDF5::HDF5)
+find_package(Threads REQUIRED)
+ancat_module(campaign
+  SOURCES campaign/sample_statistics.cpp campaign/task_pool.cpp campaign/campaign_identity.cpp
+    campaign/sample_store.cpp campaign/campaign_summary.cpp campaign/campaign.cpp
+  DEPENDS ancat::campaign_mpi ancat::core ancat::damping ancat::io ancat::model ancat::simulation ancat::statics
+    Threads::Threads)
+# The EN 50318:2002 case of `ancat validate`, built in from the example file.
+file(READ ${PROJECT_SOURCE_DIR}/examples/en50318-2002.toml EN50318_CASE)
+configure_file(validation/en50318_case.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/validation/en50318_case.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/en50318-2002.toml)
+ancat_module(validation
+  SOURCES validation/en50318_validation.cpp ${PROJECT_BINARY_DIR}/generated/ancat/validation/en50318_case.cpp
+  DEPENDS ancat::core ancat::io ancat::postprocess ancat::simulation fmt::fmt nlohmann_json::nlohmann_json)
 
+ancat_test(ancat_core_test SOURCES core/sha256_test.cpp DEPENDS ancat::core LABEL unit)
 ancat_test(ancat_linalg_test SOURCES linalg/linear_solver_test.cpp DEPENDS ancat::linalg LABEL unit)
 ancat_test(ancat_elements_test
   SOURCES elements/ancf_beam_test.cpp elements/axial_bar_test.cpp elements/point_elements_test.cpp
@@ -58,14 +73,16 @@ ancat_test(ancat_mesh_test SOURCES mesh/dof_map_test.cpp mesh/catenary_mesh_test
 ancat_test(ancat_assembly_test SOURCES assembly/system_test.cpp DEPENDS ancat::assembly LABEL unit)
 ancat_test(ancat_statics_test SOURCES statics/newton_solver_test.cpp DEPENDS ancat::statics LABEL unit)
 ancat_test(ancat_dynamics_test SOURCES dynamics/generalized_alpha_test.cpp DEPENDS ancat::dynamics LABEL unit)
-ancat_test(ancat_damping_test SOURCES damping/smoothing_spline_test.cpp DEPENDS ancat::damping LABEL unit)
-ancat_test(ancat_campaign_test SOURCES campaign/sample_statistics_test.cpp DEPENDS ancat::campaign LABEL unit)
+ancat_test(ancat_damping_test SOURCES damping/smoothing_spline_test.cpp damping/damping_spec_test.cpp
+  DEPENDS ancat::damping LABEL unit)
+ancat_test(ancat_campaign_test SOURCES campaign/sample_statistics_test.cpp campaign/campaign_identity_test.cpp
+  DEPENDS ancat::campaign LABEL unit)
+target_compile_definitions(ancat_campaign_test PRIVATE ANCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ancat_test(ancat_postprocess_test SOURCES postprocess/filters_test.cpp postprocess/statistics_test.cpp
   DEPENDS ancat::postprocess LABEL unit)
 ancat_test(ancat_identification_test
   SOURCES identification/subspace_test.cpp identification/rayleigh_fit_test.cpp
   DEPENDS ancat::identification LABEL verification)
 ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp io/catenary_config_test.cpp io/damping_data_test.cpp
-  io/campaign_identity_test.cpp
   DEPENDS ancat::io LABEL unit)
 target_compile_definitions(ancat_io_test PRIVATE ANCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -278,7 +278,7 @@ TEST(SpatialDamping, VaryingProfileRunsWithTheGeneralSolverAndItsSymmetricPartIs
     simulation::RunSpec run = short_run(120.0);
     run.distance_m = 40.0;
     run.formulation = simulation::Formulation::linearised;
-    run.damping_model = std::make_shared<damping::SpatialDamping>(
+    run.damping = std::make_shared<damping::SpatialDamping>(
         profile, std::vector<double>{0.0, 60.0, 120.0, 180.0}, symmetric);
     const simulation::RunResult r = simulation::run_interaction(shaped, run);
     ASSERT_TRUE(r.completed) << r.message;

@@ -223,15 +223,6 @@ void System::accumulate(const VectorX& q, VectorX* force, double stiffness_facto
   if (want_matrix) apply_fixed_diagonal(*matrix, 1.0);
 }
 
-void System::add_cable_forces(const VectorX& q, double factor, VectorX& force) const {
-  for (std::size_t k = 0; k < mesh_.cables.size(); ++k) {
-    const Index* dofs = &cable_dofs_[6 * k];
-    const auto f = mesh_.cables[k].element.internal_force(gather<6>(q, dofs));
-    for (int i = 0; i < 6; ++i)
-      if (!fixed_[static_cast<std::size_t>(dofs[i])]) force(dofs[i]) += factor * f(i);
-  }
-}
-
 void System::cable_tangent(const VectorX& q, SparseMatrix& matrix) const {
   matrix = pattern_;
   for (std::size_t k = 0; k < mesh_.cables.size(); ++k)

@@ -60,9 +60,6 @@ class System {
   /// Residual and tangent K = ∂f_int/∂q in one pass; `tangent` takes pattern() and is overwritten.
   void residual_and_tangent(const VectorX& q, double load_factor, VectorX& residual,
                             linalg::SparseMatrix& tangent) const;
-  /// Adds factor × (internal force of the droppers alone) at q to `force` (fixed DOFs untouched);
-  /// the nonlinear part of the linearised formulation.
-  void add_cable_forces(const VectorX& q, double factor, VectorX& force) const;
   /// Tangent of the droppers alone at q into `matrix` (overwritten, pattern(); no fixed diagonal).
   void cable_tangent(const VectorX& q, linalg::SparseMatrix& matrix) const;
   /// c_K·K(q) + c_M·M into `matrix` (overwritten, pattern()); fixed diagonal = 1.

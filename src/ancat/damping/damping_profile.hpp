@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ancat/assembly/system.hpp"
+#include "ancat/damping/rayleigh_coefficients.hpp"
 #include "ancat/damping/smoothing_spline.hpp"
 
 namespace ancat::damping {
@@ -78,9 +79,9 @@ class WireProfile {
 
 /// Profiles of the three wires.
 struct DampingProfile {
-  WireProfile contact = WireProfile::constant(0.0125, 1e-4);    ///< contact wire
-  WireProfile messenger = WireProfile::constant(0.0125, 1e-4);  ///< messenger wire
-  WireProfile stitch = WireProfile::constant(0.0125, 1e-4);     ///< stitch wires
+  WireProfile contact = WireProfile::constant(kDefaultAlpha_per_s, kDefaultBeta_s);    ///< contact wire
+  WireProfile messenger = WireProfile::constant(kDefaultAlpha_per_s, kDefaultBeta_s);  ///< messenger wire
+  WireProfile stitch = WireProfile::constant(kDefaultAlpha_per_s, kDefaultBeta_s);     ///< stitch wires
   /// Profile of `wire`.
   const WireProfile& of(Wire wire) const;
 };

@@ -1,7 +1,5 @@
 #include "ancat/damping/rayleigh.hpp"
 
-#include <numbers>
-
 namespace ancat::damping {
 
 void RayleighDamping::assemble(const assembly::System& system, const VectorX& q_static,
@@ -17,8 +15,10 @@ void RayleighDamping::assemble(const assembly::System& system, const VectorX& q_
         it.valueRef() = 0.0;
 }
 
-double RayleighDamping::damping_ratio(double frequency_hz) const {
-  return alpha_ / (4.0 * std::numbers::pi * frequency_hz) + std::numbers::pi * beta_ * frequency_hz;
+DampingProfile RayleighDamping::profile() const {
+  DampingProfile profile;
+  profile.contact = profile.messenger = profile.stitch = WireProfile::constant(alpha_, beta_);
+  return profile;
 }
 
 }  // namespace ancat::damping

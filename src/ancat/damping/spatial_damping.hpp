@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "ancat/damping/damping_profile.hpp"
-#include "ancat/damping/rayleigh.hpp"
+#include "ancat/damping/damping_model.hpp"
 
 namespace ancat::damping {
 
@@ -28,7 +28,7 @@ class SpatialDamping final : public DampingModel {
   /// α, β of mesh node `node` (its wire's profile at η of its design x).
   assembly::NodeDamping node_damping(const mesh::Mesh& mesh, Index node) const;
   /// The profile.
-  const DampingProfile& profile() const { return profile_; }
+  DampingProfile profile() const override { return profile_; }
 
  private:
   DampingProfile profile_;

@@ -55,8 +55,6 @@ class GeneralizedAlpha {
   /// advances `state` by h into `next` (state is unchanged). The factorisation is kept between
   /// calls and redone when h changes.
   StepReport step(SecondOrderProblem& problem, const State& state, double h, State& next);
-  /// Forces a refactorisation on the next step (e.g. after a contact event).
-  void invalidate() { factorized_h_ = 0.0; }
   /// The parameters.
   const AlphaParameters& parameters() const { return parameters_; }
 

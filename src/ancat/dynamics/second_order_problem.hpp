@@ -53,18 +53,15 @@ class SecondOrderProblem {
   ///   out = M·(αm·a₀ + (1−αm)·a₁) + αf·(C·v₀ + f(q₀, t₀)) + (1−αf)·(C·v₁ + f(q₁, t₁)).
   /// Returns false if the problem does not provide it (the integrator then composes
   /// residual_terms, keeping the t₀ part between iterations).
-  virtual bool step_residual(const State& s0, const State& s1, double alpha_m, double alpha_f, VectorX& out) {
-    (void)s0, (void)s1, (void)alpha_m, (void)alpha_f, (void)out;
+  virtual bool step_residual(const State& /*s0*/, const State& /*s1*/, double /*alpha_m*/, double /*alpha_f*/,
+                             VectorX& /*out*/) {
     return false;
   }
   /// True when the matrix and corrections used by the last solve() are the exact Jacobian of the
   /// residual all along the way from the point where it was last evaluated to (t, q): a
   /// piecewise-linear problem whose pieces (slack droppers, contact) did not change. The last
   /// Newton correction then solved the step equation exactly and the step is converged.
-  virtual bool correction_exact(double t, const VectorX& q) const {
-    (void)t, (void)q;
-    return false;
-  }
+  virtual bool correction_exact(double /*t*/, const VectorX& /*q*/) const { return false; }
 };
 
 }  // namespace ancat::dynamics

@@ -40,10 +40,6 @@ Candidate solve(const Eigen::MatrixXd& a, const Eigen::VectorXd& z, const Eigen:
 
 }  // namespace
 
-double rayleigh_damping_ratio(double alpha_per_s, double beta_s, double frequency_hz) {
-  return alpha_per_s / (4.0 * std::numbers::pi * frequency_hz) + std::numbers::pi * beta_s * frequency_hz;
-}
-
 RayleighFit fit_rayleigh(const std::vector<double>& frequency_hz, const std::vector<double>& damping_ratio,
                          const std::vector<double>& weights) {
   const std::size_t m = frequency_hz.size();

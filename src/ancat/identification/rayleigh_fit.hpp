@@ -11,6 +11,8 @@
 #include <optional>
 #include <vector>
 
+#include "ancat/damping/rayleigh_coefficients.hpp"
+
 namespace ancat::identification {
 
 /// A fitted α, β.
@@ -30,7 +32,7 @@ struct RayleighFit {
 RayleighFit fit_rayleigh(const std::vector<double>& frequency_hz, const std::vector<double>& damping_ratio,
                          const std::vector<double>& weights = {});
 
-/// ζ(f) = α/(4πf) + πβf of Rayleigh damping at f (Hz).
-double rayleigh_damping_ratio(double alpha_per_s, double beta_s, double frequency_hz);
+/// ζ(f) = α/(4πf) + πβf of Rayleigh damping at f (Hz): damping's one formula.
+using damping::rayleigh_damping_ratio;
 
 }  // namespace ancat::identification

@@ -22,7 +22,7 @@ std::optional<std::pair<double, double>> window_of(const ConfigSection& section)
 }
 
 /// Checks uniform sampling and fills start and rate.
-void set_timing(UpliftRecord& record, const std::vector<double>& time, const std::string& source,
+void set_timing(identification::UpliftRecord& record, const std::vector<double>& time, const std::string& source,
                 const std::vector<int>& lines, const std::string& column) {
   if (time.size() < 4)
     throw core::ConfigError(source, lines.empty() ? 0 : lines.back(), column, "fewer than 4 samples");
@@ -39,7 +39,7 @@ void set_timing(UpliftRecord& record, const std::vector<double>& time, const std
   record.sample_rate_hz = 1.0 / dt;
 }
 
-UpliftRecord read_csv_record(const std::filesystem::path& path, const std::string& time_column,
+identification::UpliftRecord read_csv_record(const std::filesystem::path& path, const std::string& time_column,
                              const std::vector<std::string>& columns) {
   std::ifstream file(path);
   if (!file) throw core::IoError("cannot read record '" + path.string() + "'");
@@ -78,7 +78,7 @@ UpliftRecord read_csv_record(const std::filesystem::path& path, const std::strin
     lines.push_back(number);
   }
   if (header.empty()) throw core::ConfigError(source, number, "header", "empty record");
-  UpliftRecord record;
+  identification::UpliftRecord record;
   set_timing(record, values[0], source, lines, time_column);
   for (std::size_t c = 0; c < columns.size(); ++c) record.channels[columns[c]] = std::move(values[c + 1]);
   return record;
@@ -108,13 +108,13 @@ std::vector<double> read_hdf5_dataset(hid_t file, const std::string& name, const
   return values;
 }
 
-UpliftRecord read_hdf5_record(const std::filesystem::path& path, const std::string& time_column,
+identification::UpliftRecord read_hdf5_record(const std::filesystem::path& path, const std::string& time_column,
                               const std::vector<std::string>& columns) {
   if (!std::filesystem::exists(path)) throw core::IoError("cannot read record '" + path.string() + "'");
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw core::IoError("cannot open HDF5 record '" + path.string() + "'");
-  UpliftRecord record;
+  identification::UpliftRecord record;
   try {
     const std::vector<double> time = read_hdf5_dataset(file, time_column, path.string());
     set_timing(record, time, path.string(), {}, time_column);
@@ -135,7 +135,7 @@ UpliftRecord read_hdf5_record(const std::filesystem::path& path, const std::stri
 
 }  // namespace
 
-IdentifySpec read_identify_spec(const ConfigDocument& document) {
+identification::IdentifySpec read_identify_spec(const ConfigDocument& document) {
   const ConfigSection section = document.root().section("identify");
   document.root().reject_unknown_keys({"identify.method",
                                        "identify.time_column",
@@ -159,7 +159,7 @@ IdentifySpec read_identify_spec(const ConfigDocument& document) {
                                        "identify.joint",
                                        "identify.channel",
                                        "identify.passage"});
-  IdentifySpec spec;
+  identification::IdentifySpec spec;
   spec.method_name = section.string("method", "era");
   if (spec.method_name == "era")
     spec.subspace.method = identification::SubspaceMethod::free_decay;
@@ -228,7 +228,7 @@ IdentifySpec read_identify_spec(const ConfigDocument& document) {
   if (channels.empty()) section.fail("channel", "at least one [[identify.channel]] is required");
   for (const ConfigSection& entry : channels) {
     entry.reject_unknown_keys({"column", "point", "wire", "eta"});
-    IdentifyChannel channel;
+    identification::IdentifyChannel channel;
     channel.column = entry.string("column", "");
     if (channel.column.empty()) entry.fail("column", "required (the column name in the records)");
     channel.point = entry.string("point", channel.column);
@@ -244,7 +244,7 @@ IdentifySpec read_identify_spec(const ConfigDocument& document) {
     if (!entry.contains("eta")) entry.fail("eta", "required (normalised position in the span, [0, 1])");
     channel.eta = entry.number("eta", 0.0);
     if (!(channel.eta >= 0.0 && channel.eta <= 1.0)) entry.fail("eta", "must be in [0, 1]");
-    for (const IdentifyChannel& other : spec.channels)
+    for (const identification::IdentifyChannel& other : spec.channels)
       if (other.point == channel.point && other.wire == channel.wire)
         entry.fail("point", "point " + channel.point + " of this wire is given twice");
     spec.channels.push_back(channel);
@@ -255,7 +255,7 @@ IdentifySpec read_identify_spec(const ConfigDocument& document) {
   for (std::size_t k = 0; k < passages.size(); ++k) {
     const ConfigSection& entry = passages[k];
     entry.reject_unknown_keys({"file", "name", "window_s"});
-    IdentifyPassage passage;
+    identification::IdentifyPassage passage;
     const std::string file = entry.string("file", "");
     if (file.empty()) entry.fail("file", "required (a CSV or HDF5 record)");
     passage.file = std::filesystem::path(file).is_relative() ? base / file : std::filesystem::path(file);
@@ -268,7 +268,7 @@ IdentifySpec read_identify_spec(const ConfigDocument& document) {
   return spec;
 }
 
-UpliftRecord read_uplift_record(const std::filesystem::path& path, const std::string& time_column,
+identification::UpliftRecord read_uplift_record(const std::filesystem::path& path, const std::string& time_column,
                                 const std::vector<std::string>& columns) {
   const std::string extension = path.extension().string();
   if (extension == ".h5" || extension == ".hdf5") return read_hdf5_record(path, time_column, columns);

@@ -25,55 +25,17 @@
 #include <string>
 #include <vector>
 
-#include "ancat/damping/damping_profile.hpp"
-#include "ancat/identification/preprocess.hpp"
-#include "ancat/identification/stabilisation.hpp"
-#include "ancat/identification/subspace.hpp"
+#include "ancat/identification/identification_study.hpp"
 #include "ancat/io/toml_config.hpp"
 
 namespace ancat::io {
 
-/// One measured channel: a measurement point.
-struct IdentifyChannel {
-  std::string column;                           ///< column (or dataset) name in the records
-  std::string point;                            ///< measurement point name
-  damping::Wire wire = damping::Wire::contact;  ///< wire of the point
-  double eta = 0.0;                             ///< normalised position in the span
-};
-
-/// One train passage: a record file.
-struct IdentifyPassage {
-  std::filesystem::path file;                         ///< record (CSV or HDF5)
-  std::string name;                                   ///< passage label in the outputs
-  std::optional<std::pair<double, double>> window_s;  ///< free-vibration window (s); none: [identify]'s
-};
-
-/// The whole identification input.
-struct IdentifySpec {
-  std::vector<IdentifyChannel> channels;          ///< points
-  std::vector<IdentifyPassage> passages;          ///< records
-  std::string time_column = "time_s";             ///< time column name
-  identification::PreprocessSettings preprocess;  ///< window, filter, decimation
-  identification::SubspaceSettings subspace;      ///< method and orders
-  identification::StabilityCriteria criteria;     ///< diagram and selection
-  bool weight_by_scatter = false;                 ///< Rayleigh fit weights 1/spread(ζ)²
-  bool joint = false;                             ///< all channels of a passage in one identification (l > 1)
-  std::string method_name = "era";                ///< as given
-};
-
 /// Reads the [identify] tables. Throws core::ConfigError naming file, line and key.
-IdentifySpec read_identify_spec(const ConfigDocument& document);
-
-/// A uniformly sampled record.
-struct UpliftRecord {
-  double start_s = 0.0;                                 ///< first time (s)
-  double sample_rate_hz = 0.0;                          ///< 1/Δt (Hz)
-  std::map<std::string, std::vector<double>> channels;  ///< column → samples
-};
+identification::IdentifySpec read_identify_spec(const ConfigDocument& document);
 
 /// Reads `columns` (and the time column) of a CSV or HDF5 record. Throws core::ConfigError
 /// "file:line: column: reason" for bad content, core::IoError if unreadable.
-UpliftRecord read_uplift_record(const std::filesystem::path& path, const std::string& time_column,
+identification::UpliftRecord read_uplift_record(const std::filesystem::path& path, const std::string& time_column,
                                 const std::vector<std::string>& columns);
 
 }  // namespace ancat::io

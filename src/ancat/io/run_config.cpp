@@ -3,8 +3,6 @@
 #include <cmath>
 
 #include "ancat/core/error.hpp"
-#include "ancat/damping/spatial_damping.hpp"
-#include "ancat/damping/stochastic_damping.hpp"
 #include "ancat/io/damping_data.hpp"
 
 namespace ancat::io {
@@ -33,12 +31,13 @@ pantograph::PantographSpec read_pantograph(const ConfigSection& section) {
 
 }  // namespace
 
-DampingSpec read_damping_spec(const ConfigDocument& document, const model::CatenarySpec& catenary) {
-  (void)catenary;
+damping::DampingSpec read_damping_spec(const ConfigDocument& document) {
   const ConfigSection damping = document.root().section("damping");
-  DampingSpec spec;
-  spec.model = damping.string("model", "constant");
-  if (spec.model != "constant" && spec.model != "spatial" && spec.model != "stochastic")
+  damping::DampingSpec spec;
+  const std::string model = damping.string("model", damping::to_string(spec.kind));
+  if (const auto kind = damping::damping_kind(model))
+    spec.kind = *kind;
+  else
     damping.fail("model", "must be \"constant\", \"spatial\" or \"stochastic\"");
   const double seed = damping.number("seed", 1.0), sample = damping.number("sample", 0.0);
   if (!(seed >= 0.0 && seed < 9.007e15 && seed == std::floor(seed)))
@@ -47,8 +46,8 @@ DampingSpec read_damping_spec(const ConfigDocument& document, const model::Caten
     damping.fail("sample", "must be an integer >= 0");
   spec.seed = static_cast<std::uint64_t>(seed);
   spec.sample = static_cast<std::uint64_t>(sample);
-  spec.alpha_per_s = damping.number("alpha_per_s", 0.0125);
-  spec.beta_s = damping.number("beta_s", 1e-4);
+  spec.alpha_per_s = damping.number("alpha_per_s", spec.alpha_per_s);
+  spec.beta_s = damping.number("beta_s", spec.beta_s);
   if (!(spec.alpha_per_s >= 0.0)) damping.fail("alpha_per_s", "must be >= 0");
   if (!(spec.beta_s >= 0.0)) damping.fail("beta_s", "must be >= 0");
   spec.symmetric_part = damping.boolean("symmetric_part", false);
@@ -67,9 +66,8 @@ DampingSpec read_damping_spec(const ConfigDocument& document, const model::Caten
     if (!(*spec.smoothing_p >= 0.0 && *spec.smoothing_p <= 1.0))
       damping.fail("smoothing_p", "must be in [0, 1]");
   }
-  if (spec.model != "constant" && !damping.contains("measurements"))
-    damping.fail("measurements",
-                 "required for model = \"" + spec.model + "\" (a CSV of measured alpha, beta)");
+  if (spec.kind != damping::DampingKind::constant && !damping.contains("measurements"))
+    damping.fail("measurements", "required for model = \"" + model + "\" (a CSV of measured alpha, beta)");
   if (damping.contains("measurements")) {  // also for ancat mc and ancat damping with model = "constant"
     std::filesystem::path file = damping.string("measurements", "");
     const std::filesystem::path base = std::filesystem::path(document.source_name()).parent_path();
@@ -80,25 +78,6 @@ DampingSpec read_damping_spec(const ConfigDocument& document, const model::Caten
     spec.measurements = read_damping_measurements(file);
   }
   return spec;
-}
-
-std::shared_ptr<const damping::DampingModel> spatial_damping_model(const DampingSpec& spec,
-                                                                   const model::CatenarySpec& catenary) {
-  std::vector<double> supports;
-  for (std::size_t i = 0; i <= catenary.spans.size(); ++i) supports.push_back(catenary.support_x(i));
-  damping::DampingProfile profile;
-  try {
-    profile = damping::fit_profile(
-        spec.model == "stochastic"
-            ? damping::sample_point_coefficients(spec.measurements, spec.seed, spec.sample, spec.distribution,
-                                                 spec.spline_weights)
-            : damping::point_means(spec.measurements, spec.spline_weights),
-        spec.smoothing_p);
-  } catch (const std::invalid_argument& error) {
-    throw core::ConfigError(spec.measurements.source, 0, "measurements", error.what());
-  }
-  return std::make_shared<damping::SpatialDamping>(std::move(profile), std::move(supports),
-                                                   spec.symmetric_part);
 }
 
 const std::set<std::string>& run_section_keys() {
@@ -200,10 +179,8 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
     section.fail("distance_m", "the leading pantograph must stay on the wire: at most " +
                                    std::to_string(wire_end - leading) + " m");
 
-  result.damping = read_damping_spec(document, catenary);
-  run.rayleigh_alpha_per_s = result.damping.alpha_per_s;
-  run.rayleigh_beta_s = result.damping.beta_s;
-  if (result.damping.model != "constant") run.damping_model = spatial_damping_model(result.damping, catenary);
+  result.damping = read_damping_spec(document);
+  run.damping = damping::make_model(result.damping, catenary);
 
   const ConfigSection analysis = document.root().section("analysis");
   const std::size_t spans = catenary.spans.size();

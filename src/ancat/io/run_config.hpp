@@ -23,9 +23,7 @@
 #include <memory>
 #include <optional>
 
-#include "ancat/damping/damping_profile.hpp"
-#include "ancat/damping/rayleigh.hpp"
-#include "ancat/damping/stochastic_damping.hpp"
+#include "ancat/damping/damping_spec.hpp"
 #include "ancat/io/toml_config.hpp"
 #include "ancat/model/catenary_spec.hpp"
 #include "ancat/simulation/interaction_run.hpp"
@@ -41,35 +39,15 @@ struct AnalysisSpec {
   int filter_order = 4;                         ///< Butterworth order (each direction)
 };
 
-/// The `[damping]` section: model "constant" (α, β), "spatial" (measurement file, smoothing p,
-/// symmetric part only) or "stochastic" (one sample of the stochastic model: seed, sample).
-struct DampingSpec {
-  std::string model = "constant";             ///< "constant" | "spatial" | "stochastic"
-  double alpha_per_s = 0.0125;                ///< constant α (1/s)
-  double beta_s = 1e-4;                       ///< constant β (s)
-  damping::DampingMeasurements measurements;  ///< spatial: the measured points
-  std::optional<double> smoothing_p;          ///< spline smoothing (default: csaps' rule)
-  bool symmetric_part = false;                ///< use (C + Cᵀ)/2
-  damping::SplineWeights spline_weights = damping::SplineWeights::stated;  ///< w_i of the spline fit
-  damping::CoefficientDistribution distribution =
-      damping::CoefficientDistribution::truncated_normal;  ///< stochastic: per-point distribution
-  std::uint64_t seed = 1;                                  ///< stochastic: campaign seed
-  std::uint64_t sample = 0;  ///< stochastic: sample index (the same sample as ancat mc's)
-};
-
 /// Reads `[damping]`; a relative measurement path is taken from the working directory, else from
 /// the configuration file's folder.
-DampingSpec read_damping_spec(const ConfigDocument& document, const model::CatenarySpec& catenary);
-
-/// The element-wise model of a "spatial" spec on `catenary`'s spans (mean per measurement point).
-std::shared_ptr<const damping::DampingModel> spatial_damping_model(const DampingSpec& spec,
-                                                                   const model::CatenarySpec& catenary);
+damping::DampingSpec read_damping_spec(const ConfigDocument& document);
 
 /// Run settings and output choices.
 struct RunCase {
   simulation::RunSpec run;   ///< the run
   AnalysisSpec analysis;     ///< statistics section and filters
-  DampingSpec damping;       ///< damping section
+  damping::DampingSpec damping;  ///< damping section (run.damping is its model)
   bool output_csv = false;   ///< also write series.csv
   double vtk_every_s = 0.0;  ///< ParaView snapshots every this many seconds (0: none)
   double vtk_scale = 20.0;   ///< displacement exaggeration in the snapshots

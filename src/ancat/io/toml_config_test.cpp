@@ -75,5 +75,18 @@ TEST(WireConfig, DefaultExampleIsValidAndRangeErrorsPointAtTheKey) {
   }
 }
 
+TEST(ConfigDocument, ValuesAreIndependentOfLayoutCommentsAndNumberForm) {
+  const ConfigDocument a = ConfigDocument::parse(
+      "# a line\n[run]\nspeed_kmh = 250\ntime_step_s = 5e-4\n[[run.pantograph]]\nmodel = \"dsa380\"\n", "a.toml");
+  const ConfigDocument b = ConfigDocument::parse(
+      "run.time_step_s = 0.0005\nrun.pantograph = [{model = 'dsa380'}]\n", "b.toml", {"run.speed_kmh=250.0"});
+  EXPECT_EQ(a.values(), b.values());
+  const std::vector<std::pair<std::string, std::string>> expected{
+      {"run.pantograph[0].model", "\"dsa380\""}, {"run.speed_kmh", "250"}, {"run.time_step_s", "0.0005"}};
+  EXPECT_EQ(a.values(), expected);
+  const ConfigDocument c = ConfigDocument::parse("[run]\nspeed_kmh = 250.5\n", "c.toml");
+  EXPECT_EQ(c.values().front().second, "250.5");
+}
+
 }  // namespace
 }  // namespace ancat::io

@@ -125,4 +125,17 @@ void VtkSeries::write_collection() const {
   core::write_file_atomically(folder_ / "run.pvd", pvd.str());
 }
 
+void VtkRecorder::observe(const dynamics::State& state, const simulation::RunResult& so_far) {
+  if (every_s_ <= 0.0 || state.t < next_snapshot_ - 1e-12) return;
+  if (!series_) {
+    series_ = std::make_unique<VtkSeries>(folder_, shaped_.system, shaped_.catenary, shaped_.shape.q, scale_);
+    for (const auto& heads : so_far.head_z_m) head_static_.push_back(heads.back());
+  }
+  std::vector<PantographSnapshot> heads;
+  for (std::size_t p = 0; p < so_far.x_m.size(); ++p)
+    heads.push_back({so_far.x_m[p].back(), so_far.head_z_m[p].back(), head_static_[p], so_far.force_N[p].back()});
+  series_->write(state.t, state.q, heads);
+  next_snapshot_ += every_s_;
+}
+
 }  // namespace ancat::io

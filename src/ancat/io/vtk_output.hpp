@@ -13,12 +13,14 @@
 /// interrupted run leaves a readable series.
 
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "ancat/assembly/system.hpp"
 #include "ancat/mesh/catenary_mesh.hpp"
+#include "ancat/simulation/interaction_run.hpp"
 
 namespace ancat::io {
 
@@ -52,6 +54,28 @@ class VtkSeries {
   std::vector<Index> nodes_;                 // nodes used, in point order
   std::vector<Index> point_of_node_;         // node → point index (−1 unused)
   std::vector<double> times_;
+};
+
+/// The snapshots of a run every `every_s` seconds of simulated time (the first at t = 0; none
+/// when every_s ≤ 0), taken by observe() as a simulation::RunObserver.
+class VtkRecorder {
+ public:
+  /// Into `folder`/vtk/ for a run on `shaped`, displacements exaggerated by `scale`.
+  VtkRecorder(std::filesystem::path folder, const simulation::ShapedCatenary& shaped, double every_s, double scale)
+      : folder_(std::move(folder)), shaped_(shaped), every_s_(every_s), scale_(scale) {}
+  /// Writes a snapshot when one is due.
+  void observe(const dynamics::State& state, const simulation::RunResult& so_far);
+  /// Snapshots written.
+  std::size_t count() const { return series_ ? series_->count() : 0; }
+
+ private:
+  std::filesystem::path folder_;
+  const simulation::ShapedCatenary& shaped_;
+  double every_s_;
+  double scale_;
+  std::unique_ptr<VtkSeries> series_;  // opened at the first snapshot
+  double next_snapshot_ = 0.0;
+  std::vector<double> head_static_;  // head heights at t = 0
 };
 
 }  // namespace ancat::io

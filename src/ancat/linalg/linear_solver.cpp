@@ -62,9 +62,9 @@ std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, MatrixSymmetry
     case SolverKind::banded_lu:
       return std::make_unique<BandedLuSolver>();
     case SolverKind::sparse_ldlt:
-      return std::make_unique<SparseLdltSolver>();
+      return std::make_unique<SparseLdltSolver>("sparse_ldlt");
     case SolverKind::sparse_lu:
-      return std::make_unique<SparseLuSolver>();
+      return std::make_unique<SparseLuSolver>("sparse_lu");
     case SolverKind::automatic:
       break;
   }

@@ -1,7 +1,11 @@
 #pragma once
 /// \file
 /// General sparse direct solvers from Eigen (fill-reducing orderings), the reference against which
-/// the banded solvers are benchmarked.
+/// the banded solvers are benchmarked: one adapter of Eigen's analyse/factorise/solve interface,
+/// instantiated for the symmetric LDLᵀ and the general LU.
+
+#include <string>
+#include <utility>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -10,38 +14,31 @@
 
 namespace ancat::linalg {
 
+/// LinearSolver over an Eigen sparse factorisation; a factorisation with a pivot diagonal D
+/// (LDLᵀ) reports a non-positive pivot as not positive definite.
+template <typename Factorization>
+class EigenSparseSolver final : public LinearSolver {
+ public:
+  /// `name`: the solver's name in outputs.
+  explicit EigenSparseSolver(std::string name) : name_(std::move(name)) {}
+  SolverStatus analyze(const SparseMatrix& matrix) override;
+  SolverStatus factorize(const SparseMatrix& matrix) override;
+  SolverStatus solve(const VectorX& rhs, VectorX& solution) const override;
+  SolverStatus status() const override { return status_; }
+  std::string name() const override { return name_; }
+
+ private:
+  Factorization factorization_;
+  std::string name_;
+  SolverStatus status_ = SolverStatus::not_analyzed;
+  bool analyzed_ = false;
+  bool factorized_ = false;
+  Index n_ = 0;
+};
+
 /// Symmetric sparse LDLᵀ (Eigen SimplicialLDLT, AMD ordering), reads the lower triangle.
-class SparseLdltSolver final : public LinearSolver {
- public:
-  SolverStatus analyze(const SparseMatrix& matrix) override;
-  SolverStatus factorize(const SparseMatrix& matrix) override;
-  SolverStatus solve(const VectorX& rhs, VectorX& solution) const override;
-  SolverStatus status() const override { return status_; }
-  std::string name() const override { return "sparse_ldlt"; }
-
- private:
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> factorization_;
-  SolverStatus status_ = SolverStatus::not_analyzed;
-  bool analyzed_ = false;
-  bool factorized_ = false;
-  Index n_ = 0;
-};
-
+using SparseLdltSolver = EigenSparseSolver<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>>;
 /// General sparse LU (Eigen SparseLU, COLAMD ordering) with partial pivoting.
-class SparseLuSolver final : public LinearSolver {
- public:
-  SolverStatus analyze(const SparseMatrix& matrix) override;
-  SolverStatus factorize(const SparseMatrix& matrix) override;
-  SolverStatus solve(const VectorX& rhs, VectorX& solution) const override;
-  SolverStatus status() const override { return status_; }
-  std::string name() const override { return "sparse_lu"; }
-
- private:
-  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> factorization_;
-  SolverStatus status_ = SolverStatus::not_analyzed;
-  bool analyzed_ = false;
-  bool factorized_ = false;
-  Index n_ = 0;
-};
+using SparseLuSolver = EigenSparseSolver<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>>;
 
 }  // namespace ancat::linalg

@@ -66,4 +66,37 @@ ContactLoss contact_loss(const std::vector<std::pair<double, bool>>& events, dou
   return loss;
 }
 
+RawForceStatistics raw_force_statistics(const std::vector<double>& t, const std::vector<double>& x,
+                                        const std::vector<double>& force, const std::vector<LocatedEvent>& events,
+                                        double x0, double x1) {
+  RawForceStatistics s;
+  double weight = 0.0, sum = 0.0, squares = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (x[i - 1] < x0 || x[i] > x1) continue;
+    const double dt = t[i] - t[i - 1];
+    const double f = 0.5 * (force[i - 1] + force[i]);
+    weight += dt;
+    sum += f * dt;
+    squares += 0.5 * (force[i - 1] * force[i - 1] + force[i] * force[i]) * dt;
+    s.max = std::max(s.max, force[i]);
+    s.min = std::min(s.min, force[i]);
+  }
+  if (weight <= 0.0) return s;
+  s.mean = sum / weight;
+  s.std = std::sqrt(std::max(0.0, squares / weight - s.mean * s.mean));
+  double lost = 0.0, since = -1.0;
+  for (const LocatedEvent& e : events) {
+    if (e.x_m < x0 || e.x_m > x1) continue;
+    if (e.separation) {
+      since = e.t_s;
+      ++s.losses;
+    } else if (since >= 0.0) {
+      lost += e.t_s - since;
+      since = -1.0;
+    }
+  }
+  s.loss_percent = 100.0 * lost / weight;
+  return s;
+}
+
 }  // namespace ancat::postprocess

@@ -40,6 +40,29 @@ struct ContactLoss {
 /// the start; a loss still open at the end runs to t1. Exact: no sampling error.
 ContactLoss contact_loss(const std::vector<std::pair<double, bool>>& events, double t0, double t1);
 
+/// Figures of the raw (unfiltered) contact force of one pantograph over a stretch of track.
+struct RawForceStatistics {
+  double mean = 0.0;          ///< time-weighted mean (N)
+  double std = 0.0;           ///< time-weighted standard deviation (N)
+  double max = -1e300;        ///< largest step value (N)
+  double min = 1e300;         ///< smallest step value (N)
+  double loss_percent = 0.0;  ///< loss time of the separations in the stretch / time in it × 100
+  int losses = 0;             ///< separations located in the stretch
+};
+
+/// A located contact event: time (s), track position (m) and whether contact was lost.
+struct LocatedEvent {
+  double t_s = 0.0;         ///< time (s)
+  double x_m = 0.0;         ///< contact position (m)
+  bool separation = false;  ///< true: separation; false: re-attachment
+};
+
+/// Raw figures over the steps whose two ends lie in [x0, x1] (trapezoidal time weights over the
+/// variable steps of a run, positions `x` per step) and the events located in it.
+RawForceStatistics raw_force_statistics(const std::vector<double>& t, const std::vector<double>& x,
+                                        const std::vector<double>& force, const std::vector<LocatedEvent>& events,
+                                        double x0, double x1);
+
 /// Mean and population standard deviation of x[begin, end).
 std::pair<double, double> mean_and_std(const std::vector<double>& x, std::size_t begin, std::size_t end);
 

@@ -97,5 +97,29 @@ TEST(En50367, FlagsCompareAgainstTheTargetCurveAndLimits) {
   EXPECT_FALSE(en50367_flags(s, 300.0).stat_min_positive);
 }
 
+TEST(RawForceStatistics, TimeWeightedOverTheStretchWithItsLosses) {
+  // Variable steps at 10 m/s; the force is 100 N but 130 N on [0.4, 0.6] s, and the stretch
+  // [2, 8] m holds the steps from 0.2 to 0.8 s.
+  const std::vector<double> t{0.0, 0.2, 0.4, 0.5, 0.6, 0.8, 1.0};
+  std::vector<double> x;
+  for (double ti : t) x.push_back(10.0 * ti);
+  const std::vector<double> f{100.0, 100.0, 100.0, 130.0, 100.0, 100.0, 100.0};
+  const std::vector<LocatedEvent> events{{0.3, 3.0, true}, {0.32, 3.2, false}, {0.9, 9.0, true}};
+  const RawForceStatistics s = raw_force_statistics(t, x, f, events, 2.0, 8.0);
+  // Steps [0.2,0.4] 100 N; [0.4,0.5] and [0.5,0.6] trapezoids 115 N; [0.6,0.8] 100 N; weight 0.6 s.
+  const double mean = (100.0 * 0.2 + 115.0 * 0.2 + 100.0 * 0.2) / 0.6;
+  const double squares = (1e4 * 0.2 + 0.5 * (1e4 + 16900.0) * 0.2 + 1e4 * 0.2) / 0.6;
+  EXPECT_NEAR(s.mean, mean, 1e-12);
+  EXPECT_NEAR(s.std, std::sqrt(squares - mean * mean), 1e-9);
+  EXPECT_EQ(s.max, 130.0);
+  EXPECT_EQ(s.min, 100.0);
+  EXPECT_EQ(s.losses, 1);  // the separation at 9 m lies outside
+  EXPECT_NEAR(s.loss_percent, 100.0 * 0.02 / 0.6, 1e-9);
+  // A stretch the run never reaches.
+  const RawForceStatistics none = raw_force_statistics(t, x, f, events, 20.0, 30.0);
+  EXPECT_EQ(none.mean, 0.0);
+  EXPECT_EQ(none.losses, 0);
+}
+
 }  // namespace
 }  // namespace ancat::postprocess

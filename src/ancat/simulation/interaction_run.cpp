@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "ancat/contact/contact_wire.hpp"
+#include "ancat/core/error.hpp"
 #include "ancat/damping/rayleigh.hpp"
 #include "ancat/dynamics/event_location.hpp"
 #include "ancat/simulation/interaction_problem.hpp"
@@ -66,11 +67,8 @@ RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
   }
 
   linalg::SparseMatrix damping;
-  if (spec.damping_model)
-    spec.damping_model->assemble(system, shaped.shape.q, damping);
-  else
-    damping::RayleighDamping(spec.rayleigh_alpha_per_s, spec.rayleigh_beta_s)
-        .assemble(system, shaped.shape.q, damping);
+  ANCAT_ASSERT(spec.damping);
+  spec.damping->assemble(system, shaped.shape.q, damping);
   InteractionProblem problem(system, wire, list, std::move(damping), speed, spec.formulation, shaped.shape.q,
                              spec.planar, q_static);
   dynamics::GeneralizedAlpha integrator(spec.integrator, spec.step);

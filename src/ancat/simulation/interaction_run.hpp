@@ -34,10 +34,9 @@ struct RunSpec {
   double distance_m = 0.0;                                                       ///< distance travelled (m)
   double time_step_s = 5e-4;                                                     ///< nominal step (s)
   dynamics::AlphaParameters integrator = dynamics::AlphaParameters::hht(-0.05);  ///< scheme
-  double rayleigh_alpha_per_s = 0.0125;                                          ///< α (1/s), EN 50318:2018
-  double rayleigh_beta_s = 1e-4;                                                 ///< β (s), EN 50318:2018
-  /// Damping model; null: constant Rayleigh with the two values above.
-  std::shared_ptr<const damping::DampingModel> damping_model;
+  /// Catenary damping (damping::make_model); default: constant Rayleigh with EN 50318:2018's α, β.
+  std::shared_ptr<const damping::DampingModel> damping =
+      std::make_shared<const damping::RayleighDamping>(damping::kDefaultAlpha_per_s, damping::kDefaultBeta_s);
   double contact_tolerance_m = 1e-6;                 ///< δ_critical for event location (m)
   dynamics::StepOptions step;                        ///< Newton settings per step
   Formulation formulation = Formulation::nonlinear;  ///< catenary model

@@ -40,8 +40,7 @@ void InteractionProblem::build_moving_pattern() {
       m, m, static_cast<Index>(moving_inner.size()), moving_outer.data(), moving_inner.data(), zeros.data());
 }
 
-bool InteractionProblem::factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) {
-  (void)t;
+bool InteractionProblem::factorize(double /*t*/, const VectorX& q, double c_K, double c_C, double c_M) {
   const bool nonlinear = formulation_ == Formulation::nonlinear;
   if (nonlinear) {
     catenary_q_ = q.head(catenary_size_);

@@ -1,47 +1,21 @@
-#include "ancat/io/campaign_identity.hpp"
+#include "ancat/campaign/campaign_identity.hpp"
 
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
-#include "ancat/core/error.hpp"
 #include "ancat/core/sha256.hpp"
 #include "ancat/io/catenary_config.hpp"
 
-namespace ancat::io {
+namespace ancat::campaign {
 namespace {
 
-// FIPS 180-4 test vectors (NIST's "SHA256ShortMsg" examples).
-TEST(Sha256, MatchesTheFipsTestVectors) {
-  EXPECT_EQ(core::sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  EXPECT_EQ(core::sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(core::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
-            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-}
-
-TEST(Sha256, OfAFileIsThatOfItsBytes) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "ancat_sha256_test.bin";
-  std::string bytes(200000, 'a');  // more than one read buffer
-  bytes[123456] = '\0';
-  std::ofstream(path, std::ios::binary) << bytes;
-  EXPECT_EQ(core::sha256_hex_of_file(path), core::sha256_hex(bytes));
-  std::filesystem::remove(path);
-  EXPECT_THROW(core::sha256_hex_of_file(path), core::IoError);
-}
-
-TEST(ConfigDocument, ValuesAreIndependentOfLayoutCommentsAndNumberForm) {
-  const ConfigDocument a = ConfigDocument::parse(
-      "# a line\n[run]\nspeed_kmh = 250\ntime_step_s = 5e-4\n[[run.pantograph]]\nmodel = \"dsa380\"\n", "a.toml");
-  const ConfigDocument b = ConfigDocument::parse(
-      "run.time_step_s = 0.0005\nrun.pantograph = [{model = 'dsa380'}]\n", "b.toml", {"run.speed_kmh=250.0"});
-  EXPECT_EQ(a.values(), b.values());
-  const std::vector<std::pair<std::string, std::string>> expected{
-      {"run.pantograph[0].model", "\"dsa380\""}, {"run.speed_kmh", "250"}, {"run.time_step_s", "0.0005"}};
-  EXPECT_EQ(a.values(), expected);
-  const ConfigDocument c = ConfigDocument::parse("[run]\nspeed_kmh = 250.5\n", "c.toml");
-  EXPECT_EQ(c.values().front().second, "250.5");
-}
+using io::CatenaryCase;
+using io::ConfigDocument;
+using io::read_catenary_case;
+using io::read_run_case;
+using io::RunCase;
 
 class CampaignIdentityTest : public ::testing::Test {
  protected:
@@ -110,4 +84,4 @@ TEST_F(CampaignIdentityTest, EveryDifferenceIsNamed) {
 }
 
 }  // namespace
-}  // namespace ancat::io
+}  // namespace ancat::campaign

@@ -1,10 +1,11 @@
-#include "ancat/io/campaign_identity.hpp"
+#include "ancat/campaign/campaign_identity.hpp"
 
 #include <set>
 
 #include "ancat/core/sha256.hpp"
+#include "ancat/io/run_summary.hpp"
 
-namespace ancat::io {
+namespace ancat::campaign {
 
 namespace {
 
@@ -36,9 +37,9 @@ std::optional<std::string> first_differing_key(const nlohmann::json& recorded, c
 
 }  // namespace
 
-nlohmann::json resolved_run_settings(const RunCase& run_case, const model::CatenarySpec& catenary) {
+nlohmann::json resolved_run_settings(const io::RunCase& run_case, const model::CatenarySpec& catenary) {
   const simulation::RunSpec& run = run_case.run;
-  const DampingSpec& damping = run_case.damping;
+  const damping::DampingSpec& damping = run_case.damping;
   nlohmann::json pantographs = nlohmann::json::array();
   for (const simulation::PantographPlacement& p : run.pantographs)
     pantographs.push_back({{"model", p.spec.name},
@@ -50,40 +51,28 @@ nlohmann::json resolved_run_settings(const RunCase& run_case, const model::Caten
                            {"static_force_N", p.spec.static_force_N},
                            {"aero_N", {p.spec.aero_a0_N, p.spec.aero_a1_N_per_kmh, p.spec.aero_a2_N_per_kmh2}},
                            {"contact_stiffness_N_per_m", p.spec.contact_stiffness_N_per_m}});
-  return {
-      {"speed_kmh", run.speed_kmh},
-      {"distance_m", run.distance_m},
-      {"time_step_s", run.time_step_s},
-      {"integrator", run.integrator.name},
-      {"alpha_m", run.integrator.alpha_m},
-      {"alpha_f", run.integrator.alpha_f},
-      {"formulation", run.formulation == simulation::Formulation::nonlinear ? "nonlinear" : "linearised"},
-      {"planar", run.planar},
-      {"contact_tolerance_m", run.contact_tolerance_m},
-      {"newton_tolerance_m", run.step.tolerance},
-      {"element_length_m", catenary.mesh.element_length_m},
-      {"contact_element_length_m", catenary.mesh.contact_element_length_m},
-      {"pantographs", pantographs},
-      {"damping_model", damping.model},
-      {"rayleigh_alpha_per_s", damping.alpha_per_s},
-      {"rayleigh_beta_s", damping.beta_s},
-      {"smoothing_p", damping.smoothing_p ? nlohmann::json(*damping.smoothing_p) : nullptr},
-      {"symmetric_part", damping.symmetric_part},
-      {"spline_weights",
-       damping.spline_weights == damping::SplineWeights::inverse_variance ? "inverse_variance" : "stated"},
-      {"distribution", damping.distribution == damping::CoefficientDistribution::lognormal ? "lognormal"
-                                                                                            : "truncated_normal"},
-      {"analysis_range_m", {run_case.analysis.start_m, run_case.analysis.end_m}},
-      {"cutoffs_Hz", run_case.analysis.cutoffs_hz},
-      {"filter_order", run_case.analysis.filter_order}};
+  nlohmann::json settings = io::run_settings(run_case, catenary);
+  settings["newton_tolerance_m"] = run.step.tolerance;
+  settings["pantographs"] = pantographs;
+  settings["smoothing_p"] = damping.smoothing_p ? nlohmann::json(*damping.smoothing_p) : nullptr;
+  settings["symmetric_part"] = damping.symmetric_part;
+  settings["spline_weights"] =
+      damping.spline_weights == damping::SplineWeights::inverse_variance ? "inverse_variance" : "stated";
+  settings["distribution"] =
+      damping.distribution == damping::CoefficientDistribution::lognormal ? "lognormal" : "truncated_normal";
+  settings["analysis_range_m"] = {run_case.analysis.start_m, run_case.analysis.end_m};
+  settings["cutoffs_Hz"] = run_case.analysis.cutoffs_hz;
+  settings["filter_order"] = run_case.analysis.filter_order;
+  return settings;
 }
 
-nlohmann::json campaign_identity(const ConfigDocument& document, const std::filesystem::path& input_file,
-                                 const RunCase& run_case, const model::CatenarySpec& catenary,
+nlohmann::json campaign_identity(const io::ConfigDocument& document, const std::filesystem::path& input_file,
+                                 const io::RunCase& run_case, const model::CatenarySpec& catenary,
                                  std::uint64_t seed) {
   nlohmann::json settings = resolved_run_settings(run_case, catenary);
   settings.erase("speed_kmh");      // the campaign's speeds
   settings.erase("damping_model");  // the campaign runs every model
+  settings.erase("damping_measurements");  // compared by content below, wherever the file is
   nlohmann::json values = nlohmann::json::object();
   for (const auto& [key, text] : document.values()) values[key] = text;
   const std::string& measurements = run_case.damping.measurements.source;
@@ -127,4 +116,4 @@ std::optional<std::string> campaign_difference(const nlohmann::json& recorded, c
   return std::nullopt;
 }
 
-}  // namespace ancat::io
+}  // namespace ancat::campaign

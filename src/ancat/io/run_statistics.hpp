@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// Filtered contact-force figures of a run in an analysis window (shared by `ancat run` and
-/// `ancat validate`).
+/// Filtered contact-force figures of a run in an analysis window (`ancat run`, `ancat validate`
+/// and every run of a campaign), as the JSON of summary.json and samples.jsonl.
 
 #include <vector>
 
@@ -9,7 +9,7 @@
 
 #include "ancat/simulation/interaction_run.hpp"
 
-namespace ancat::app {
+namespace ancat::io {
 
 /// stats["<cutoff>Hz"] (issue #5 keys, plus height_range_m: max − min of the filtered head height,
 /// i.e. of the contact point while in contact) of pantograph p over track positions [x0, x1] (the
@@ -20,4 +20,4 @@ nlohmann::json filtered_statistics(const simulation::RunResult& r, const simulat
                                    std::size_t p, double x0, double x1, std::vector<double>& used_window,
                                    const std::vector<double>& cutoffs_hz = {20.0, 200.0}, int order = 4);
 
-}  // namespace ancat::app
+}  // namespace ancat::io

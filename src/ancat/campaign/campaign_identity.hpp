@@ -17,18 +17,18 @@
 #include "ancat/io/toml_config.hpp"
 #include "ancat/model/catenary_spec.hpp"
 
-namespace ancat::io {
+namespace ancat::campaign {
 
-/// The resolved settings of a run (defaults applied): integrator, step, formulation, mesh,
-/// damping, pantographs, analysis section and filters. Plain JSON, one key per setting.
-nlohmann::json resolved_run_settings(const RunCase& run_case, const model::CatenarySpec& catenary);
+/// The resolved settings of a run (defaults applied): io::run_settings and the Newton tolerance,
+/// the pantographs, the damping's spline and distribution, the analysis section and filters.
+nlohmann::json resolved_run_settings(const io::RunCase& run_case, const model::CatenarySpec& catenary);
 
 /// The identity of a campaign on `document` (read from `input_file`) with the campaign `seed`:
 /// {"format", "input", "input_sha256", "overrides", "seed", "damping_measurements" (file and
 /// SHA-256, or null), "settings" (resolved_run_settings without the speed and the damping model,
 /// which the campaign varies), "values" (ConfigDocument::values)}.
-nlohmann::json campaign_identity(const ConfigDocument& document, const std::filesystem::path& input_file,
-                                 const RunCase& run_case, const model::CatenarySpec& catenary,
+nlohmann::json campaign_identity(const io::ConfigDocument& document, const std::filesystem::path& input_file,
+                                 const io::RunCase& run_case, const model::CatenarySpec& catenary,
                                  std::uint64_t seed);
 
 /// The first difference between a recorded identity and the call's own, as a phrase naming the
@@ -36,4 +36,4 @@ nlohmann::json campaign_identity(const ConfigDocument& document, const std::file
 /// two describe the same campaign. The input's name may differ (another working directory).
 std::optional<std::string> campaign_difference(const nlohmann::json& recorded, const nlohmann::json& now);
 
-}  // namespace ancat::io
+}  // namespace ancat::campaign

@@ -1,4 +1,4 @@
-#include "run_figures.hpp"
+#include "ancat/io/run_statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "ancat/postprocess/resample.hpp"
 #include "ancat/postprocess/statistics.hpp"
 
-namespace ancat::app {
+namespace ancat::io {
 
 nlohmann::json filtered_statistics(const simulation::RunResult& r, const simulation::RunSpec& run,
                                    std::size_t p, double x0, double x1, std::vector<double>& used_window,
@@ -65,4 +65,4 @@ nlohmann::json filtered_statistics(const simulation::RunResult& r, const simulat
   return stats;
 }
 
-}  // namespace ancat::app
+}  // namespace ancat::io

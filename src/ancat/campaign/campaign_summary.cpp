@@ -1,0 +1,79 @@
+#include "ancat/campaign/campaign_summary.hpp"
+
+#include <map>
+
+#include <fmt/format.h>
+
+#include "ancat/campaign/sample_statistics.hpp"
+#include "ancat/core/version.hpp"
+
+namespace ancat::campaign {
+
+namespace {
+
+nlohmann::json to_json(const Summary& m) {
+  return {{"count", m.count},   {"mean", m.mean},
+          {"variance", m.variance}, {"std", m.std},
+          {"min", m.min},       {"q1", m.q1},
+          {"median", m.median}, {"q3", m.q3},
+          {"max", m.max},       {"spread_low", m.spread_low},
+          {"spread_high", m.spread_high}, {"standard_error", m.standard_error}};
+}
+
+nlohmann::json speed_entry(const std::vector<nlohmann::json>& runs, double speed) {
+  nlohmann::json entry{{"constant", nullptr}, {"mean_spatial", nullptr}};
+  std::map<std::string, std::vector<double>> values;  // "p/cutoff/stat" → samples
+  int ok = 0, failed = 0;
+  nlohmann::json failures = nlohmann::json::array();
+  for (const nlohmann::json& s : runs) {
+    if (s["speed_kmh"].get<double>() != speed) continue;
+    const std::string kind = s["kind"];
+    if (kind != "stochastic") {
+      entry[kind] = s;
+      entry[kind].erase("wall_time_s");  // keep campaign.json a function of the inputs only
+      continue;
+    }
+    if (s["status"] != "ok") {
+      ++failed;
+      failures.push_back({{"index", s["index"]}, {"message", s["message"]}});
+      continue;
+    }
+    ++ok;
+    const nlohmann::json& pantographs = s["pantographs"];
+    for (std::size_t p = 0; p < pantographs.size(); ++p)
+      for (const auto& [cutoff, stats] : pantographs[p]["stats"].items()) {
+        if (cutoff == "en50367") continue;
+        for (const auto& [name, value] : stats.items())
+          if (value.is_number()) values[fmt::format("{}/{}/{}", p, cutoff, name)].push_back(value.get<double>());
+      }
+  }
+  nlohmann::json summaries = nlohmann::json::object();
+  for (const auto& [path, list] : values)
+    summaries[nlohmann::json::json_pointer("/" + path)] = to_json(summarize(list));
+  entry["stochastic"] = {
+      {"samples_ok", ok}, {"samples_failed", failed}, {"failures", failures}, {"pantographs", summaries}};
+  return entry;
+}
+
+}  // namespace
+
+nlohmann::json summarise_campaign(const std::vector<nlohmann::json>& runs, const SummaryHeader& header,
+                                  const damping::DampingSpec& damping, const nlohmann::json& identity) {
+  nlohmann::json by_speed = nlohmann::json::object();
+  for (double speed : header.speeds_kmh) by_speed[fmt::format("{:g}", speed)] = speed_entry(runs, speed);
+  return {{"ancat_version", version_string},
+          {"command", "mc"},
+          {"input", header.input},
+          {"damping_measurements", damping.measurements.source},
+          {"samples", header.samples},
+          {"seed", header.seed},
+          {"distribution",
+           damping.distribution == damping::CoefficientDistribution::lognormal ? "lognormal" : "truncated_normal"},
+          {"spline_weights",
+           damping.spline_weights == damping::SplineWeights::inverse_variance ? "inverse_variance" : "stated"},
+          {"speeds_kmh", header.speeds_kmh},
+          {"speeds", by_speed},
+          {"identity", identity}};
+}
+
+}  // namespace ancat::campaign

@@ -1,0 +1,26 @@
+#pragma once
+/// \file
+/// Output of `ancat identify` (issue #7), written atomically into a results folder:
+///   stabilisation.csv  every pole of every order and its status (the stabilisation diagram)
+///   modes.csv          the stable physical modes of each point (or joint group) and passage
+///   damping.csv        α, β per point and passage: the damping measurement format of [damping]
+///   rayleigh.csv       the fits with their 95 % intervals, residuals and windows
+///   zeta_curve.csv     ζ(f) of each fit, 0.5–200 Hz
+///   summary.json       settings, fits (failures with their reason) and the per-point moments
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ancat/identification/identification_study.hpp"
+
+namespace ancat::io {
+
+/// Writes the results of a study on `input` (its name) into `out`. Throws core::NumericalError
+/// when no point and passage has a fit (after writing the diagram and the modes).
+void write_identification(const std::filesystem::path& out, const std::string& input,
+                          const identification::IdentifySpec& spec,
+                          const std::vector<identification::GroupIdentification>& groups,
+                          const std::vector<identification::PointSummary>& points);
+
+}  // namespace ancat::io

@@ -1,0 +1,125 @@
+#include "ancat/io/run_summary.hpp"
+
+#include <algorithm>
+
+#include "ancat/core/version.hpp"
+#include "ancat/io/run_statistics.hpp"
+#include "ancat/postprocess/statistics.hpp"
+
+namespace ancat::io {
+
+namespace {
+
+/// Track positions of the supports and contact-wire droppers (for plots).
+nlohmann::json layout_of(const mesh::CatenaryMesh& catenary) {
+  std::vector<double> supports, droppers;
+  for (const auto& s : catenary.supports) supports.push_back(s.x_m);
+  for (const auto& d : catenary.droppers) droppers.push_back(d.x_m);
+  return {{"supports_x_m", supports}, {"droppers_x_m", droppers}};
+}
+
+nlohmann::json pantograph_entry(const RunCase& run_case, const simulation::RunResult& result, std::size_t p) {
+  const simulation::RunSpec& run = run_case.run;
+  const AnalysisSpec& analysis = run_case.analysis;
+  nlohmann::json events = nlohmann::json::array();
+  std::vector<postprocess::LocatedEvent> located;
+  for (const auto& e : result.events)
+    if (e.pantograph == p) {
+      events.push_back({{"t_s", e.t_s},
+                        {"x_m", e.x_m},
+                        {"type", e.separation ? "separation" : "reattachment"},
+                        {"penetration_m", e.penetration_m}});
+      located.push_back({e.t_s, e.x_m, e.separation});
+    }
+  const postprocess::RawForceStatistics raw = postprocess::raw_force_statistics(
+      result.t_s, result.x_m[p], result.force_N[p], located, analysis.start_m, analysis.end_m);
+  std::vector<double> window;
+  const nlohmann::json stats = filtered_statistics(result, run, p, analysis.start_m, analysis.end_m, window,
+                                                   analysis.cutoffs_hz, analysis.filter_order);
+  return {{"model", run.pantographs[p].spec.name},
+          {"stats", stats},
+          {"analysis_window_m", window},
+          {"contact_events", events},
+          {"start_m", run.pantographs[p].start_x_m},
+          {"uplift_force_N", run.pantographs[p].spec.uplift_force(run.speed_kmh)},
+          {"raw",
+           {{"mean_N", raw.mean},
+            {"std_N", raw.std},
+            {"max_N", raw.max},
+            {"min_N", raw.min},
+            {"contact_losses", raw.losses},
+            {"contact_loss_percent", raw.loss_percent}}}};
+}
+
+/// Maximum uplift of each steady arm in the analysis section, over the whole run.
+nlohmann::json uplift_of(const RunCase& run_case, const simulation::ShapedCatenary& shaped,
+                         const simulation::RunResult& result) {
+  nlohmann::json uplift = nlohmann::json::array();
+  for (std::size_t k = 0; k < shaped.catenary.supports.size(); ++k) {
+    const double xs = shaped.catenary.supports[k].x_m;
+    if (xs < run_case.analysis.start_m - 1e-9 || xs > run_case.analysis.end_m + 1e-9) continue;
+    const std::vector<double>& series = result.support_uplift_m[k];
+    uplift.push_back(
+        {{"support", k},
+         {"x_m", xs},
+         {"uplift_max_m", series.empty() ? 0.0 : *std::max_element(series.begin(), series.end())}});
+  }
+  return uplift;
+}
+
+}  // namespace
+
+nlohmann::json run_settings(const RunCase& run_case, const model::CatenarySpec& catenary) {
+  const simulation::RunSpec& run = run_case.run;
+  return {{"speed_kmh", run.speed_kmh},
+          {"distance_m", run.distance_m},
+          {"time_step_s", run.time_step_s},
+          {"integrator", run.integrator.name},
+          {"alpha_m", run.integrator.alpha_m},
+          {"alpha_f", run.integrator.alpha_f},
+          {"formulation", run.formulation == simulation::Formulation::nonlinear ? "nonlinear" : "linearised"},
+          {"planar", run.planar},
+          {"rayleigh_alpha_per_s", run_case.damping.alpha_per_s},
+          {"rayleigh_beta_s", run_case.damping.beta_s},
+          {"damping_model", damping::to_string(run_case.damping.kind)},
+          {"damping_measurements", run_case.damping.measurements.source},
+          {"contact_tolerance_m", run.contact_tolerance_m},
+          {"contact_element_length_m", catenary.mesh.contact_element_length_m},
+          {"element_length_m", catenary.mesh.element_length_m}};
+}
+
+nlohmann::json run_summary(const ConfigDocument& document, const CatenaryCase& input, const RunCase& run_case,
+                           const simulation::ShapedCatenary& shaped, const simulation::RunResult& result) {
+  const simulation::RunSpec& run = run_case.run;
+  const AnalysisSpec& analysis = run_case.analysis;
+  const double simulated = result.t_s.empty() ? 0.0 : result.t_s.back();
+  nlohmann::json pantographs = nlohmann::json::array();
+  for (std::size_t p = 0; p < run.pantographs.size(); ++p) pantographs.push_back(pantograph_entry(run_case, result, p));
+  return {
+      {"ancat_version", version_string},
+      {"command", "run"},
+      {"input", document.source_name()},
+      {"overrides", document.overrides()},
+      {"completed", result.completed},
+      {"message", result.message},
+      {"settings", run_settings(run_case, input.spec)},
+      {"dof", shaped.system.dof_count()},
+      {"shape_wall_time_s", shaped.wall_time_s},
+      {"wall_time_s", result.wall_time_s},
+      {"simulated_time_s", simulated},
+      {"real_time_factor", result.wall_time_s > 0.0 ? simulated / result.wall_time_s : 0.0},
+      {"steps", result.steps},
+      {"newton_iterations", result.newton_iterations},
+      {"factorizations", result.factorizations},
+      {"event_trials", result.event_trials},
+      {"contact_events", result.events.size()},
+      {"pantographs", pantographs},
+      {"analysis",
+       {{"range_m", {analysis.start_m, analysis.end_m}},
+        {"cutoffs_Hz", analysis.cutoffs_hz},
+        {"filter_order", analysis.filter_order}}},
+      {"uplift_max_m", uplift_of(run_case, shaped, result)},
+      {"layout", layout_of(shaped.catenary)}};
+}
+
+}  // namespace ancat::io

@@ -1,0 +1,60 @@
+#pragma once
+/// \file
+/// Validation against EN 50318:2002 (reference-models §1): the standard's reference catenary and
+/// pantograph, built in from examples/en50318-2002.toml, run at 250 and 300 km/h, and the 0–20 Hz
+/// contact-force figures and steady-arm uplift of the analysis section (the 5th and 6th of its 10
+/// spans) compared with the standard's acceptance ranges.
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ancat/core/types.hpp"
+
+namespace ancat::validation {
+
+/// The EN 50318:2002 reference case as TOML (examples/en50318-2002.toml).
+std::string_view en50318_2002_case();
+
+/// Central spans of the reference case, 0-based (the 5th and 6th of 10, reference-models §1.3).
+inline constexpr std::size_t kFirstSpan = 4, kLastSpan = 5;
+
+/// One quantity against its range.
+struct QuantityCheck {
+  std::string quantity;  ///< key of the statistics ("mean_N", "std_N", …, "uplift_max_mm")
+  std::string label;     ///< what the standard calls it
+  std::string tag;       ///< certainty tag of the range (reference-models.md)
+  double low = 0.0;      ///< lower end of the range
+  double high = 0.0;     ///< upper end
+  double value = 0.0;    ///< ancat's value
+  bool pass = false;     ///< value within [low, high] (1e-9 slack)
+};
+
+/// The result at one speed.
+struct SpeedValidation {
+  double speed_kmh = 0.0;           ///< train speed
+  std::vector<QuantityCheck> rows;  ///< the quantities of the standard
+  nlohmann::json statistics_20Hz;   ///< every 0–20 Hz figure of the section and the uplift (mm)
+  double wall_time_s = 0.0;         ///< run time (s)
+  Index dof = 0;                    ///< catenary DOF
+  std::string formulation;          ///< "nonlinear" or "linearised"
+  double time_step_s = 0.0;         ///< nominal step (s)
+};
+
+/// Runs the case with `overrides` (`--set` of the built-in file) at 250 and 300 km/h; `on_speed`
+/// (may be empty) is called as each speed is done. Unless run.distance_m is set, each run ends
+/// when the pantograph has left the section by one span. Throws core::NumericalError if a run fails.
+std::vector<SpeedValidation> validate_en50318_2002(const std::vector<std::string>& overrides,
+                                                   const std::function<void(const SpeedValidation&)>& on_speed = {});
+
+/// validation.json of `speeds`.
+nlohmann::json validation_report(const std::vector<SpeedValidation>& speeds, const std::string& case_name,
+                                 const std::vector<std::string>& overrides);
+
+/// True when every quantity at every speed is in range.
+bool all_pass(const std::vector<SpeedValidation>& speeds);
+
+}  // namespace ancat::validation
