@@ -3,7 +3,8 @@
 #   make run    build Release and run the main job: the Gardermoen line, two pantographs at 220 km/h (40 m)
 #   make test   build and run every test (Release), then the unit and verification tests under ASan+UBSan
 #   make bench  build Release and run the micro benchmarks (one core)
-#   make bench-runs [MODE=quick]  whole-run benchmarks of `ancat run` (wall time, real-time factor)
+#   make bench-runs [MODE=quick] [OLD=path/to/old/ancat]  whole-run benchmarks of `ancat run` (wall time,
+#               real-time factor); with OLD, each case runs with both binaries, side by side
 
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 ANCAT := build/release/apps/ancat/ancat
@@ -40,7 +41,7 @@ bench: release
 	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 taskset -c 0 build/release/bench/ancat_bench --benchmark_counters_tabular=true
 
 bench-runs: release
-	bench/run_cases.sh $(MODE)
+	bench/run_cases.sh "$(MODE)" $(OLD)
 
 clean:
 	rm -rf build results

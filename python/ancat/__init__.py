@@ -1,7 +1,8 @@
 """ancat: pantograph-catenary dynamic interaction with spatially distributed damping.
 
-The package runs the same commands as the `ancat` program, in this process (ancat._ancat), and
-returns their results as dicts and NumPy arrays. Errors are Python exceptions with the command
+Runs and campaigns call the library directly (ancat._ancat: no files unless `out=` is given, no
+console output, progress through a callback, Ctrl-C raises KeyboardInterrupt); the other functions
+run the same commands as the `ancat` program in this process. Results are dicts and NumPy arrays. Errors are Python exceptions with the command
 line's messages: ConfigError (a ValueError: bad input, naming file, line and key), IoError (an
 OSError) and NumericalError (a RuntimeError: where and why a computation failed).
 
@@ -11,13 +12,15 @@ OSError) and NumericalError (a RuntimeError: where and why a computation failed)
     force = result["pantographs"][0]["contact_force_20Hz_N"]
     profile = ancat.damping_profile(line.set("damping.model", "spatial"))
 
-Every function takes `out=` (the results folder; default a new temporary folder, kept and returned
-as result["out"]) and `quiet=` (default True: the program's console output is suppressed).
+`run` and `campaign` write files only into `out=` when it is given; the other functions take
+`out=` (the results folder; default a new temporary folder, kept and returned as result["out"])
+and `quiet=` (default True: the program's console output is suppressed).
 """
 
 import contextlib
 import csv
 import ctypes
+import io
 import json
 import os
 import tempfile
@@ -28,7 +31,7 @@ from ._ancat import ConfigError, IoError, NumericalError, version  # noqa: F401
 from . import _ancat
 
 __all__ = ["Config", "ConfigError", "IoError", "NumericalError", "version", "load_config", "shape",
-           "elasticity", "run", "damping", "damping_profile", "campaign", "identify", "cli"]
+           "elasticity", "run", "damping", "damping_profile", "campaign", "identify", "cli", "progress_bar"]
 
 _libc = ctypes.CDLL(None)
 
@@ -125,8 +128,9 @@ def _folder(out):
 
 
 def read_csv(path):
-    """A CSV file as a dict of columns (NumPy float arrays where every value is a number)."""
-    with open(path, newline="") as f:
+    """A CSV file (a path, or an open text stream) as a dict of columns (NumPy float arrays where
+    every value is a number)."""
+    with (contextlib.nullcontext(path) if hasattr(path, "read") else open(path, newline="")) as f:
         reader = csv.DictReader(line for line in f if not line.startswith("#"))
         rows = list(reader)
         names = reader.fieldnames or []
@@ -185,17 +189,35 @@ def read_series(path):
     return series
 
 
-def run(config, speed_kmh=None, out=None, quiet=True):
-    """A dynamic run: {"summary": summary.json, "series": series.h5 as arrays, "out": dir}.
+def progress_bar(label="ancat"):
+    """A progress callback: a tqdm bar when tqdm is installed, else one line on stderr that is
+    redrawn on a terminal (and written every 10 % otherwise)."""
+    try:
+        from tqdm.auto import tqdm
+        bar = tqdm(total=100, desc=label, unit="%")
 
-    result["pantographs"][k] merges the summary and the series of pantograph k (x_m,
-    contact_force_N, uniform_time_s, uniform_contact_force_N, contact_force_20Hz_N, ...).
-    """
-    config, out = _as_config(config), _folder(out)
-    extra = ["--speed", speed_kmh] if speed_kmh is not None else []
-    cli("run", config.path, "--out", out, *extra, *config.set_arguments(), quiet=quiet)
-    summary = _json(os.path.join(out, "summary.json"))
-    series = read_series(os.path.join(out, "series.h5"))
+        def update(fraction):
+            bar.update(round(100 * fraction) - bar.n)
+            if fraction >= 1.0:
+                bar.close()
+        return update
+    except ImportError:
+        import sys
+        terminal = sys.stderr.isatty()
+        last = [-1]
+
+        def update(fraction):
+            percent = int(100 * fraction)
+            if terminal:
+                sys.stderr.write(f"\r{label}: {percent:3d} %" + ("\n" if fraction >= 1.0 else ""))
+            elif percent // 10 > last[0] // 10:
+                sys.stderr.write(f"{label}: {percent} %\n")
+            last[0] = percent
+            sys.stderr.flush()
+        return update
+
+
+def _merge_pantographs(summary, series):
     pantographs = []
     for entry, data in zip(summary["pantographs"], series["pantographs"]):
         merged = dict(entry)
@@ -204,7 +226,30 @@ def run(config, speed_kmh=None, out=None, quiet=True):
             if name.startswith("uniform_contact_force_") and name.endswith("Hz_N"):
                 merged["contact_force_" + name[len("uniform_contact_force_"):]] = values
         pantographs.append(merged)
-    return {"out": out, "summary": summary, "series": series, "pantographs": pantographs}
+    return pantographs
+
+
+def run(config, speed_kmh=None, out=None, progress=None, quiet=True):
+    """A dynamic run, in memory: {"summary": summary.json's dict, "series": series.h5's arrays,
+    "pantographs": per pantograph the two merged, "out": out or None}.
+
+    result["pantographs"][k] merges the summary and the series of pantograph k (x_m,
+    contact_force_N, uniform_time_s, uniform_contact_force_N, contact_force_20Hz_N, ...). With
+    `out`, summary.json and series.h5 are written there as by `ancat run`. `progress(fraction)` is
+    called every 1 % of the distance (`progress=True`: progress_bar()); Ctrl-C raises
+    KeyboardInterrupt. `quiet` is kept for compatibility: nothing is printed.
+    """
+    del quiet
+    config = _as_config(config)
+    if out is not None:
+        os.makedirs(out, exist_ok=True)
+    if progress is True:
+        progress = progress_bar("run")
+    result = _ancat.run(config.path, config.set_strings(), float(speed_kmh or 0.0),
+                        os.fspath(out) if out is not None else "", progress)
+    summary, series = result["summary"], result["series"]
+    return {"out": os.fspath(out) if out is not None else None, "summary": summary, "series": series,
+            "pantographs": _merge_pantographs(summary, series)}
 
 
 def damping_profile(config, points=201):
@@ -225,26 +270,35 @@ def damping(config, out=None, quiet=True):
     return result
 
 
-def campaign(config, samples, seed=1, speeds=None, threads=1, out=None, resume=False, quiet=True):
-    """`ancat mc`: {"campaign": campaign.json, "samples": the runs of samples.jsonl, "out": dir}."""
-    config, out = _as_config(config), _folder(out)
-    extra = ["--samples", samples, "--seed", seed, "--threads", threads]
-    if speeds is not None:
-        extra += ["--speeds", ",".join(f"{float(s):g}" for s in speeds)]
-    if resume:
-        extra.append("--resume")
-    cli("mc", config.path, "--out", out, *extra, *config.set_arguments(), quiet=quiet)
-    with open(os.path.join(out, "samples.jsonl")) as f:
-        lines = [json.loads(line) for line in f if line.strip()]
+def campaign(config, samples, seed=1, speeds=None, threads=1, out=None, resume=False, progress=None,
+             quiet=True):
+    """`ancat mc` through the library: {"campaign": campaign.json's dict, "samples": the runs of
+    samples.jsonl, "out": dir}. The campaign's store (samples.jsonl, campaign.json) is in `out`
+    (default: a temporary folder, removed afterwards); `progress(fraction)` after each run."""
+    del quiet
+    config = _as_config(config)
+    if progress is True:
+        progress = progress_bar("campaign")
+    with contextlib.ExitStack() as stack:
+        folder = os.fspath(out) if out is not None else stack.enter_context(tempfile.TemporaryDirectory(prefix="ancat-"))
+        result = _ancat.campaign(config.path, config.set_strings(), int(samples), int(seed),
+                                 [float(s) for s in (speeds or [])], int(threads), folder, bool(resume), progress)
+        with open(os.path.join(folder, "samples.jsonl")) as f:
+            lines = [json.loads(line) for line in f if line.strip()]
     lines = [line for line in lines if "kind" in line]  # the first line records the campaign
-    return {"out": out, "campaign": _json(os.path.join(out, "campaign.json")), "samples": lines}
+    return {"out": os.fspath(out) if out is not None else None, "campaign": result["campaign"], "samples": lines}
 
 
 def identify(config, out=None, quiet=True):
-    """`ancat identify`: {"summary", "modes", "rayleigh", "stabilisation": columns, "out"}."""
-    config, out = _as_config(config), _folder(out)
-    cli("identify", config.path, "--out", out, *config.set_arguments(), quiet=quiet)
-    result = {"out": out, "summary": _json(os.path.join(out, "summary.json"))}
-    for name in ("modes", "rayleigh", "stabilisation", "damping", "zeta_curve"):
-        result[name] = read_csv(os.path.join(out, f"{name}.csv"))
+    """`ancat identify` through the library, in memory: {"summary": summary.json's dict, and
+    "modes", "rayleigh", "stabilisation", "damping", "zeta_curve": columns (NumPy arrays), "out"};
+    the files are written only into `out` when it is given."""
+    del quiet
+    config = _as_config(config)
+    if out is not None:
+        os.makedirs(out, exist_ok=True)
+    found = _ancat.identify(config.path, config.set_strings(), os.fspath(out) if out is not None else "")
+    result = {"out": os.fspath(out) if out is not None else None, "summary": found["summary"]}
+    for name, text in found["tables"].items():
+        result[name] = read_csv(io.StringIO(text))
     return result

@@ -1,5 +1,6 @@
-// ancat._ancat: the compiled part of the Python package. The command line runs in-process (the
-// same commands and messages as the executable); library errors become Python exceptions
+// ancat._ancat: the compiled part of the Python package. Runs and campaigns call the library
+// (run_binding.hpp); the other commands run the command line in-process (the same commands and
+// messages as the executable); library errors become Python exceptions
 // (ConfigError ⊂ ValueError, IoError ⊂ OSError, NumericalError ⊂ RuntimeError) carrying the
 // CLI's message; the damping profile comes back as NumPy arrays directly.
 
@@ -17,6 +18,7 @@
 #include "ancat/io/catenary_config.hpp"
 #include "ancat/io/run_config.hpp"
 #include "cli.hpp"
+#include "run_binding.hpp"
 
 namespace py = pybind11;
 
@@ -83,6 +85,7 @@ PYBIND11_MODULE(_ancat, m) {
       py::arg("args"),
       "Runs `ancat <args>` in this process; returns the exit code, raises ConfigError, IoError or "
       "NumericalError with the command line's message.");
+  ancat::python::add_run_bindings(m);
   m.def("damping_profile", &damping_profile, py::arg("file"), py::arg("overrides") = std::vector<std::string>{},
         py::arg("points") = 201,
         "alpha(eta), beta(eta) of the contact, messenger and stitch wires (1/s, s) on `points` positions of "

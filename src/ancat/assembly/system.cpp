@@ -242,7 +242,7 @@ elements::AxialBar::Vector System::cable_coordinates(Index k, const VectorX& q) 
   return gather<6>(q, cable_dofs(k));
 }
 
-double System::potential_energy(const VectorX& q, double load_factor) const {
+double System::potential_energy(const VectorX& q, double load_factor, const VectorX& extra_load) const {
   double energy = 0.0;
   for (std::size_t k = 0; k < mesh_.beams.size(); ++k)
     energy += mesh_.beams[k].element.strain_energy(gather<12>(q, &beam_dofs_[12 * k]));
@@ -268,22 +268,22 @@ double System::potential_energy(const VectorX& q, double load_factor) const {
     energy += 0.5 * spring.stiffness * stretch * stretch;
   }
   VectorX load = constant_load_ + load_factor * ramped_load_;
-  if (additional_load_.size() == load.size()) load += additional_load_;
+  if (extra_load.size() == load.size()) load += extra_load;
   for (Index i = 0; i < dof_count(); ++i)
     if (!fixed_[static_cast<std::size_t>(i)]) energy -= load(i) * q(i);
   return energy;
 }
 
-void System::residual(const VectorX& q, double load_factor, VectorX& residual) const {
+void System::residual(const VectorX& q, double load_factor, VectorX& residual, const VectorX& extra_load) const {
   internal_force(q, residual);
-  subtract_loads(load_factor, residual);
+  subtract_loads(load_factor, extra_load, residual);
 }
 
-void System::subtract_loads(double load_factor, VectorX& residual) const {
+void System::subtract_loads(double load_factor, const VectorX& extra_load, VectorX& residual) const {
   residual -= constant_load_ + load_factor * ramped_load_;
-  if (additional_load_.size() == residual.size())
+  if (extra_load.size() == residual.size())
     for (Index i = 0; i < residual.size(); ++i)
-      if (!fixed_[static_cast<std::size_t>(i)]) residual(i) -= additional_load_(i);
+      if (!fixed_[static_cast<std::size_t>(i)]) residual(i) -= extra_load(i);
 }
 
 void System::set_beam_length(Index k, double unstrained_length) {
@@ -306,10 +306,10 @@ void System::refresh_loads() {
   build_loads();
 }
 
-void System::residual_and_tangent(const VectorX& q, double load_factor, VectorX& residual,
-                                  SparseMatrix& tangent) const {
+void System::residual_and_tangent(const VectorX& q, double load_factor, VectorX& residual, SparseMatrix& tangent,
+                                  const VectorX& extra_load) const {
   accumulate(q, &residual, 1.0, 0.0, &tangent);
-  subtract_loads(load_factor, residual);
+  subtract_loads(load_factor, extra_load, residual);
 }
 
 void System::combined_matrix(const VectorX& q, double stiffness_factor, double mass_factor,

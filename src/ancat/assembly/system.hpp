@@ -53,13 +53,16 @@ class System {
   /// Internal (elastic and spring) force f_int(q) (N); zero on fixed DOFs.
   void internal_force(const VectorX& q, VectorX& force) const;
   /// Total potential energy (J): strain energy of all elements and springs minus the work of the
-  /// external loads at load factor λ (gravity and nodal loads are dead loads).
-  double potential_energy(const VectorX& q, double load_factor) const;
-  /// Residual R = f_int(q) − f_constant − λ·f_ramped (N); zero on fixed DOFs.
-  void residual(const VectorX& q, double load_factor, VectorX& residual) const;
-  /// Residual and tangent K = ∂f_int/∂q in one pass; `tangent` takes pattern() and is overwritten.
-  void residual_and_tangent(const VectorX& q, double load_factor, VectorX& residual,
-                            linalg::SparseMatrix& tangent) const;
+  /// external loads at load factor λ (gravity and nodal loads are dead loads) and of `extra_load`.
+  double potential_energy(const VectorX& q, double load_factor, const VectorX& extra_load = VectorX()) const;
+  /// Residual R = f_int(q) − f_constant − λ·f_ramped − f_extra (N); zero on fixed DOFs. `extra_load`
+  /// (N, all DOFs; empty: none) is a further dead load in full, e.g. a test force or the pantographs'
+  /// uplift while they are lifted into contact.
+  void residual(const VectorX& q, double load_factor, VectorX& residual, const VectorX& extra_load = VectorX()) const;
+  /// Residual (with `extra_load` as in residual()) and tangent K = ∂f_int/∂q in one pass; `tangent`
+  /// takes pattern() and is overwritten.
+  void residual_and_tangent(const VectorX& q, double load_factor, VectorX& residual, linalg::SparseMatrix& tangent,
+                            const VectorX& extra_load = VectorX()) const;
   /// Tangent of the droppers alone at q into `matrix` (overwritten, pattern(); no fixed diagonal).
   void cable_tangent(const VectorX& q, linalg::SparseMatrix& matrix) const;
   /// c_K·K(q) + c_M·M into `matrix` (overwritten, pattern()); fixed diagonal = 1.
@@ -82,8 +85,6 @@ class System {
   void set_ground_spring_reference(Index k, double reference);
   /// Recomputes gravity loads and the mass matrix after length changes.
   void refresh_loads();
-  /// An extra constant load vector (N) added to f_constant, e.g. a moving test force; zero to clear.
-  void set_additional_load(const VectorX& load) { additional_load_ = load; }
 
   /// Global DOFs of beam `k` (12: r_A, r'_A, r_B, r'_B).
   const Index* beam_dofs(Index k) const { return &beam_dofs_[static_cast<std::size_t>(12 * k)]; }
@@ -107,7 +108,7 @@ class System {
   void build_loads();
   void build_mass();
   void apply_fixed_diagonal(linalg::SparseMatrix& matrix, double value) const;
-  void subtract_loads(double load_factor, VectorX& residual) const;
+  void subtract_loads(double load_factor, const VectorX& extra_load, VectorX& residual) const;
 
   mesh::Mesh mesh_;
   mesh::DofMap dofs_;
@@ -121,7 +122,6 @@ class System {
   linalg::SparseMatrix pattern_;
   std::vector<double> mass_values_;  // M on pattern_, fixed rows/columns zero
   VectorX constant_load_;
-  VectorX additional_load_;
   VectorX ramped_load_;
 };
 

@@ -61,7 +61,6 @@ nlohmann::json run_task(const CampaignSpec& spec, const Task& task, const simula
       {"speed_kmh", task.speed_kmh}, {"kind", task.kind}, {"index", task.index}, {"seed", spec.seed}};
   const auto began = std::chrono::steady_clock::now();
   try {
-    simulation::ShapedCatenary local = shaped;  // a run changes the system's loads while lifting
     simulation::RunSpec run = spec.run.run;
     run.speed_kmh = task.speed_kmh;
     if (task.kind == "mean_spatial") {
@@ -75,7 +74,7 @@ nlohmann::json run_task(const CampaignSpec& spec, const Task& task, const simula
     } else {
       run.damping = references.constant;
     }
-    const simulation::RunResult result = simulation::run_interaction(local, run);
+    const simulation::RunResult result = simulation::run_interaction(shaped, run);
     if (!result.completed) throw core::NumericalError(result.message);
     const io::AnalysisSpec& analysis = spec.run.analysis;
     nlohmann::json pantographs = nlohmann::json::array();

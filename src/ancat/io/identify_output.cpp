@@ -24,8 +24,8 @@ std::string optional_number(const std::optional<double>& value) {
 }
 
 /// The diagram and the modes, group by group.
-void write_poles_and_modes(const std::filesystem::path& out, const identification::IdentifySpec& spec,
-                           const std::vector<GroupIdentification>& groups) {
+void poles_and_modes(const identification::IdentifySpec& spec, const std::vector<GroupIdentification>& groups,
+                     IdentificationFiles& files) {
   std::ostringstream diagram, modes;
   diagram << "wire,point,passage,order,f_Hz,zeta,status\n";
   modes << "wire,point,eta,passage,order,f_Hz,zeta,stable,zeta_spread,f_spread_Hz\n";
@@ -46,8 +46,8 @@ void write_poles_and_modes(const std::filesystem::path& out, const identificatio
                            m.damping_spread, m.frequency_spread)
             << '\n';
   }
-  core::write_file_atomically(out / "stabilisation.csv", diagram.str());
-  core::write_file_atomically(out / "modes.csv", modes.str());
+  files.csv.emplace_back("stabilisation.csv", diagram.str());
+  files.csv.emplace_back("modes.csv", modes.str());
 }
 
 nlohmann::json fit_entry(const IdentifyChannel& channel, const GroupIdentification& g) {
@@ -74,10 +74,11 @@ nlohmann::json fit_entry(const IdentifyChannel& channel, const GroupIdentificati
 
 }  // namespace
 
-void write_identification(const std::filesystem::path& out, const std::string& input,
-                          const identification::IdentifySpec& spec, const std::vector<GroupIdentification>& groups,
-                          const std::vector<identification::PointSummary>& points) {
-  write_poles_and_modes(out, spec, groups);
+IdentificationFiles identification_files(const std::string& input, const identification::IdentifySpec& spec,
+                                         const std::vector<GroupIdentification>& groups,
+                                         const std::vector<identification::PointSummary>& points) {
+  IdentificationFiles files;
+  poles_and_modes(spec, groups, files);
   // The damping measurement file (ancat damping / ancat mc) and the fits with their intervals:
   // every point of a group gets the group's fit (joint: one modal model, one α, β).
   std::ostringstream damping_csv, fits_csv;
@@ -106,10 +107,10 @@ void write_identification(const std::filesystem::path& out, const std::string& i
       curve_header.push_back(wire + "_" + channel->point + "_" + g.passage);
       fitted.push_back(&g.fit);
     }
-  if (fitted.empty())
-    throw core::NumericalError("no point and passage gave a Rayleigh fit (see the warnings above)");
-  core::write_file_atomically(out / "damping.csv", damping_csv.str());
-  core::write_file_atomically(out / "rayleigh.csv", fits_csv.str());
+  files.fitted = !fitted.empty();
+  if (!files.fitted) return files;
+  files.csv.emplace_back("damping.csv", damping_csv.str());
+  files.csv.emplace_back("rayleigh.csv", fits_csv.str());
   std::vector<std::vector<double>> curve;
   for (int i = 1; i <= 400; ++i) {
     const double f = 0.5 * i;
@@ -118,7 +119,7 @@ void write_identification(const std::filesystem::path& out, const std::string& i
       row.push_back(damping::rayleigh_damping_ratio(fit->alpha_per_s, fit->beta_s, f));
     curve.push_back(row);
   }
-  write_csv(out / "zeta_curve.csv", curve_header, curve);
+  files.csv.emplace_back("zeta_curve.csv", csv_text(curve_header, curve));
 
   nlohmann::json point_list = nlohmann::json::array();
   for (const identification::PointSummary& p : points)
@@ -130,8 +131,7 @@ void write_identification(const std::filesystem::path& out, const std::string& i
                           {"alpha_std_per_s", p.alpha.deviation},
                           {"beta_mean_s", p.beta.mean},
                           {"beta_std_s", p.beta.deviation}});
-  write_json(out / "summary.json",
-             {{"ancat_version", version_string},
+  files.summary = {{"ancat_version", version_string},
               {"command", "identify"},
               {"input", input},
               {"method", spec.method_name},
@@ -139,7 +139,17 @@ void write_identification(const std::filesystem::path& out, const std::string& i
               {"orders", {spec.subspace.min_order, spec.subspace.max_order, spec.subspace.order_step}},
               {"rayleigh_weights", spec.weight_by_scatter ? "scatter" : "uniform"},
               {"fits", fits},
-              {"points", point_list}});
+              {"points", point_list}};
+  return files;
+}
+
+void write_identification(const std::filesystem::path& out, const std::string& input,
+                          const identification::IdentifySpec& spec, const std::vector<GroupIdentification>& groups,
+                          const std::vector<identification::PointSummary>& points) {
+  const IdentificationFiles files = identification_files(input, spec, groups, points);
+  for (const auto& [name, text] : files.csv) core::write_file_atomically(out / name, text);
+  if (!files.fitted) throw core::NumericalError("no point and passage gave a Rayleigh fit (see the warnings above)");
+  write_json(out / "summary.json", files.summary);
 }
 
 }  // namespace ancat::io

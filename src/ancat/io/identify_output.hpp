@@ -10,11 +10,26 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "ancat/identification/identification_study.hpp"
 
 namespace ancat::io {
+
+/// The outputs of a study in memory: each CSV file's name and text, and summary.json.
+struct IdentificationFiles {
+  std::vector<std::pair<std::string, std::string>> csv;  ///< file name → text, in writing order
+  nlohmann::json summary;                                ///< summary.json
+  bool fitted = false;  ///< some point and passage has a fit (else only the diagram and modes)
+};
+
+/// The outputs of a study on `input` (its name).
+IdentificationFiles identification_files(const std::string& input, const identification::IdentifySpec& spec,
+                                         const std::vector<identification::GroupIdentification>& groups,
+                                         const std::vector<identification::PointSummary>& points);
 
 /// Writes the results of a study on `input` (its name) into `out`. Throws core::NumericalError
 /// when no point and passage has a fit (after writing the diagram and the modes).

@@ -10,8 +10,7 @@ void write_json(const std::filesystem::path& path, const nlohmann::json& value) 
   core::write_file_atomically(path, value.dump(2) + "\n");
 }
 
-void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
-               const std::vector<std::vector<double>>& rows) {
+std::string csv_text(const std::vector<std::string>& header, const std::vector<std::vector<double>>& rows) {
   std::ostringstream out;
   out.precision(10);
   for (std::size_t i = 0; i < header.size(); ++i) out << (i ? "," : "") << header[i];
@@ -20,7 +19,12 @@ void write_csv(const std::filesystem::path& path, const std::vector<std::string>
     for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
     out << '\n';
   }
-  core::write_file_atomically(path, out.str());
+  return out.str();
+}
+
+void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
+               const std::vector<std::vector<double>>& rows) {
+  core::write_file_atomically(path, csv_text(header, rows));
 }
 
 }  // namespace ancat::io

@@ -1,6 +1,8 @@
 #include "ancat/io/series_output.hpp"
 
 #include <cmath>
+#include <map>
+#include <memory>
 #include <sstream>
 
 #include <hdf5.h>
@@ -31,37 +33,70 @@ class Handle {
   herr_t (*close_)(hid_t);
 };
 
-void write_dataset(hid_t parent, const std::string& name, const std::vector<double>& values,
-                   const std::filesystem::path& path) {
-  const hsize_t size[1] = {values.size()};
-  Handle space(H5Screate_simple(1, size, nullptr), H5Sclose);
-  Handle set(
-      H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-      H5Dclose);
+void write_array(hid_t parent, const SeriesArray& array, const std::filesystem::path& path) {
+  const hsize_t size[2] = {array.matrix ? array.rows : array.values.size(), array.columns};
+  Handle space(H5Screate_simple(array.matrix ? 2 : 1, size, nullptr), H5Sclose);
+  Handle set(H5Dcreate2(parent, array.name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                        H5P_DEFAULT),
+             H5Dclose);
   if (set.get() < 0 ||
-      H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-    throw core::IoError("cannot write dataset " + name + " to " + path.string());
+      H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, array.values.data()) < 0)
+    throw core::IoError("cannot write dataset " + array.name + " to " + path.string());
 }
 
-void write_matrix(hid_t parent, const std::string& name, const std::vector<std::vector<double>>& rows,
-                  const std::filesystem::path& path) {
-  const hsize_t columns = rows.empty() ? 0 : rows.front().size();
-  std::vector<double> flat;
-  flat.reserve(rows.size() * columns);
-  for (const auto& row : rows) flat.insert(flat.end(), row.begin(), row.end());
-  const hsize_t size[2] = {rows.size(), columns};
-  Handle space(H5Screate_simple(2, size, nullptr), H5Sclose);
-  Handle set(
-      H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-      H5Dclose);
-  if (set.get() < 0 || H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()) < 0)
-    throw core::IoError("cannot write dataset " + name + " to " + path.string());
+SeriesArray matrix(std::string group, std::string name, const std::vector<std::vector<double>>& rows) {
+  SeriesArray array{std::move(group), std::move(name), {}, true, rows.size(), rows.empty() ? 0 : rows.front().size()};
+  for (const auto& row : rows) array.values.insert(array.values.end(), row.begin(), row.end());
+  return array;
 }
 
 }  // namespace
 
+std::vector<SeriesArray> run_series(const simulation::RunResult& result, double uniform_step_s,
+                                    const std::vector<double>& cutoffs_hz, int filter_order) {
+  std::vector<SeriesArray> arrays;
+  arrays.push_back({"", "time_s", result.t_s});
+  for (std::size_t p = 0; p < result.force_N.size(); ++p) {
+    const std::string group = "pantograph_" + std::to_string(p);
+    arrays.push_back({group, "x_m", result.x_m[p]});
+    arrays.push_back({group, "contact_force_N", result.force_N[p]});
+    arrays.push_back({group, "head_z_m", result.head_z_m[p]});
+    arrays.push_back(matrix(group, "displacement_m", result.pantograph_displacement_m[p]));
+    const auto [grid, force] = postprocess::resample_uniform(result.t_s, result.force_N[p], uniform_step_s);
+    arrays.push_back({group, "uniform_time_s", grid});
+    arrays.push_back({group, "uniform_contact_force_N", force});
+    for (double cutoff : cutoffs_hz) {
+      if (!(cutoff < 0.45 / uniform_step_s) || force.size() < 8) continue;
+      std::ostringstream filtered;
+      filtered << "uniform_contact_force_" << cutoff << "Hz_N";
+      arrays.push_back({group, filtered.str(),
+                        postprocess::lowpass_zero_phase(force, 1.0 / uniform_step_s, cutoff, filter_order)});
+    }
+  }
+  arrays.push_back(matrix("", "support_uplift_m", result.support_uplift_m));
+  arrays.push_back({"", "uplift_points_x_m", result.uplift_points_x_m});
+  arrays.push_back(matrix("", "point_uplift_m", result.point_uplift_m));
+  arrays.push_back(
+      {"", "slack_droppers", std::vector<double>(result.slack_droppers.begin(), result.slack_droppers.end())});
+  std::vector<double> which, t, x, separation, penetration;
+  for (const auto& e : result.events) {
+    which.push_back(static_cast<double>(e.pantograph));
+    t.push_back(e.t_s);
+    x.push_back(e.x_m);
+    separation.push_back(e.separation ? 1.0 : 0.0);
+    penetration.push_back(e.penetration_m);
+  }
+  arrays.push_back({"events", "pantograph", which});
+  arrays.push_back({"events", "t_s", t});
+  arrays.push_back({"events", "x_m", x});
+  arrays.push_back({"events", "separation", separation});
+  arrays.push_back({"events", "penetration_m", penetration});
+  return arrays;
+}
+
 void write_series_hdf5(const std::filesystem::path& path, const simulation::RunResult& result,
                        double uniform_step_s, const std::vector<double>& cutoffs_hz, int filter_order) {
+  const std::vector<SeriesArray> arrays = run_series(result, uniform_step_s, cutoffs_hz, filter_order);
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   std::filesystem::path temporary = path;
@@ -69,44 +104,18 @@ void write_series_hdf5(const std::filesystem::path& path, const simulation::RunR
   {
     Handle file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
     if (file.get() < 0) throw core::IoError("cannot create " + temporary.string());
-    write_dataset(file.get(), "time_s", result.t_s, path);
-    for (std::size_t p = 0; p < result.force_N.size(); ++p) {
-      const std::string name = "pantograph_" + std::to_string(p);
-      Handle group(H5Gcreate2(file.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-      write_dataset(group.get(), "x_m", result.x_m[p], path);
-      write_dataset(group.get(), "contact_force_N", result.force_N[p], path);
-      write_dataset(group.get(), "head_z_m", result.head_z_m[p], path);
-      write_matrix(group.get(), "displacement_m", result.pantograph_displacement_m[p], path);
-      const auto [grid, force] = postprocess::resample_uniform(result.t_s, result.force_N[p], uniform_step_s);
-      write_dataset(group.get(), "uniform_time_s", grid, path);
-      write_dataset(group.get(), "uniform_contact_force_N", force, path);
-      for (double cutoff : cutoffs_hz) {
-        if (!(cutoff < 0.45 / uniform_step_s) || force.size() < 8) continue;
-        std::ostringstream filtered;
-        filtered << "uniform_contact_force_" << cutoff << "Hz_N";
-        write_dataset(group.get(), filtered.str(),
-                      postprocess::lowpass_zero_phase(force, 1.0 / uniform_step_s, cutoff, filter_order), path);
+    std::map<std::string, std::unique_ptr<Handle>> groups;  // created in file order
+    for (const SeriesArray& array : arrays) {
+      hid_t parent = file.get();
+      if (!array.group.empty()) {
+        auto& group = groups[array.group];
+        if (!group)
+          group = std::make_unique<Handle>(
+              H5Gcreate2(file.get(), array.group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+        parent = group->get();
       }
+      write_array(parent, array, path);
     }
-    write_matrix(file.get(), "support_uplift_m", result.support_uplift_m, path);
-    write_dataset(file.get(), "uplift_points_x_m", result.uplift_points_x_m, path);
-    write_matrix(file.get(), "point_uplift_m", result.point_uplift_m, path);
-    write_dataset(file.get(), "slack_droppers",
-                  std::vector<double>(result.slack_droppers.begin(), result.slack_droppers.end()), path);
-    Handle events(H5Gcreate2(file.get(), "events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-    std::vector<double> which, t, x, separation, penetration;
-    for (const auto& e : result.events) {
-      which.push_back(static_cast<double>(e.pantograph));
-      t.push_back(e.t_s);
-      x.push_back(e.x_m);
-      separation.push_back(e.separation ? 1.0 : 0.0);
-      penetration.push_back(e.penetration_m);
-    }
-    write_dataset(events.get(), "pantograph", which, path);
-    write_dataset(events.get(), "t_s", t, path);
-    write_dataset(events.get(), "x_m", x, path);
-    write_dataset(events.get(), "separation", separation, path);
-    write_dataset(events.get(), "penetration_m", penetration, path);
   }
   std::filesystem::rename(temporary, path, ec);
   if (ec) throw core::IoError("cannot rename into " + path.string());

@@ -13,11 +13,27 @@
 ///   /events/pantograph, t_s, x_m, separation (1 lost, 0 regained), penetration_m
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "ancat/simulation/interaction_run.hpp"
 
 namespace ancat::io {
+
+/// One named array of a run's series, as series.h5 holds it: in `group` ("" for the root,
+/// "pantograph_<k>" or "events"), a vector or a matrix of `rows` × `columns` (row-major).
+struct SeriesArray {
+  std::string group;           ///< "" | "pantograph_<k>" | "events"
+  std::string name;            ///< dataset name
+  std::vector<double> values;  ///< the numbers
+  bool matrix = false;         ///< a matrix (2-D dataset), else a vector
+  std::size_t rows = 0;        ///< matrix: rows
+  std::size_t columns = 0;     ///< matrix: columns
+};
+
+/// Every array of series.h5 in file order (see the layout above).
+std::vector<SeriesArray> run_series(const simulation::RunResult& result, double uniform_step_s,
+                                    const std::vector<double>& cutoffs_hz = {}, int filter_order = 4);
 
 /// Writes series.h5 (atomically: a temporary file renamed into place). Throws core::IoError.
 /// With `cutoffs_hz`, each pantograph group also holds uniform_contact_force_<c>Hz_N, the uniform

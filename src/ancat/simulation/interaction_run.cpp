@@ -17,27 +17,25 @@ namespace ancat::simulation {
 namespace {
 
 /// Static equilibrium of the catenary under the pantographs' uplift forces at their start points.
-VectorX preload(assembly::System& system, const contact::ContactWire& wire,
+VectorX preload(const assembly::System& system, const contact::ContactWire& wire,
                 const std::vector<PantographOnTrack>& list, const VectorX& q_shape, std::string& failure) {
   VectorX load = VectorX::Zero(system.dof_count());
   for (const PantographOnTrack& p : list) {
     const contact::WirePoint point = wire.locate(p.start_x_m);
     for (std::size_t i = 0; i < 4; ++i) load(point.z_dofs[i]) += p.uplift_force_N * point.shape[i];
   }
-  system.set_additional_load(load);
-  const statics::StaticResult solved = statics::solve_static(system, q_shape);
-  system.set_additional_load(VectorX());
+  const statics::StaticResult solved = statics::solve_static(system, q_shape, {}, load);
   if (!solved.converged) failure = "static lift of the pantographs failed: " + solved.message;
   return solved.q;
 }
 
 }  // namespace
 
-RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
+RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
                           const std::function<void(double)>& progress, const RunObserver& observe) {
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
-  assembly::System& system = shaped.system;
+  const assembly::System& system = shaped.system;
   const contact::ContactWire wire(system, shaped.catenary.contact_nodes, shaped.catenary.contact_beams);
   const double speed = spec.speed_kmh / 3.6;
 

@@ -82,10 +82,10 @@ struct RunResult {
 /// pantographs') and the result so far (its last entries belong to this state).
 using RunObserver = std::function<void(const dynamics::State&, const RunResult&)>;
 
-/// Runs the interaction on a shape-found catenary (its system is used and left unloaded).
+/// Runs the interaction on a shape-found catenary (read only: runs may share it across threads).
 /// `progress` (may be empty) is called with the fraction done, `observe` (may be empty) after
 /// every accepted step.
-RunResult run_interaction(ShapedCatenary& shaped, const RunSpec& spec,
+RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
                           const std::function<void(double)>& progress = {}, const RunObserver& observe = {});
 
 }  // namespace ancat::simulation

@@ -7,7 +7,7 @@
 
 namespace ancat::statics {
 
-ElasticityResult elasticity_curve(assembly::System& system, const mesh::CatenaryMesh& catenary,
+ElasticityResult elasticity_curve(const assembly::System& system, const mesh::CatenaryMesh& catenary,
                                   const VectorX& q0, double x_start, double x_end,
                                   const ElasticityOptions& options) {
   ElasticityResult result;
@@ -21,19 +21,16 @@ ElasticityResult elasticity_curve(assembly::System& system, const mesh::Catenary
     load.setZero();
     // Consistent nodal load of a point force: Sᵀ(ξ)·F·e_z on the z components of r_A, r'_A, r_B, r'_B.
     for (std::size_t k = 0; k < 4; ++k) load(point.z_dofs[k]) = point.shape[k] * options.force_N;
-    system.set_additional_load(load);
-    const StaticResult solved = solve_static(system, q, options.newton);
+    const StaticResult solved = solve_static(system, q, options.newton, load);
     if (!solved.converged) {
       result.message = "elasticity: static solve failed with the force at x = " + std::to_string(x) +
                        " m: " + solved.message;
-      system.set_additional_load(VectorX());
       return result;
     }
     q = solved.q;
     const double uplift = wire.height(point, q) - wire.height(point, q0);
     result.points.push_back({x, uplift, 1e3 * uplift / options.force_N});
   }
-  system.set_additional_load(VectorX());
   double sum = 0.0;
   result.max_mm_per_N = -1e300;
   result.min_mm_per_N = 1e300;

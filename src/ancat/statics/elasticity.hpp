@@ -38,7 +38,7 @@ struct ElasticityResult {
 };
 
 /// Sweeps the force over [x_start, x_end] (m) of the contact wire.
-ElasticityResult elasticity_curve(assembly::System& system, const mesh::CatenaryMesh& catenary,
+ElasticityResult elasticity_curve(const assembly::System& system, const mesh::CatenaryMesh& catenary,
                                   const VectorX& q0, double x_start, double x_end,
                                   const ElasticityOptions& options = {});
 

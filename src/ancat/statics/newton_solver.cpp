@@ -52,12 +52,13 @@ class TangentSolver {
 /// the full step is kept when |g(1)| ≤ 0.8·|g(0)|, else the root of g in (0, 1) is bracketed by
 /// the Illinois method. Unlike a search on ‖R‖, it is not misled by stiff axial DOFs.
 double line_search(const assembly::System& system, const VectorX& q, const VectorX& step,
-                   const VectorX& residual, double load_factor, VectorX& trial, VectorX& trial_residual) {
+                   const VectorX& residual, double load_factor, const VectorX& extra_load, VectorX& trial,
+                   VectorX& trial_residual) {
   const double g0 = step.dot(residual);
   if (!(g0 < 0.0)) return 1.0;  // not a descent direction (indefinite tangent): plain Newton
   auto g = [&](double s) {
     trial = q + s * step;
-    system.residual(trial, load_factor, trial_residual);
+    system.residual(trial, load_factor, trial_residual, extra_load);
     const double value = step.dot(trial_residual);
     return std::isfinite(value) ? value : std::numeric_limits<double>::max();
   };
@@ -96,8 +97,8 @@ double largest_diagonal(const linalg::SparseMatrix& tangent) {
 
 }  // namespace
 
-StaticResult solve_static(const assembly::System& system, const VectorX& q_start,
-                          const NewtonOptions& options) {
+StaticResult solve_static(const assembly::System& system, const VectorX& q_start, const NewtonOptions& options,
+                          const VectorX& extra_load) {
   StaticResult result;
   result.q = q_start;
   const double reference =
@@ -109,7 +110,7 @@ StaticResult solve_static(const assembly::System& system, const VectorX& q_start
   VectorX residual, trial_residual, step, trial;
   // Round-off floor of the residual: about 100 ε·max|K_ii|·max(‖q‖∞, 1 m), which exceeds a
   // load-relative tolerance when the loads are small against EA (e.g. a cantilever tip load).
-  system.residual_and_tangent(result.q, 0.0, residual, tangent);
+  system.residual_and_tangent(result.q, 0.0, residual, tangent, extra_load);
   result.tolerance =
       std::max(result.tolerance, 1e-14 * largest_diagonal(tangent) * std::max(1.0, infinity_norm(result.q)));
 
@@ -121,7 +122,7 @@ StaticResult solve_static(const assembly::System& system, const VectorX& q_start
     VectorX q = result.q;
     bool converged = false;
     std::string failure;
-    system.residual_and_tangent(q, target, residual, tangent);
+    system.residual_and_tangent(q, target, residual, tangent, extra_load);
     double norm = infinity_norm(residual);
     converged = norm <= result.tolerance;
     for (int iteration = 1; !converged && iteration <= options.max_iterations; ++iteration) {
@@ -132,9 +133,10 @@ StaticResult solve_static(const assembly::System& system, const VectorX& q_start
       }
       solver.solve(-residual, step);
       const double length =
-          options.line_search ? line_search(system, q, step, residual, target, trial, trial_residual) : 1.0;
+          options.line_search ? line_search(system, q, step, residual, target, extra_load, trial, trial_residual)
+                              : 1.0;
       q += length * step;
-      system.residual_and_tangent(q, target, residual, tangent);
+      system.residual_and_tangent(q, target, residual, tangent, extra_load);
       norm = infinity_norm(residual);
       ++result.iterations;
       result.history.push_back({target, iteration, norm, length});

@@ -47,6 +47,6 @@ struct StaticResult {
 
 /// Solves the static equilibrium of `system` starting from `q_start`.
 StaticResult solve_static(const assembly::System& system, const VectorX& q_start,
-                          const NewtonOptions& options = {});
+                          const NewtonOptions& options = {}, const VectorX& extra_load = VectorX());
 
 }  // namespace ancat::statics
