@@ -6,7 +6,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
 set(ANCAT_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/ancat)
-pybind11_add_module(ancat_python_extension MODULE src/ancat_module.cpp src/run_binding.cpp)
+pybind11_add_module(ancat_python_extension MODULE src/ancat_module.cpp src/run_binding.cpp src/static_binding.cpp)
 set_target_properties(ancat_python_extension PROPERTIES OUTPUT_NAME _ancat LIBRARY_OUTPUT_DIRECTORY ${ANCAT_PYTHON_PACKAGE})
 target_link_libraries(ancat_python_extension PRIVATE ancat_cli ancat::io ancat::campaign ancat::damping)
 

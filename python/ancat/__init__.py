@@ -1,8 +1,9 @@
 """ancat: pantograph-catenary dynamic interaction with spatially distributed damping.
 
-Runs and campaigns call the library directly (ancat._ancat: no files unless `out=` is given, no
-console output, progress through a callback, Ctrl-C raises KeyboardInterrupt); the other functions
-run the same commands as the `ancat` program in this process. Results are dicts and NumPy arrays. Errors are Python exceptions with the command
+Every function calls the library directly (ancat._ancat): results are dicts and NumPy arrays built
+in memory, files are written only into `out=` when it is given, nothing is printed; runs report
+progress through a callback and stop on Ctrl-C with KeyboardInterrupt. `cli(...)` runs the command
+line itself, printing as the program does. Errors are Python exceptions with the command
 line's messages: ConfigError (a ValueError: bad input, naming file, line and key), IoError (an
 OSError) and NumericalError (a RuntimeError: where and why a computation failed).
 
@@ -12,14 +13,11 @@ OSError) and NumericalError (a RuntimeError: where and why a computation failed)
     force = result["pantographs"][0]["contact_force_20Hz_N"]
     profile = ancat.damping_profile(line.set("damping.model", "spatial"))
 
-`run` and `campaign` write files only into `out=` when it is given; the other functions take
-`out=` (the results folder; default a new temporary folder, kept and returned as result["out"])
-and `quiet=` (default True: the program's console output is suppressed).
+`quiet=` is still accepted and has no effect.
 """
 
 import contextlib
 import csv
-import ctypes
 import io
 import json
 import os
@@ -32,9 +30,6 @@ from . import _ancat
 
 __all__ = ["Config", "ConfigError", "IoError", "NumericalError", "version", "load_config", "shape",
            "elasticity", "run", "damping", "damping_profile", "campaign", "identify", "cli", "progress_bar"]
-
-_libc = ctypes.CDLL(None)
-
 
 def _toml(value):
     """A Python value in TOML syntax, for --set key=value."""
@@ -51,31 +46,10 @@ def _toml(value):
     raise TypeError(f"cannot write {type(value).__name__} as a TOML value")
 
 
-@contextlib.contextmanager
-def _silenced(quiet):
-    """Sends the C++ side's stdout to /dev/null while quiet."""
-    if not quiet:
-        yield
-        return
-    import sys
-    sys.stdout.flush()
-    _libc.fflush(None)
-    saved = os.dup(1)
-    null = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(null, 1)
-    try:
-        yield
-    finally:
-        _libc.fflush(None)
-        os.dup2(saved, 1)
-        os.close(saved)
-        os.close(null)
-
-
-def cli(*args, quiet=False):
-    """Runs `ancat <args>` in this process and returns its exit code (errors raise)."""
-    with _silenced(quiet):
-        return _ancat.cli([os.fspath(a) if isinstance(a, os.PathLike) else str(a) for a in args])
+def cli(*args):
+    """Runs `ancat <args>` in this process, printing as the program does; returns its exit code
+    (errors raise)."""
+    return _ancat.cli([os.fspath(a) if isinstance(a, os.PathLike) else str(a) for a in args])
 
 
 class Config:
@@ -114,17 +88,12 @@ class Config:
 def load_config(path, overrides=None):
     """Reads and validates a catenary configuration (raises ConfigError naming file, line and key)."""
     config = Config(path, overrides)
-    with _silenced(True):
-        _ancat.cli(["config", "--check", config.path] + config.set_arguments())
+    _ancat.check(config.path, config.set_strings())
     return config
 
 
 def _as_config(config):
     return config if isinstance(config, Config) else Config(config)
-
-
-def _folder(out):
-    return os.fspath(out) if out is not None else tempfile.mkdtemp(prefix="ancat-")
 
 
 def read_csv(path):
@@ -149,28 +118,36 @@ def _json(path):
         return json.load(f)
 
 
+def _out(out):
+    """The results folder as a string ("" for none), created when given."""
+    if out is None:
+        return ""
+    os.makedirs(out, exist_ok=True)
+    return os.fspath(out)
+
+
+def _tables(found):
+    return {name: read_csv(io.StringIO(text)) for name, text in found.items()}
+
+
 def shape(config, out=None, quiet=True):
-    """Shape finding: {"summary": shape.json, "droppers": columns, "geometry": columns, "out": dir}."""
-    config, out = _as_config(config), _folder(out)
-    cli("shape", config.path, "--out", out, *config.set_arguments(), quiet=quiet)
-    return {"out": out, "summary": _json(os.path.join(out, "shape.json")),
-            "droppers": read_csv(os.path.join(out, "droppers.csv")),
-            "geometry": read_csv(os.path.join(out, "geometry.csv"))}
+    """Shape finding, in memory: {"summary": shape.json's dict, "droppers", "geometry": columns,
+    "out"}; the files only into `out` when given."""
+    del quiet
+    config = _as_config(config)
+    found = _ancat.shape(config.path, config.set_strings(), _out(out))
+    return {"out": _out(out) or None, "summary": found["summary"], **_tables(found["tables"])}
 
 
 def elasticity(config, span=None, force_N=None, step_m=None, out=None, quiet=True):
-    """Static elasticity of a span: {"summary", "curve" (x_m, uplift_m, elasticity_mm_per_N), "out"}."""
-    config, out = _as_config(config), _folder(out)
-    extra = []
-    if span is not None:
-        extra += ["--span", span]
-    if force_N is not None:
-        extra += ["--force", force_N]
-    if step_m is not None:
-        extra += ["--step", step_m]
-    cli("elasticity", config.path, "--out", out, *extra, *config.set_arguments(), quiet=quiet)
-    return {"out": out, "summary": _json(os.path.join(out, "elasticity.json")),
-            "curve": read_csv(os.path.join(out, "elasticity.csv"))}
+    """Static elasticity of a span, in memory: {"summary", "curve" (x_m, uplift_m,
+    elasticity_mm_per_N), "out"}; the files only into `out` when given."""
+    del quiet
+    config = _as_config(config)
+    found = _ancat.elasticity(config.path, config.set_strings(), -1 if span is None else int(span),
+                              200.0 if force_N is None else float(force_N), 0.5 if step_m is None else float(step_m),
+                              _out(out))
+    return {"out": _out(out) or None, "summary": found["summary"], "curve": _tables(found["tables"])["elasticity"]}
 
 
 def read_series(path):
@@ -259,15 +236,11 @@ def damping_profile(config, points=201):
 
 
 def damping(config, out=None, quiet=True):
-    """`ancat damping`: {"profile", "elements", "ratio", "points" (if measured): columns, "out"}."""
-    config, out = _as_config(config), _folder(out)
-    cli("damping", config.path, "--out", out, *config.set_arguments(), quiet=quiet)
-    result = {"out": out}
-    for name in ("profile", "elements", "ratio", "points"):
-        path = os.path.join(out, f"damping_{name}.csv")
-        if os.path.exists(path):
-            result[name] = read_csv(path)
-    return result
+    """`ancat damping`, in memory: {"profile", "elements", "ratio", "points" (if measured): columns,
+    "out"}; the files only into `out` when given."""
+    del quiet
+    config = _as_config(config)
+    return {"out": _out(out) or None, **_tables(_ancat.damping_tables(config.path, config.set_strings(), _out(out)))}
 
 
 def campaign(config, samples, seed=1, speeds=None, threads=1, out=None, resume=False, progress=None,

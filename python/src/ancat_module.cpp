@@ -19,6 +19,7 @@
 #include "ancat/io/run_config.hpp"
 #include "cli.hpp"
 #include "run_binding.hpp"
+#include "static_binding.hpp"
 
 namespace py = pybind11;
 
@@ -86,6 +87,7 @@ PYBIND11_MODULE(_ancat, m) {
       "Runs `ancat <args>` in this process; returns the exit code, raises ConfigError, IoError or "
       "NumericalError with the command line's message.");
   ancat::python::add_run_bindings(m);
+  ancat::python::add_static_bindings(m);
   m.def("damping_profile", &damping_profile, py::arg("file"), py::arg("overrides") = std::vector<std::string>{},
         py::arg("points") = 201,
         "alpha(eta), beta(eta) of the contact, messenger and stitch wires (1/s, s) on `points` positions of "

@@ -87,3 +87,21 @@ def test_identification_in_memory_gives_the_command_lines_tables(tmp_path):
         for column in theirs:
             assert np.array_equal(result[name][column], theirs[column], equal_nan=theirs[column].dtype.kind == "f")
     assert result["summary"]["points"] == json.load(open(tmp_path / "cli" / "summary.json"))["points"]
+
+
+@pytest.mark.parametrize("study", ["shape", "elasticity", "damping"])
+def test_static_studies_in_memory_give_the_command_lines_tables(short_line, tmp_path, study):
+    config = short_line.copy({"damping.model": "spatial", "damping.measurements": MEASUREMENTS})
+    before = temporary_folders()
+    mine = {"shape": lambda: ancat.shape(config), "elasticity": lambda: ancat.elasticity(config, step_m=5.0),
+            "damping": lambda: ancat.damping(config)}[study]()
+    assert mine["out"] is None and temporary_folders() == before
+    extra = ["--step", "5"] if study == "elasticity" else []
+    done = executable(study, config.path, "--out", tmp_path, *extra, *config.set_arguments())
+    assert done.returncode == 0, done.stderr
+    files = {"shape": {"droppers": "droppers.csv", "geometry": "geometry.csv"},
+             "elasticity": {"curve": "elasticity.csv"},
+             "damping": {k: f"damping_{k}.csv" for k in ("profile", "elements", "ratio", "points")}}[study]
+    for key, name in files.items():
+        theirs = ancat.read_csv(tmp_path / name)
+        assert all(np.array_equal(mine[key][c], theirs[c]) for c in theirs), name

@@ -9,8 +9,10 @@
 
 namespace ancat::io {
 
-void write_damping_tables(const std::filesystem::path& out, const damping::DampingSpec& spec,
-                          const model::CatenarySpec& catenary_spec, const damping::DampingProfile& profile) {
+std::vector<std::pair<std::string, std::string>> damping_tables(const damping::DampingSpec& spec,
+                                                                const model::CatenarySpec& catenary_spec,
+                                                                const damping::DampingProfile& profile) {
+  std::vector<std::pair<std::string, std::string>> tables;
   const bool measured = spec.kind != damping::DampingKind::constant;
   std::vector<double> supports;
   for (std::size_t i = 0; i <= catenary_spec.spans.size(); ++i) supports.push_back(catenary_spec.support_x(i));
@@ -34,7 +36,7 @@ void write_damping_tables(const std::filesystem::path& out, const damping::Dampi
     }
     rows.push_back(row);
   }
-  write_csv(out / "damping_profile.csv", header, rows);
+  tables.emplace_back("damping_profile.csv", csv_text(header, rows));
 
   const mesh::CatenaryMesh catenary = mesh::discretize_catenary(catenary_spec);
   std::ostringstream elements;
@@ -49,7 +51,7 @@ void write_damping_tables(const std::filesystem::path& out, const damping::Dampi
              << catenary.mesh.nodes[static_cast<std::size_t>(nodes[1])].position.x() << ',' << a.alpha << ','
              << a.beta << ',' << b.alpha << ',' << b.beta << '\n';
   }
-  core::write_file_atomically(out / "damping_elements.csv", elements.str());
+  tables.emplace_back("damping_elements.csv", elements.str());
 
   // ζ(f) of each measurement point's mean α, β (or of the constant values).
   std::vector<std::string> ratio_header{"f_Hz"};
@@ -72,7 +74,7 @@ void write_damping_tables(const std::filesystem::path& out, const damping::Dampi
              << a.mean << ',' << a.deviation << ',' << b.mean << ',' << b.deviation << ',' << weights[i].first
              << ',' << weights[i].second << '\n';
     }
-    core::write_file_atomically(out / "damping_points.csv", points.str());
+    tables.emplace_back("damping_points.csv", points.str());
   } else {
     ratio_header.push_back("constant");
     coefficients.emplace_back(spec.alpha_per_s, spec.beta_s);
@@ -84,8 +86,14 @@ void write_damping_tables(const std::filesystem::path& out, const damping::Dampi
     for (const auto& [alpha, beta] : coefficients) row.push_back(damping::rayleigh_damping_ratio(alpha, beta, f));
     ratios.push_back(row);
   }
-  write_csv(out / "damping_ratio.csv", ratio_header, ratios);
+  tables.emplace_back("damping_ratio.csv", csv_text(ratio_header, ratios));
+  return tables;
+}
 
+void write_damping_tables(const std::filesystem::path& out, const damping::DampingSpec& spec,
+                          const model::CatenarySpec& catenary_spec, const damping::DampingProfile& profile) {
+  for (const auto& [name, text] : damping_tables(spec, catenary_spec, profile))
+    core::write_file_atomically(out / name, text);
 }
 
 }  // namespace ancat::io

@@ -8,11 +8,20 @@
 ///   damping_ratio.csv     ζ(f), 0.5–200 Hz, of each point's mean α, β (or of the constant values)
 
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "ancat/damping/damping_spec.hpp"
 #include "ancat/model/catenary_spec.hpp"
 
 namespace ancat::io {
+
+/// The tables of the damping `spec` on `catenary_spec`, whose model applies `profile`: file name and
+/// text, in the order above.
+std::vector<std::pair<std::string, std::string>> damping_tables(const damping::DampingSpec& spec,
+                                                                const model::CatenarySpec& catenary_spec,
+                                                                const damping::DampingProfile& profile);
 
 /// Writes the tables of the damping `spec` on `catenary_spec`, whose model applies `profile`.
 void write_damping_tables(const std::filesystem::path& out, const damping::DampingSpec& spec,
