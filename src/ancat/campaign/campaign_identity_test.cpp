@@ -1,6 +1,8 @@
 #include "ancat/campaign/campaign_identity.hpp"
 
 #include <fstream>
+
+#include <unistd.h>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -21,7 +23,11 @@ class CampaignIdentityTest : public ::testing::Test {
  protected:
   nlohmann::json identity_of(const std::string& text, const std::vector<std::string>& overrides,
                              std::uint64_t seed = 1) {
-    const std::filesystem::path path = std::filesystem::temp_directory_path() / "ancat_identity_test.toml";
+    // One file per test and process: ctest runs the tests of this fixture in parallel.
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() /
+        ("ancat_identity_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+         std::to_string(::getpid()) + ".toml");
     std::ofstream(path) << text;
     const ConfigDocument document = ConfigDocument::load(path, overrides);
     const CatenaryCase input = read_catenary_case(document);

@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -19,7 +22,8 @@ TEST(Sha256, MatchesTheFipsTestVectors) {
 }
 
 TEST(Sha256, OfAFileIsThatOfItsBytes) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "ancat_sha256_test.bin";
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("ancat_sha256_test_" + std::to_string(::getpid()) + ".bin");
   std::string bytes(200000, 'a');  // more than one read buffer
   bytes[123456] = '\0';
   std::ofstream(path, std::ios::binary) << bytes;

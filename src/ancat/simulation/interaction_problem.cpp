@@ -4,6 +4,16 @@
 
 namespace ancat::simulation {
 
+namespace {
+
+std::vector<pantograph::PantographSpec> specs_of(const std::vector<PantographOnTrack>& pantographs) {
+  std::vector<pantograph::PantographSpec> specs;
+  for (const PantographOnTrack& p : pantographs) specs.push_back(p.spec);
+  return specs;
+}
+
+}  // namespace
+
 InteractionProblem::InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
                                        std::vector<PantographOnTrack> pantographs,
                                        linalg::SparseMatrix damping, double speed, Formulation formulation,
@@ -11,25 +21,17 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
     : system_(system),
       wire_(wire),
       pantographs_(std::move(pantographs)),
+      blocks_(specs_of(pantographs_), system.dof_count()),
       damping_(std::move(damping)),
       speed_(speed),
       formulation_(formulation),
       q_static_(q_static) {
   catenary_size_ = system.dof_count();
-  size_ = catenary_size_;
+  size_ = catenary_size_ + blocks_.unknowns();
   system.mass_matrix(mass_);
   if (damping_.nonZeros() != mass_.nonZeros())
     throw std::invalid_argument(
         "InteractionProblem: the damping matrix must be assembled on the system's pattern");
-  for (const PantographOnTrack& p : pantographs_) {
-    offsets_.push_back(size_);
-    size_ += p.spec.size();
-    panto_mass_.push_back(p.spec.mass_matrix());
-    panto_stiffness_.push_back(p.spec.stiffness_matrix());
-    panto_damping_.push_back(p.spec.damping_matrix());
-  }
-  panto_lu_.resize(pantographs_.size());
-  head_columns_.resize(pantographs_.size());
   contact_point_.resize(pantographs_.size());
   in_contact_.assign(pantographs_.size(), 0);
   const std::vector<char>& fixed = system.fixed_mask();
@@ -87,7 +89,7 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
 }
 
 double InteractionProblem::head_height(std::size_t p, const VectorX& q) const {
-  return pantographs_[p].reference_z_m + q(offsets_[p]);
+  return pantographs_[p].reference_z_m + q(blocks_.offset(p));
 }
 
 double InteractionProblem::penetration(std::size_t p, double t, const VectorX& q) const {
@@ -116,9 +118,9 @@ void InteractionProblem::force(double t, const VectorX& q, VectorX& f) {
 void InteractionProblem::add_pantograph_and_contact_forces(double t, const VectorX& q, double factor,
                                                            VectorX& f) {
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
-    const Index offset = offsets_[p];
-    const int n = pantographs_[p].spec.size();
-    f.segment(offset, n) += factor * (panto_stiffness_[p] * q.segment(offset, n));
+    const Index offset = blocks_.offset(p);
+    const int n = blocks_.size(p);
+    blocks_.add_spring_force(p, q, factor, f);
     double uplift = pantographs_[p].uplift_force_N;
     const double lowered_m = contact_x(p, t) - pantographs_[p].lower_at_m;
     if (lowered_m > 0.0) uplift *= 1.0 - 2.0 * std::min(1.0, lowered_m / (speed_ * kLoweringTime_s));
@@ -153,12 +155,7 @@ void InteractionProblem::residual_terms(double t, const VectorX& q, const Vector
     out.head(catenary_size_) = c_f * catenary_f_;
     fused_.multiply_add(blend_a_, blend_v_, blend_q_, out);
   }
-  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
-    const int n = pantographs_[p].spec.size();
-    const Index offset = offsets_[p];
-    out.segment(offset, n) +=
-        c_a * (panto_mass_[p] * a.segment(offset, n)) + c_v * (panto_damping_[p] * v.segment(offset, n));
-  }
+  blocks_.add_inertia(a, v, c_a, c_v, out);
   add_pantograph_and_contact_forces(t, q, c_f, out);
   constrain(out);
 }
@@ -173,12 +170,7 @@ bool InteractionProblem::step_residual(const dynamics::State& s0, const dynamics
   out.setZero(size_);
   out.head(catenary_size_) = static_residual_;
   fused_.multiply_add(blend_a_, blend_v_, blend_q_, out);
-  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
-    const int n = pantographs_[p].spec.size();
-    const Index offset = offsets_[p];
-    out.segment(offset, n) +=
-        panto_mass_[p] * blend_a_.segment(offset, n) + panto_damping_[p] * blend_v_.segment(offset, n);
-  }
+  blocks_.add_inertia(blend_a_, blend_v_, out);
   if (alpha_f != 0.0) {  // the t₀ pieces first: the t₁ ones set the state the solve uses
     std::vector<char> slack_at_start;
     droppers_->add_slack_corrections(s0.q, alpha_f, out, slack_at_start);
@@ -202,19 +194,13 @@ bool InteractionProblem::correction_exact(double t, const VectorX& q) const {
 void InteractionProblem::mass_times(const VectorX& x, VectorX& out) const {
   out.resize(size_);
   out.head(catenary_size_) = mass_ * x.head(catenary_size_);
-  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
-    const int n = pantographs_[p].spec.size();
-    out.segment(offsets_[p], n) = panto_mass_[p] * x.segment(offsets_[p], n);
-  }
+  blocks_.mass_times(x, out);
 }
 
 void InteractionProblem::damping_times(const VectorX& x, VectorX& out) const {
   out.resize(size_);
   out.head(catenary_size_) = damping_ * x.head(catenary_size_);
-  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
-    const int n = pantographs_[p].spec.size();
-    out.segment(offsets_[p], n) = panto_damping_[p] * x.segment(offsets_[p], n);
-  }
+  blocks_.damping_times(x, out);
 }
 
 void InteractionProblem::constrain(VectorX& x) const {

@@ -22,6 +22,7 @@
 #include "ancat/pantograph/pantograph.hpp"
 #include "ancat/simulation/fused_matrices.hpp"
 #include "ancat/simulation/linear_droppers.hpp"
+#include "ancat/simulation/pantograph_blocks.hpp"
 
 namespace ancat::simulation {
 
@@ -81,7 +82,7 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   /// Head height (m) of pantograph p.
   double head_height(std::size_t p, const VectorX& q) const;
   /// First unknown of pantograph p.
-  Index pantograph_offset(std::size_t p) const { return offsets_[p]; }
+  Index pantograph_offset(std::size_t p) const { return blocks_.offset(p); }
   /// Number of catenary unknowns.
   Index catenary_size() const { return catenary_size_; }
   /// Number of catenary unknowns the solver works on (neither fixed nor held).
@@ -97,7 +98,6 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
     std::vector<std::pair<const linalg::WindowedVector*, double>> z;  // z = Σ c·column
   };
   void add_pantograph_and_contact_forces(double t, const VectorX& q, double factor, VectorX& f);
-  void add_pantograph_inertia(const VectorX& a, const VectorX& v, VectorX& out) const;
   void solve_blocks(const VectorX& r, VectorX& dx) const;
   void build_moving_pattern();
   const linalg::WindowedVector& dof_column(Index dof) const;
@@ -107,28 +107,25 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   const assembly::System& system_;
   const contact::ContactWire& wire_;
   std::vector<PantographOnTrack> pantographs_;
+  PantographBlocks blocks_;  // the pantographs' dense blocks (unknowns after the catenary's)
   linalg::SparseMatrix damping_;
   linalg::SparseMatrix mass_;
   linalg::SparseMatrix matrix_;
   FusedMatrices fused_;  // M, C (and K_lin) for the residual pass
   std::unique_ptr<linalg::LinearSolver> solver_;
   bool analyzed_ = false;
-  std::vector<Eigen::MatrixXd> panto_mass_, panto_stiffness_, panto_damping_;
-  std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> panto_lu_;
-  std::vector<Index> offsets_;
   // State of the pieces at the last residual evaluation (they select the rank-one changes).
   std::vector<contact::WirePoint> contact_point_;
   std::vector<char> in_contact_;
   std::vector<char> slack_;
   double stiffness_factor_ = 1.0;
-  // Columns A₀⁻¹·e_j and A₀⁻¹·b_d of the current factorisation, and the pantograph blocks' A_p⁻¹·e_head.
+  // Columns A₀⁻¹·e_j and A₀⁻¹·b_d of the current factorisation.
   struct CachedColumn {
     linalg::WindowedVector column;
     long used = 0;
   };
   mutable std::unordered_map<Index, CachedColumn> dof_columns_;
   mutable std::vector<std::unique_ptr<linalg::WindowedVector>> dropper_columns_;
-  std::vector<linalg::WindowedVector> head_columns_;
   mutable long solves_ = 0;
   double speed_;
   Formulation formulation_;

@@ -63,12 +63,7 @@ bool InteractionProblem::factorize(double /*t*/, const VectorX& q, double c_K, d
     analyzed_ = true;
   }
   if (solver_->factorize(moving_matrix_) != linalg::SolverStatus::success) return false;
-  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
-    panto_lu_[p].compute(c_K * panto_stiffness_[p] + c_C * panto_damping_[p] + c_M * panto_mass_[p]);
-    const int n = pantographs_[p].spec.size();
-    head_columns_[p].begin = offsets_[p];
-    head_columns_[p].values = panto_lu_[p].solve(Eigen::VectorXd::Unit(n, 0));
-  }
+  blocks_.factorize(c_K, c_C, c_M);
   dof_columns_.clear();
   for (auto& column : dropper_columns_) column.reset();
   stiffness_factor_ = c_K;
@@ -82,10 +77,7 @@ void InteractionProblem::solve_blocks(const VectorX& r, VectorX& dx) const {
   solver_->solve(moving_rhs_, moving_solution_);
   dx.setZero(size_);
   for (Index i = 0; i < m; ++i) dx(moving_[static_cast<std::size_t>(i)]) = moving_solution_(i);
-  for (std::size_t p = 0; p < pantographs_.size(); ++p) {
-    const int n = pantographs_[p].spec.size();
-    dx.segment(offsets_[p], n) = panto_lu_[p].solve(r.segment(offsets_[p], n));
-  }
+  blocks_.solve(r, dx);
 }
 
 const linalg::WindowedVector& InteractionProblem::dof_column(Index dof) const {
@@ -136,8 +128,8 @@ std::vector<InteractionProblem::RankOne> InteractionProblem::active_changes() co
       change.u.emplace_back(point.z_dofs[i], point.shape[i]);
       change.z.emplace_back(&dof_column(point.z_dofs[i]), point.shape[i]);
     }
-    change.u.emplace_back(offsets_[p], -1.0);
-    change.z.emplace_back(&head_columns_[p], -1.0);
+    change.u.emplace_back(blocks_.offset(p), -1.0);
+    change.z.emplace_back(&blocks_.head_column(p), -1.0);
     changes.push_back(std::move(change));
   }
   for (std::size_t d = 0; d < slack_.size(); ++d) {
