@@ -17,7 +17,7 @@ ancat_module(model SOURCES model/wire_spec.cpp model/catenary_spec.cpp DEPENDS)
 ancat_module(elements SOURCES elements/ancf_beam.cpp elements/axial_bar.cpp DEPENDS ancat::core)
 ancat_module(mesh SOURCES mesh/dof_map.cpp mesh/wire_mesh.cpp mesh/catenary_mesh.cpp
   DEPENDS ancat::core ancat::elements ancat::model)
-ancat_module(assembly SOURCES assembly/system.cpp DEPENDS ancat::core ancat::linalg ancat::mesh)
+ancat_module(assembly SOURCES assembly/element_sets.cpp assembly/system.cpp DEPENDS ancat::core ancat::linalg ancat::mesh)
 ancat_module(statics SOURCES statics/newton_solver.cpp statics/modal_analysis.cpp statics/shape_finding.cpp
   statics/catenary_shape.cpp statics/elasticity.cpp statics/wire_analysis.cpp
   DEPENDS ancat::assembly ancat::contact ancat::core ancat::linalg ancat::mesh ancat::model Spectra::Spectra)

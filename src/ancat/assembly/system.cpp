@@ -1,58 +1,21 @@
 #include "ancat/assembly/system.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 #include "ancat/core/error.hpp"
 
 namespace ancat::assembly {
 
-namespace {
-
 using linalg::SparseMatrix;
-
-template <int N>
-Eigen::Matrix<double, N, 1> gather(const VectorX& q, const Index* dofs) {
-  Eigen::Matrix<double, N, 1> e;
-  for (int i = 0; i < N; ++i) e(i) = q(dofs[i]);
-  return e;
-}
-
-template <int N>
-void scatter_vector(const Eigen::Matrix<double, N, 1>& f, const Index* dofs, double factor, VectorX& out) {
-  for (int i = 0; i < N; ++i) out(dofs[i]) += factor * f(i);
-}
-
-template <int N>
-void scatter_matrix(const Eigen::Matrix<double, N, N>& k, const int* map, double factor, double* values) {
-  for (int c = 0; c < N; ++c)
-    for (int r = 0; r < N; ++r) {
-      const int position = map[c * N + r];
-      if (position >= 0) values[position] += factor * k(r, c);
-    }
-}
-
-/// values += D·k with the row scaling D = diag(row_factor).
-template <int N>
-void scatter_scaled_rows(const Eigen::Matrix<double, N, N>& k, const int* map, const double* row_factor,
-                         double* values) {
-  for (int c = 0; c < N; ++c)
-    for (int r = 0; r < N; ++r) {
-      const int position = map[c * N + r];
-      if (position >= 0) values[position] += row_factor[r] * k(r, c);
-    }
-}
-
-void append_node_dofs(const mesh::DofMap& dofs, Index node, int count, std::vector<Index>& out) {
-  for (int component = 0; component < count; ++component) out.push_back(dofs.dof(node, component));
-}
-
-}  // namespace
 
 System::System(mesh::Mesh mesh, mesh::DofMap dofs)
     : mesh_(std::move(mesh)), dofs_(std::move(dofs)), fixed_(static_cast<std::size_t>(dofs_.dof_count()), 0) {
   for (const mesh::DofRef& ref : mesh_.fixed) fixed_[static_cast<std::size_t>(dofs_.dof(ref))] = 1;
-  build_dof_lists();
+  sets_ = make_element_sets(mesh_, dofs_);
+  beams_ = &set(ElementKind::beam);
+  cables_ = &set(ElementKind::cable);
   build_pattern();
   build_mass();
   build_loads();
@@ -65,22 +28,10 @@ std::vector<Index> System::free_dofs() const {
   return free;
 }
 
-void System::build_dof_lists() {
-  for (const auto& beam : mesh_.beams)
-    for (const Index node : beam.nodes) {
-      ANCAT_ASSERT(mesh_.nodes[static_cast<std::size_t>(node)].kind == mesh::NodeKind::ancf);
-      append_node_dofs(dofs_, node, 6, beam_dofs_);
-    }
-  for (const auto& cable : mesh_.cables)
-    for (const Index node : cable.nodes) append_node_dofs(dofs_, node, 3, cable_dofs_);
-  for (const auto& truss : mesh_.trusses)
-    for (const Index node : truss.nodes) append_node_dofs(dofs_, node, 3, truss_dofs_);
-  for (const auto& mass : mesh_.masses) append_node_dofs(dofs_, mass.nodes[0], 3, mass_dofs_);
-  for (const auto& spring : mesh_.ground_springs) ground_spring_dofs_.push_back(dofs_.dof(spring.dof));
-  for (const auto& spring : mesh_.coupled_springs) {
-    coupled_spring_dofs_.push_back(dofs_.dof(spring.first));
-    coupled_spring_dofs_.push_back(dofs_.dof(spring.second));
-  }
+const ElementSet& System::set(ElementKind kind) const {
+  for (const auto& set : sets_)
+    if (set->kind() == kind) return *set;
+  throw std::logic_error("System: no element set of this kind");
 }
 
 void System::build_pattern() {
@@ -96,12 +47,7 @@ void System::build_pattern() {
             entries.emplace_back(static_cast<int>(row), static_cast<int>(col), 0.0);
         }
   };
-  add_blocks(beam_dofs_, 12);
-  add_blocks(cable_dofs_, 6);
-  add_blocks(truss_dofs_, 6);
-  add_blocks(mass_dofs_, 3);
-  add_blocks(ground_spring_dofs_, 1);
-  add_blocks(coupled_spring_dofs_, 2);
+  for (const auto& set : sets_) add_blocks(set->dofs(), set->local_size());
   for (Index i = 0; i < n; ++i) entries.emplace_back(static_cast<int>(i), static_cast<int>(i), 0.0);
   pattern_.resize(n, n);
   pattern_.setFromTriplets(entries.begin(), entries.end());
@@ -116,21 +62,17 @@ void System::build_pattern() {
     ANCAT_ASSERT(found != end && *found == row);
     return static_cast<int>(found - pattern_.innerIndexPtr());
   };
-  auto build_map = [&](const std::vector<Index>& list, int size, std::vector<int>& map) {
-    map.clear();
+  auto build_map = [&](const std::vector<Index>& list, int size) {
+    std::vector<int> map;
     map.reserve(list.size() * static_cast<std::size_t>(size));
     for (std::size_t start = 0; start < list.size(); start += static_cast<std::size_t>(size))
       for (int c = 0; c < size; ++c)
         for (int r = 0; r < size; ++r)
           map.push_back(position_of(list[start + static_cast<std::size_t>(r)],
                                     list[start + static_cast<std::size_t>(c)]));
+    return map;
   };
-  build_map(beam_dofs_, 12, beam_map_);
-  build_map(cable_dofs_, 6, cable_map_);
-  build_map(truss_dofs_, 6, truss_map_);
-  build_map(mass_dofs_, 3, mass_map_);
-  build_map(ground_spring_dofs_, 1, ground_spring_map_);
-  build_map(coupled_spring_dofs_, 2, coupled_spring_map_);
+  for (const auto& set : sets_) set->set_scatter_map(build_map(set->dofs(), set->local_size()));
   diagonal_position_.resize(static_cast<std::size_t>(n));
   for (Index i = 0; i < n; ++i) {
     const int* begin = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[i];
@@ -143,15 +85,7 @@ void System::build_pattern() {
 void System::build_loads() {
   constant_load_ = VectorX::Zero(dof_count());
   ramped_load_ = VectorX::Zero(dof_count());
-  const Vec3 g = mesh_.gravity;
-  for (std::size_t k = 0; k < mesh_.beams.size(); ++k)
-    scatter_vector<12>(mesh_.beams[k].element.gravity_force(g), &beam_dofs_[12 * k], 1.0, ramped_load_);
-  for (std::size_t k = 0; k < mesh_.cables.size(); ++k)
-    scatter_vector<6>(mesh_.cables[k].element.gravity_force(g), &cable_dofs_[6 * k], 1.0, ramped_load_);
-  for (std::size_t k = 0; k < mesh_.trusses.size(); ++k)
-    scatter_vector<6>(mesh_.trusses[k].element.gravity_force(g), &truss_dofs_[6 * k], 1.0, ramped_load_);
-  for (std::size_t k = 0; k < mesh_.masses.size(); ++k)
-    scatter_vector<3>(mesh_.masses[k].element.gravity_force(g), &mass_dofs_[3 * k], 1.0, ramped_load_);
+  for (const auto& set : sets_) set->add_gravity(mesh_, mesh_.gravity, ramped_load_);
   for (const mesh::NodalLoad& load : mesh_.loads)
     (load.ramped ? ramped_load_ : constant_load_)(dofs_.dof(load.dof)) += load.force;
   for (Index i = 0; i < dof_count(); ++i)
@@ -169,54 +103,18 @@ void System::accumulate(const VectorX& q, VectorX* force, double stiffness_facto
     std::fill(values, values + matrix->nonZeros(), 0.0);
   }
   if (force) force->setZero(dof_count());
-  for (std::size_t k = 0; k < mesh_.beams.size(); ++k) {
-    const Index* dofs = &beam_dofs_[12 * k];
-    const int* map = &beam_map_[144 * k];
-    const auto& beam = mesh_.beams[k].element;
-    const auto e = gather<12>(q, dofs);
-    if (want_stiffness) {
-      elements::AncfBeam::Vector f;
-      elements::AncfBeam::Matrix stiffness;
-      beam.internal_force_and_tangent(e, f, stiffness);
-      scatter_matrix<12>(stiffness, map, stiffness_factor, values);
-      if (force) scatter_vector<12>(f, dofs, 1.0, *force);
-    } else if (force) {
-      scatter_vector<12>(beam.internal_force(e), dofs, 1.0, *force);
-    }
-  }
-  auto bars = [&](const auto& placed, const std::vector<Index>& dof_list, const std::vector<int>& map_list) {
-    for (std::size_t k = 0; k < placed.size(); ++k) {
-      const Index* dofs = &dof_list[6 * k];
-      const int* map = &map_list[36 * k];
-      const auto& bar = placed[k].element;
-      const auto e = gather<6>(q, dofs);
-      if (force) scatter_vector<6>(bar.internal_force(e), dofs, 1.0, *force);
-      if (want_stiffness) scatter_matrix<6>(bar.tangent(e), map, stiffness_factor, values);
-    }
-  };
-  bars(mesh_.cables, cable_dofs_, cable_map_);
-  bars(mesh_.trusses, truss_dofs_, truss_map_);
-  if (want_matrix && mass_factor != 0.0)
+  // c_M·M joins after the sets with mass and before the massless ones (the springs): every entry
+  // is summed in the same order whatever the list of sets.
+  bool mass_added = !want_matrix || mass_factor == 0.0;
+  const auto add_mass = [&] {
     for (std::size_t k = 0; k < mass_values_.size(); ++k) values[k] += mass_factor * mass_values_[k];
-  for (std::size_t k = 0; k < mesh_.ground_springs.size(); ++k) {
-    const auto& spring = mesh_.ground_springs[k].spring;
-    const Index dof = ground_spring_dofs_[k];
-    if (force) (*force)(dof) += spring.internal_force(q(dof));
-    const int position = ground_spring_map_[k];
-    if (want_stiffness && position >= 0) values[position] += stiffness_factor * spring.tangent();
+    mass_added = true;
+  };
+  for (const auto& set : sets_) {
+    if (!mass_added && !set->has_mass()) add_mass();
+    set->add_force_and_stiffness(mesh_, q, force, want_stiffness ? stiffness_factor : 0.0, values);
   }
-  for (std::size_t k = 0; k < mesh_.coupled_springs.size(); ++k) {
-    const auto& spring = mesh_.coupled_springs[k].spring;
-    const Index i = coupled_spring_dofs_[2 * k];
-    const Index j = coupled_spring_dofs_[2 * k + 1];
-    if (force) {
-      const Eigen::Vector2d f = spring.internal_force(q(i), q(j));
-      (*force)(i) += f(0);
-      (*force)(j) += f(1);
-    }
-    if (want_stiffness)
-      scatter_matrix<2>(spring.tangent(), &coupled_spring_map_[4 * k], stiffness_factor, values);
-  }
+  if (!mass_added) add_mass();
   if (force)
     for (Index i = 0; i < dof_count(); ++i)
       if (fixed_[static_cast<std::size_t>(i)]) (*force)(i) = 0.0;
@@ -225,9 +123,7 @@ void System::accumulate(const VectorX& q, VectorX* force, double stiffness_facto
 
 void System::cable_tangent(const VectorX& q, SparseMatrix& matrix) const {
   matrix = pattern_;
-  for (std::size_t k = 0; k < mesh_.cables.size(); ++k)
-    scatter_matrix<6>(mesh_.cables[k].element.tangent(gather<6>(q, &cable_dofs_[6 * k])), &cable_map_[36 * k],
-                      1.0, matrix.valuePtr());
+  cables_->add_force_and_stiffness(mesh_, q, nullptr, 1.0, matrix.valuePtr());
 }
 
 void System::internal_force(const VectorX& q, VectorX& force) const {
@@ -235,38 +131,22 @@ void System::internal_force(const VectorX& q, VectorX& force) const {
 }
 
 elements::AncfBeam::Vector System::beam_coordinates(Index k, const VectorX& q) const {
-  return gather<12>(q, beam_dofs(k));
+  elements::AncfBeam::Vector e;
+  const Index* dofs = beam_dofs(k);
+  for (int i = 0; i < 12; ++i) e(i) = q(dofs[i]);
+  return e;
 }
 
 elements::AxialBar::Vector System::cable_coordinates(Index k, const VectorX& q) const {
-  return gather<6>(q, cable_dofs(k));
+  elements::AxialBar::Vector e;
+  const Index* dofs = cable_dofs(k);
+  for (int i = 0; i < 6; ++i) e(i) = q(dofs[i]);
+  return e;
 }
 
 double System::potential_energy(const VectorX& q, double load_factor, const VectorX& extra_load) const {
   double energy = 0.0;
-  for (std::size_t k = 0; k < mesh_.beams.size(); ++k)
-    energy += mesh_.beams[k].element.strain_energy(gather<12>(q, &beam_dofs_[12 * k]));
-  auto bar_energy = [](const auto& bar, const auto& e) {
-    const double force = bar.axial_force(e);
-    const double stiffness = force != 0.0 ? force / bar.strain(e) : 0.0;  // EA, or r·EA when slack
-    const double strain = bar.strain(e);
-    return 0.5 * stiffness * strain * strain * bar.unstrained_length();
-  };
-  for (std::size_t k = 0; k < mesh_.cables.size(); ++k)
-    energy += bar_energy(mesh_.cables[k].element, gather<6>(q, &cable_dofs_[6 * k]));
-  for (std::size_t k = 0; k < mesh_.trusses.size(); ++k)
-    energy += bar_energy(mesh_.trusses[k].element, gather<6>(q, &truss_dofs_[6 * k]));
-  for (std::size_t k = 0; k < mesh_.ground_springs.size(); ++k) {
-    const auto& spring = mesh_.ground_springs[k].spring;
-    const double stretch = q(ground_spring_dofs_[k]) - spring.reference;
-    energy += 0.5 * spring.stiffness * stretch * stretch;
-  }
-  for (std::size_t k = 0; k < mesh_.coupled_springs.size(); ++k) {
-    const auto& spring = mesh_.coupled_springs[k].spring;
-    const double stretch =
-        q(coupled_spring_dofs_[2 * k]) - q(coupled_spring_dofs_[2 * k + 1]) - spring.offset;
-    energy += 0.5 * spring.stiffness * stretch * stretch;
-  }
+  for (const auto& set : sets_) energy += set->strain_energy(mesh_, q);
   VectorX load = constant_load_ + load_factor * ramped_load_;
   if (extra_load.size() == load.size()) load += extra_load;
   for (Index i = 0; i < dof_count(); ++i)
@@ -319,70 +199,12 @@ void System::combined_matrix(const VectorX& q, double stiffness_factor, double m
 
 void System::build_mass() {
   mass_values_.assign(static_cast<std::size_t>(pattern_.nonZeros()), 0.0);
-  double* values = mass_values_.data();
-  for (std::size_t k = 0; k < mesh_.beams.size(); ++k)
-    scatter_matrix<12>(mesh_.beams[k].element.mass(), &beam_map_[144 * k], 1.0, values);
-  for (std::size_t k = 0; k < mesh_.cables.size(); ++k)
-    scatter_matrix<6>(mesh_.cables[k].element.mass(), &cable_map_[36 * k], 1.0, values);
-  for (std::size_t k = 0; k < mesh_.trusses.size(); ++k)
-    scatter_matrix<6>(mesh_.trusses[k].element.mass(), &truss_map_[36 * k], 1.0, values);
-  for (std::size_t k = 0; k < mesh_.masses.size(); ++k)
-    scatter_matrix<3>(mesh_.masses[k].element.mass_matrix(), &mass_map_[9 * k], 1.0, values);
+  for (const auto& set : sets_) set->add_mass(mesh_, mass_values_.data());
 }
 
-void System::weighted_damping(const VectorX& q,
-                              const std::function<NodeDamping(ElementKind, Index, int)>& weights,
-                              SparseMatrix& matrix) const {
+void System::weighted_damping(const VectorX& q, const NodeWeights& weights, SparseMatrix& matrix) const {
   matrix = pattern_;
-  double* values = matrix.valuePtr();
-  for (std::size_t k = 0; k < mesh_.beams.size(); ++k) {
-    const auto& beam = mesh_.beams[k].element;
-    const NodeDamping a = weights(ElementKind::beam, static_cast<Index>(k), 0);
-    const NodeDamping b = weights(ElementKind::beam, static_cast<Index>(k), 1);
-    double alpha[12], beta[12];
-    for (int i = 0; i < 12; ++i) {  // r_A, r'_A belong to node A; r_B, r'_B to node B
-      alpha[i] = i < 6 ? a.alpha : b.alpha;
-      beta[i] = i < 6 ? a.beta : b.beta;
-    }
-    elements::AncfBeam::Vector f;
-    elements::AncfBeam::Matrix stiffness;
-    beam.internal_force_and_tangent(gather<12>(q, &beam_dofs_[12 * k]), f, stiffness);
-    const int* map = &beam_map_[144 * k];
-    scatter_scaled_rows<12>(beam.mass(), map, alpha, values);
-    scatter_scaled_rows<12>(stiffness, map, beta, values);
-  }
-  auto bars = [&](ElementKind kind, const auto& placed, const std::vector<Index>& dof_list,
-                  const std::vector<int>& map_list) {
-    for (std::size_t k = 0; k < placed.size(); ++k) {
-      const NodeDamping a = weights(kind, static_cast<Index>(k), 0);
-      const NodeDamping b = weights(kind, static_cast<Index>(k), 1);
-      const double alpha[6] = {a.alpha, a.alpha, a.alpha, b.alpha, b.alpha, b.alpha};
-      const double beta[6] = {a.beta, a.beta, a.beta, b.beta, b.beta, b.beta};
-      const auto& bar = placed[k].element;
-      const int* map = &map_list[36 * k];
-      scatter_scaled_rows<6>(bar.mass(), map, alpha, values);
-      scatter_scaled_rows<6>(bar.tangent(gather<6>(q, &dof_list[6 * k])), map, beta, values);
-    }
-  };
-  bars(ElementKind::cable, mesh_.cables, cable_dofs_, cable_map_);
-  bars(ElementKind::truss, mesh_.trusses, truss_dofs_, truss_map_);
-  for (std::size_t k = 0; k < mesh_.masses.size(); ++k) {
-    const NodeDamping a = weights(ElementKind::lumped_mass, static_cast<Index>(k), 0);
-    const double alpha[3] = {a.alpha, a.alpha, a.alpha};
-    scatter_scaled_rows<3>(mesh_.masses[k].element.mass_matrix(), &mass_map_[9 * k], alpha, values);
-  }
-  for (std::size_t k = 0; k < mesh_.ground_springs.size(); ++k) {
-    const int position = ground_spring_map_[k];
-    if (position >= 0)
-      values[position] += weights(ElementKind::ground_spring, static_cast<Index>(k), 0).beta *
-                          mesh_.ground_springs[k].spring.tangent();
-  }
-  for (std::size_t k = 0; k < mesh_.coupled_springs.size(); ++k) {
-    const double beta[2] = {weights(ElementKind::coupled_spring, static_cast<Index>(k), 0).beta,
-                            weights(ElementKind::coupled_spring, static_cast<Index>(k), 1).beta};
-    scatter_scaled_rows<2>(mesh_.coupled_springs[k].spring.tangent(), &coupled_spring_map_[4 * k], beta,
-                           values);
-  }
+  for (const auto& set : sets_) set->add_weighted_damping(mesh_, q, weights, matrix.valuePtr());
   // Fixed DOFs carry no damping (their rows and columns are not in the pattern but the diagonal is).
   for (Index col = 0; col < matrix.outerSize(); ++col)
     for (SparseMatrix::InnerIterator it(matrix, col); it; ++it)

@@ -1,29 +1,21 @@
 #pragma once
 /// \file
-/// The assembled structure: the only place that scatters element contributions. The sparsity
-/// pattern and an element-to-value scatter map are built once; residual, tangent, mass and the
-/// integrators' combination c_K·K + c_M·M then cost one pass over the elements (Chrono's
-/// K/R/M-with-factors idea). Fixed DOFs are eliminated in place: their rows and columns are
+/// The assembled structure. The sparsity pattern and each element set's scatter map are built
+/// once; residual, tangent, mass and the integrators' combination c_K·K + c_M·M then cost one pass
+/// over the element sets (Chrono's K/R/M-with-factors idea), which name no element kind
+/// (element_set.hpp). Fixed DOFs are eliminated in place: their rows and columns are
 /// dropped from the pattern, their diagonal is 1 in stiffness-type matrices and their residual is 0.
 
-#include <functional>
+#include <memory>
 #include <vector>
 
+#include "ancat/assembly/element_set.hpp"
 #include "ancat/core/types.hpp"
 #include "ancat/linalg/sparse_matrix.hpp"
 #include "ancat/mesh/dof_map.hpp"
 #include "ancat/mesh/mesh.hpp"
 
 namespace ancat::assembly {
-
-/// Rayleigh coefficients at one element node: α (1/s) scales the node's rows of M_e, β (s) of K_e.
-struct NodeDamping {
-  double alpha = 0.0;  ///< α (1/s)
-  double beta = 0.0;   ///< β (s)
-};
-
-/// Element families of a mesh, for per-element data.
-enum class ElementKind { beam, cable, truss, lumped_mass, ground_spring, coupled_spring };
 
 /// Global residual, tangent and mass of a mesh under a DOF numbering.
 class System {
@@ -72,10 +64,9 @@ class System {
   void mass_matrix(linalg::SparseMatrix& matrix) const;
   /// Element-wise Rayleigh damping C = Σ_e (D_α,e·M_e + D_β,e·K_e(q)) into `matrix` (pattern(),
   /// overwritten; fixed rows and columns zero): the rows of each element node are scaled by that
-  /// node's α and β from `weights(kind, element index, node slot)` (seed Fig. 8 procedure). Not
-  /// symmetric when α, β vary between an element's nodes.
-  void weighted_damping(const VectorX& q, const std::function<NodeDamping(ElementKind, Index, int)>& weights,
-                        linalg::SparseMatrix& matrix) const;
+  /// node's α and β from `weights` (seed Fig. 8 procedure). Not symmetric when α, β vary between
+  /// an element's nodes.
+  void weighted_damping(const VectorX& q, const NodeWeights& weights, linalg::SparseMatrix& matrix) const;
 
   /// Replaces the unstrained length L0 (m) of beam `k`; call refresh_loads() after a batch of changes.
   void set_beam_length(Index k, double unstrained_length);
@@ -87,15 +78,17 @@ class System {
   void refresh_loads();
 
   /// Global DOFs of beam `k` (12: r_A, r'_A, r_B, r'_B).
-  const Index* beam_dofs(Index k) const { return &beam_dofs_[static_cast<std::size_t>(12 * k)]; }
+  const Index* beam_dofs(Index k) const { return &beams_->dofs()[static_cast<std::size_t>(12 * k)]; }
   /// Global DOFs of cable `k` (6: r_A, r_B).
-  const Index* cable_dofs(Index k) const { return &cable_dofs_[static_cast<std::size_t>(6 * k)]; }
+  const Index* cable_dofs(Index k) const { return &cables_->dofs()[static_cast<std::size_t>(6 * k)]; }
   /// Element coordinates of beam `k` gathered from the global vector q.
   elements::AncfBeam::Vector beam_coordinates(Index k, const VectorX& q) const;
   /// Element coordinates of cable `k` gathered from q.
   elements::AxialBar::Vector cable_coordinates(Index k, const VectorX& q) const;
   /// Global DOF of ground spring `k`.
-  Index ground_spring_dof(Index k) const { return ground_spring_dofs_[static_cast<std::size_t>(k)]; }
+  Index ground_spring_dof(Index k) const { return set(ElementKind::ground_spring).dofs()[static_cast<std::size_t>(k)]; }
+  /// The element set of a family.
+  const ElementSet& set(ElementKind kind) const;
 
   /// The sparsity pattern (values zero): all element couplings among free DOFs plus the diagonal.
   const linalg::SparseMatrix& pattern() const { return pattern_; }
@@ -103,7 +96,6 @@ class System {
  private:
   void accumulate(const VectorX& q, VectorX* force, double stiffness_factor, double mass_factor,
                   linalg::SparseMatrix* matrix) const;
-  void build_dof_lists();
   void build_pattern();
   void build_loads();
   void build_mass();
@@ -113,11 +105,9 @@ class System {
   mesh::Mesh mesh_;
   mesh::DofMap dofs_;
   std::vector<char> fixed_;
-  // Global DOF lists, one contiguous block per element set.
-  std::vector<Index> beam_dofs_, cable_dofs_, truss_dofs_, mass_dofs_;
-  std::vector<Index> ground_spring_dofs_, coupled_spring_dofs_;
-  // Value-array positions, element by element, local (row, col) pairs column-major; −1 if fixed.
-  std::vector<int> beam_map_, cable_map_, truss_map_, mass_map_, ground_spring_map_, coupled_spring_map_;
+  std::vector<std::shared_ptr<ElementSet>> sets_;  // in assembly order (make_element_sets)
+  const ElementSet* beams_ = nullptr;               // the wires (hot lookups)
+  const ElementSet* cables_ = nullptr;              // the droppers
   std::vector<int> diagonal_position_;
   linalg::SparseMatrix pattern_;
   std::vector<double> mass_values_;  // M on pattern_, fixed rows/columns zero

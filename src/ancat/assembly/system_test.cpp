@@ -126,7 +126,7 @@ TEST(System, WeightedDampingWithUniformWeightsIsRayleigh) {
   const VectorX q = perturbed(system, 10);
   linalg::SparseMatrix rayleigh, weighted;
   system.combined_matrix(q, 1e-4, 0.0125, rayleigh);
-  system.weighted_damping(q, [](ElementKind, Index, int) { return NodeDamping{0.0125, 1e-4}; }, weighted);
+  system.weighted_damping(q, [](const ElementNode&) { return NodeDamping{0.0125, 1e-4}; }, weighted);
   Eigen::MatrixXd difference = Eigen::MatrixXd(weighted) - Eigen::MatrixXd(rayleigh);
   for (Index i = 0; i < system.dof_count(); ++i)
     if (system.fixed_mask()[static_cast<std::size_t>(i)]) difference(i, i) = 0.0;  // 1 in combined_matrix
@@ -142,7 +142,10 @@ TEST(System, WeightedDampingScalesTheRowsOfEachNode) {
   const VectorX q = perturbed(system, 11);
   linalg::SparseMatrix damping;
   system.weighted_damping(
-      q, [](ElementKind kind, Index, int slot) { return NodeDamping{0.0, kind == ElementKind::beam && slot == 1 ? 1.0 : 0.0}; },
+      q,
+      [](const ElementNode& at) {
+        return NodeDamping{0.0, at.kind == ElementKind::beam && at.slot == 1 ? 1.0 : 0.0};
+      },
       damping);
   const Eigen::MatrixXd c(damping);
   // Node 1 of wire 0 is slot 1 of beam 0 and slot 0 of beam 2: its rows hold beam 0's K rows only.

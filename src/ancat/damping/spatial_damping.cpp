@@ -39,26 +39,7 @@ assembly::NodeDamping SpatialDamping::node_damping(const mesh::Mesh& mesh, Index
 void SpatialDamping::assemble(const assembly::System& system, const VectorX& q_static,
                               linalg::SparseMatrix& C) const {
   const mesh::Mesh& mesh = system.mesh();
-  const auto weights = [&](assembly::ElementKind kind, Index k, int slot) {
-    const auto i = static_cast<std::size_t>(k);
-    const auto s = static_cast<std::size_t>(slot);
-    switch (kind) {
-      case assembly::ElementKind::beam:
-        return node_damping(mesh, mesh.beams[i].nodes[s]);
-      case assembly::ElementKind::cable:
-        return node_damping(mesh, mesh.cables[i].nodes[s]);
-      case assembly::ElementKind::truss:
-        return node_damping(mesh, mesh.trusses[i].nodes[s]);
-      case assembly::ElementKind::lumped_mass:
-        return node_damping(mesh, mesh.masses[i].nodes[0]);
-      case assembly::ElementKind::ground_spring:
-        return node_damping(mesh, mesh.ground_springs[i].dof.node);
-      case assembly::ElementKind::coupled_spring:
-        return node_damping(
-            mesh, slot == 0 ? mesh.coupled_springs[i].first.node : mesh.coupled_springs[i].second.node);
-    }
-    return assembly::NodeDamping{};
-  };
+  const auto weights = [&](const assembly::ElementNode& at) { return node_damping(mesh, at.node); };
   system.weighted_damping(q_static, weights, C);
   if (symmetric_part_) {
     const linalg::SparseMatrix transposed = C.transpose();
