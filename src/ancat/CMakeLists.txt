@@ -28,8 +28,9 @@ ancat_module(damping SOURCES damping/rayleigh.cpp damping/smoothing_spline.cpp d
   DEPENDS ancat::assembly ancat::core ancat::mesh ancat::model)
 ancat_module(dynamics SOURCES dynamics/generalized_alpha.cpp dynamics/event_location.cpp DEPENDS ancat::core)
 ancat_module(simulation
-  SOURCES simulation/shaped_catenary.cpp simulation/linear_droppers.cpp simulation/fused_matrices.cpp simulation/pantograph_blocks.cpp
-    simulation/interaction_problem.cpp
+  SOURCES simulation/shaped_catenary.cpp simulation/linear_droppers.cpp simulation/fused_matrices.cpp
+    simulation/catenary_formulation.cpp simulation/pantograph_blocks.cpp simulation/iteration_matrix.cpp
+    simulation/woodbury_coupling.cpp simulation/interaction_problem.cpp
     simulation/interaction_solve.cpp simulation/interaction_run.cpp
   DEPENDS ancat::assembly ancat::contact ancat::core ancat::damping ancat::dynamics ancat::linalg ancat::mesh
     ancat::model ancat::pantograph ancat::statics fmt::fmt)

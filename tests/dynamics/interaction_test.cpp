@@ -8,6 +8,7 @@
 #include "ancat/damping/rayleigh.hpp"
 #include "ancat/io/catenary_config.hpp"
 #include "ancat/simulation/interaction_problem.hpp"
+#include "ancat/simulation/linear_droppers.hpp"
 #include "ancat/simulation/interaction_run.hpp"
 
 namespace ancat {

@@ -1,6 +1,5 @@
 #include "ancat/simulation/interaction_problem.hpp"
 
-#include <stdexcept>
 
 namespace ancat::simulation {
 
@@ -12,6 +11,16 @@ std::vector<pantograph::PantographSpec> specs_of(const std::vector<PantographOnT
   return specs;
 }
 
+/// Fixed DOFs, and under `planar` the lateral ones (y and y' of every node).
+std::vector<char> held_dofs(const assembly::System& system, bool planar) {
+  std::vector<char> held(system.fixed_mask().begin(), system.fixed_mask().end());
+  if (planar)
+    for (Index node = 0; node < system.dofs().node_count(); ++node)
+      for (int component : {1, 4})
+        if (const Index dof = system.dofs().dof(node, component); dof >= 0) held[static_cast<std::size_t>(dof)] = 1;
+  return held;
+}
+
 }  // namespace
 
 InteractionProblem::InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
@@ -21,71 +30,19 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
     : system_(system),
       wire_(wire),
       pantographs_(std::move(pantographs)),
-      blocks_(specs_of(pantographs_), system.dof_count()),
-      damping_(std::move(damping)),
       speed_(speed),
-      formulation_(formulation),
-      q_static_(q_static) {
-  catenary_size_ = system.dof_count();
-  size_ = catenary_size_ + blocks_.unknowns();
-  system.mass_matrix(mass_);
-  if (damping_.nonZeros() != mass_.nonZeros())
-    throw std::invalid_argument(
-        "InteractionProblem: the damping matrix must be assembled on the system's pattern");
-  contact_point_.resize(pantographs_.size());
-  in_contact_.assign(pantographs_.size(), 0);
-  const std::vector<char>& fixed = system.fixed_mask();
-  held_.assign(fixed.begin(), fixed.end());
-  if (planar)
-    for (Index node = 0; node < system.dofs().node_count(); ++node)
-      for (int component : {1, 4})
-        if (const Index dof = system.dofs().dof(node, component); dof >= 0)
-          held_[static_cast<std::size_t>(dof)] = 1;
+      catenary_size_(system.dof_count()),
+      held_(held_dofs(system, planar)),
+      catenary_(make_catenary_formulation(formulation, system, std::move(damping), q_static, held_,
+                                          planar ? held_state : VectorX())),
+      blocks_(specs_of(pantographs_), catenary_size_),
+      size_(catenary_size_ + blocks_.unknowns()),
+      matrix_(system.pattern(), held_, catenary_->symmetric()),
+      coupling_(size_, catenary_->piece_count(), [this](const VectorX& r, VectorX& dx) { solve_blocks(r, dx); }) {
   for (Index i = 0; i < catenary_size_; ++i)
     if (held_[static_cast<std::size_t>(i)]) held_list_.push_back(i);
-  build_moving_pattern();
-  if (formulation_ == Formulation::linearised) {
-    linalg::SparseMatrix cables;
-    system.combined_matrix(q_static_, 1.0, 0.0, linear_stiffness_);
-    system.cable_tangent(q_static_, cables);
-    // Same pattern: replace the droppers' full tangent by their taut axial stiffness.
-    for (Index k = 0; k < linear_stiffness_.nonZeros(); ++k)
-      linear_stiffness_.valuePtr()[k] -= cables.valuePtr()[k];
-    droppers_ = std::make_unique<LinearDroppers>(system, q_static_);
-    droppers_->add_taut_stiffness(linear_stiffness_);
-    for (Index col = 0; col < linear_stiffness_.outerSize(); ++col)
-      for (linalg::SparseMatrix::InnerIterator it(linear_stiffness_, col); it; ++it)
-        if (fixed[static_cast<std::size_t>(col)]) it.valueRef() = 0.0;
-    if (linear_stiffness_.nonZeros() != mass_.nonZeros())
-      throw std::logic_error("InteractionProblem: linear stiffness off the system's pattern");
-    system.residual(q_static_, 1.0, static_residual_);
-    if (planar && held_state.size() == catenary_size_) {
-      // Held lateral DOFs sit at held_state: their constant share of K_lin·(q − q_s).
-      VectorX shift = VectorX::Zero(catenary_size_);
-      for (Index i = 0; i < catenary_size_; ++i)
-        if (held_[static_cast<std::size_t>(i)] && !fixed[static_cast<std::size_t>(i)])
-          shift(i) = held_state(i) - q_static_(i);
-      static_residual_ += linear_stiffness_ * shift;
-    }
-    slack_.assign(droppers_->size(), 0);
-    dropper_columns_.resize(droppers_->size());
-  }
-  // The residual pass skips the held DOFs' rows and columns.
-  const auto moving_only = [this](const Index& row, const Index& col, const double&) {
-    return !held_[static_cast<std::size_t>(row)] && !held_[static_cast<std::size_t>(col)];
-  };
-  linalg::SparseMatrix moving_mass = mass_, moving_damping = damping_, stiffness = linear_stiffness_;
-  moving_mass.prune(moving_only);
-  moving_damping.prune(moving_only);
-  if (formulation_ == Formulation::linearised) stiffness.prune(moving_only);
-  fused_ = FusedMatrices(moving_mass, moving_damping,
-                         formulation_ == Formulation::linearised ? &stiffness : nullptr);
-  // Element-wise damping makes the matrix non-symmetric with a positive definite symmetric part:
-  // envelope LU without pivoting (linalg/skyline_lu.hpp).
-  solver_ = fused_.symmetric()
-                ? linalg::make_linear_solver(linalg::SolverKind::automatic,
-                                             linalg::MatrixSymmetry::symmetric_positive_definite)
-                : linalg::make_linear_solver(linalg::SolverKind::skyline_lu, linalg::MatrixSymmetry::general);
+  contact_point_.resize(pantographs_.size());
+  in_contact_.assign(pantographs_.size(), 0);
 }
 
 double InteractionProblem::head_height(std::size_t p, const VectorX& q) const {
@@ -102,13 +59,7 @@ double InteractionProblem::contact_force(std::size_t p, double t, const VectorX&
 }
 
 void InteractionProblem::force(double t, const VectorX& q, VectorX& f) {
-  catenary_q_ = q.head(catenary_size_);
-  if (formulation_ == Formulation::nonlinear) {
-    system_.residual(catenary_q_, 1.0, catenary_f_);
-  } else {
-    catenary_f_ = linear_stiffness_ * (catenary_q_ - q_static_) + static_residual_;
-    droppers_->add_slack_corrections(catenary_q_, 1.0, catenary_f_, slack_);
-  }
+  catenary_->force(q, catenary_f_);
   f.resize(size_);
   f.head(catenary_size_) = catenary_f_;
   f.tail(size_ - catenary_size_).setZero();
@@ -139,22 +90,13 @@ void InteractionProblem::add_pantograph_and_contact_forces(double t, const Vecto
   }
 }
 
-void InteractionProblem::residual_terms(double t, const VectorX& q, const VectorX& a, const VectorX& v,
-                                        double c_a, double c_v, double c_f, VectorX& out) {
+void InteractionProblem::residual_terms(double t, const VectorX& q, const VectorX& a, const VectorX& v, double c_a,
+                                        double c_v, double c_f, VectorX& out) {
   out.setZero(size_);
-  blend_a_ = c_a * a.head(catenary_size_);
-  blend_v_ = c_v * v.head(catenary_size_);
-  catenary_q_ = q.head(catenary_size_);
-  if (formulation_ == Formulation::linearised) {
-    out.head(catenary_size_) = c_f * static_residual_;
-    blend_q_ = c_f * (catenary_q_ - q_static_);
-    fused_.multiply_add(blend_a_, blend_v_, blend_q_, out);
-    droppers_->add_slack_corrections(catenary_q_, c_f, out, slack_);
-  } else {
-    system_.residual(catenary_q_, 1.0, catenary_f_);
-    out.head(catenary_size_) = c_f * catenary_f_;
-    fused_.multiply_add(blend_a_, blend_v_, blend_q_, out);
-  }
+  scaled_a_ = c_a * a.head(catenary_size_);
+  scaled_v_ = c_v * v.head(catenary_size_);
+  catenary_->smooth_residual(q, scaled_a_, scaled_v_, c_f, out);
+  catenary_->add_pieces(q, c_f, out, true);
   blocks_.add_inertia(a, v, c_a, c_v, out);
   add_pantograph_and_contact_forces(t, q, c_f, out);
   constrain(out);
@@ -162,44 +104,40 @@ void InteractionProblem::residual_terms(double t, const VectorX& q, const Vector
 
 bool InteractionProblem::step_residual(const dynamics::State& s0, const dynamics::State& s1, double alpha_m,
                                        double alpha_f, VectorX& out) {
-  if (formulation_ != Formulation::linearised) return false;
-  // Linear parts with blended vectors in one pass; the pieces (droppers, contact) at both ends.
+  if (!catenary_->piecewise_linear()) return false;
+  // The smooth part at the blended state in one pass; the pieces (droppers, contact) at both ends.
   blend_a_ = alpha_m * s0.a + (1.0 - alpha_m) * s1.a;
   blend_v_ = alpha_f * s0.v + (1.0 - alpha_f) * s1.v;
-  blend_q_ = alpha_f * s0.q.head(catenary_size_) + (1.0 - alpha_f) * s1.q.head(catenary_size_) - q_static_;
+  blend_q_ = alpha_f * s0.q + (1.0 - alpha_f) * s1.q;
   out.setZero(size_);
-  out.head(catenary_size_) = static_residual_;
-  fused_.multiply_add(blend_a_, blend_v_, blend_q_, out);
+  catenary_->smooth_residual(blend_q_, blend_a_, blend_v_, 1.0, out);
   blocks_.add_inertia(blend_a_, blend_v_, out);
   if (alpha_f != 0.0) {  // the t₀ pieces first: the t₁ ones set the state the solve uses
-    std::vector<char> slack_at_start;
-    droppers_->add_slack_corrections(s0.q, alpha_f, out, slack_at_start);
+    catenary_->add_pieces(s0.q, alpha_f, out, false);
     add_pantograph_and_contact_forces(s0.t, s0.q, alpha_f, out);
   }
-  droppers_->add_slack_corrections(s1.q, 1.0 - alpha_f, out, slack_);
+  catenary_->add_pieces(s1.q, 1.0 - alpha_f, out, true);
   add_pantograph_and_contact_forces(s1.t, s1.q, 1.0 - alpha_f, out);
   constrain(out);
   return true;
 }
 
 bool InteractionProblem::correction_exact(double t, const VectorX& q) const {
-  if (formulation_ != Formulation::linearised) return false;
+  if (!catenary_->piecewise_linear()) return false;
   for (std::size_t p = 0; p < pantographs_.size(); ++p)
     if ((penetration(p, t, q) > 0.0) != static_cast<bool>(in_contact_[p])) return false;
-  for (std::size_t d = 0; d < droppers_->size(); ++d)
-    if (droppers_->slack(d, q) != static_cast<bool>(slack_[d])) return false;
-  return true;
+  return catenary_->pieces_unchanged(q);
 }
 
 void InteractionProblem::mass_times(const VectorX& x, VectorX& out) const {
   out.resize(size_);
-  out.head(catenary_size_) = mass_ * x.head(catenary_size_);
+  out.head(catenary_size_) = catenary_->mass() * x.head(catenary_size_);
   blocks_.mass_times(x, out);
 }
 
 void InteractionProblem::damping_times(const VectorX& x, VectorX& out) const {
   out.resize(size_);
-  out.head(catenary_size_) = damping_ * x.head(catenary_size_);
+  out.head(catenary_size_) = catenary_->damping() * x.head(catenary_size_);
   blocks_.damping_times(x, out);
 }
 

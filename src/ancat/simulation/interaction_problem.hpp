@@ -2,37 +2,26 @@
 /// \file
 /// Catenary + pantographs + moving penalty contact as one second-order system for the
 /// integrator. Unknowns: the catenary DOFs, then each pantograph's mass displacements (from its
-/// unloaded reference). The iteration matrix A₀ is block diagonal — the banded catenary matrix and
-/// a small dense block per pantograph. The contact springs (and, in the linearised formulation,
-/// the slack droppers) are rank-one changes of it, applied in the solve by the Woodbury identity
-/// with the columns A₀⁻¹·e_j cached per factorisation (methods.md §3.2).
+/// unloaded reference). It composes parts with one job each: the catenary formulation (nonlinear
+/// or linearised, catenary_formulation.hpp), the pantographs' dense blocks (pantograph_blocks.hpp),
+/// the catenary's iteration matrix (iteration_matrix.hpp) and the Woodbury coupling of the contact
+/// springs and slack droppers as rank-one changes of the block-diagonal A₀ (woodbury_coupling.hpp,
+/// methods.md §3.2).
 
 #include <limits>
 #include <memory>
-#include <unordered_map>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "ancat/assembly/system.hpp"
 #include "ancat/contact/contact_wire.hpp"
 #include "ancat/dynamics/second_order_problem.hpp"
-#include "ancat/linalg/linear_solver.hpp"
-#include "ancat/linalg/windowed_vector.hpp"
 #include "ancat/pantograph/pantograph.hpp"
-#include "ancat/simulation/fused_matrices.hpp"
-#include "ancat/simulation/linear_droppers.hpp"
+#include "ancat/simulation/catenary_formulation.hpp"
+#include "ancat/simulation/iteration_matrix.hpp"
 #include "ancat/simulation/pantograph_blocks.hpp"
+#include "ancat/simulation/woodbury_coupling.hpp"
 
 namespace ancat::simulation {
-
-/// How the catenary's internal force is evaluated.
-enum class Formulation {
-  nonlinear,   ///< full nonlinear ANCF model (the reference, as in the seed paper)
-  linearised,  ///< wires, steady arms and supports linear about the shape-found state; droppers
-               ///< piecewise linear (slack) and contact nonlinear: a step is one linear solve
-               ///< unless a dropper or contact changes state in it (the fast path, methods.md §3.2)
-};
 
 /// A pantograph on the train.
 struct PantographOnTrack {
@@ -86,62 +75,33 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   /// Number of catenary unknowns.
   Index catenary_size() const { return catenary_size_; }
   /// Number of catenary unknowns the solver works on (neither fixed nor held).
-  Index moving_size() const { return static_cast<Index>(moving_.size()); }
+  Index moving_size() const { return matrix_.moving_size(); }
   /// The pantographs.
   const std::vector<PantographOnTrack>& pantographs() const { return pantographs_; }
 
  private:
-  /// Rank-one change d·u·uᵀ of the iteration matrix, with z = A₀⁻¹u as a sum of cached columns.
-  struct RankOne {
-    std::vector<std::pair<Index, double>> u;                          // nonzeros of u
-    double d = 0.0;                                                   // weight (N/m, times c_K)
-    std::vector<std::pair<const linalg::WindowedVector*, double>> z;  // z = Σ c·column
-  };
   void add_pantograph_and_contact_forces(double t, const VectorX& q, double factor, VectorX& f);
   void solve_blocks(const VectorX& r, VectorX& dx) const;
-  void build_moving_pattern();
-  const linalg::WindowedVector& dof_column(Index dof) const;
-  const linalg::WindowedVector& dropper_column(std::size_t d) const;
-  std::vector<RankOne> active_changes() const;
+  std::vector<RankOneChange> active_changes() const;
 
   const assembly::System& system_;
   const contact::ContactWire& wire_;
   std::vector<PantographOnTrack> pantographs_;
+  double speed_;
+  Index catenary_size_;
+  std::vector<char> held_;        // fixed, or lateral under `planar`
+  std::vector<Index> held_list_;  // their indices
+  std::unique_ptr<CatenaryFormulation> catenary_;
   PantographBlocks blocks_;  // the pantographs' dense blocks (unknowns after the catenary's)
-  linalg::SparseMatrix damping_;
-  linalg::SparseMatrix mass_;
-  linalg::SparseMatrix matrix_;
-  FusedMatrices fused_;  // M, C (and K_lin) for the residual pass
-  std::unique_ptr<linalg::LinearSolver> solver_;
-  bool analyzed_ = false;
-  // State of the pieces at the last residual evaluation (they select the rank-one changes).
+  Index size_;
+  CatenaryIterationMatrix matrix_;
+  WoodburyCoupling coupling_;
+  std::vector<double> stiffness_and_mass_;  // c_K·K + c_M·M of the last factorisation
+  double stiffness_factor_ = 1.0;           // its c_K
+  // Contact state at the last residual evaluation (it selects the rank-one changes).
   std::vector<contact::WirePoint> contact_point_;
   std::vector<char> in_contact_;
-  std::vector<char> slack_;
-  double stiffness_factor_ = 1.0;
-  // Columns A₀⁻¹·e_j and A₀⁻¹·b_d of the current factorisation.
-  struct CachedColumn {
-    linalg::WindowedVector column;
-    long used = 0;
-  };
-  mutable std::unordered_map<Index, CachedColumn> dof_columns_;
-  mutable std::vector<std::unique_ptr<linalg::WindowedVector>> dropper_columns_;
-  mutable long solves_ = 0;
-  double speed_;
-  Formulation formulation_;
-  VectorX q_static_;                       // linearisation point
-  linalg::SparseMatrix linear_stiffness_;  // K(q_s) with the droppers' taut axial stiffness only
-  VectorX static_residual_;                // R(q_s)
-  std::unique_ptr<LinearDroppers> droppers_;
-  std::vector<char> held_;              // fixed, or lateral under `planar`
-  std::vector<Index> held_list_;        // their indices
-  std::vector<Index> moving_;           // the other catenary DOFs: the solver's unknowns
-  linalg::SparseMatrix moving_matrix_;  // iteration matrix on the moving DOFs
-  std::vector<int> to_moving_value_;    // value index in moving_matrix_ of each pattern entry, or −1
-  mutable VectorX moving_rhs_, moving_solution_;
-  Index catenary_size_;
-  Index size_;
-  VectorX catenary_q_, catenary_f_, blend_a_, blend_v_, blend_q_;
+  VectorX catenary_f_, blend_a_, blend_v_, blend_q_, scaled_a_, scaled_v_;
 };
 
 }  // namespace ancat::simulation

@@ -1,0 +1,162 @@
+#include "ancat/simulation/catenary_formulation.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "ancat/simulation/fused_matrices.hpp"
+#include "ancat/simulation/linear_droppers.hpp"
+
+namespace ancat::simulation {
+
+namespace {
+
+/// M, C (and K) with the held DOFs' rows and columns removed, packed for the residual pass.
+FusedMatrices pack_moving(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
+                          const linalg::SparseMatrix* stiffness, const std::vector<char>& held) {
+  const auto moving_only = [&held](const Index& row, const Index& col, const double&) {
+    return !held[static_cast<std::size_t>(row)] && !held[static_cast<std::size_t>(col)];
+  };
+  linalg::SparseMatrix m = mass, c = damping, k;
+  m.prune(moving_only);
+  c.prune(moving_only);
+  if (stiffness) {
+    k = *stiffness;
+    k.prune(moving_only);
+  }
+  return FusedMatrices(m, c, stiffness ? &k : nullptr);
+}
+
+/// The nonlinear ANCF catenary: f(q) from the system, K(q) assembled at each factorisation.
+class NonlinearCatenary final : public CatenaryFormulation {
+ public:
+  NonlinearCatenary(const assembly::System& system, linalg::SparseMatrix mass, linalg::SparseMatrix damping,
+                    const std::vector<char>& held)
+      : CatenaryFormulation(std::move(mass), std::move(damping)),
+        system_(system),
+        fused_(pack_moving(mass_, damping_, nullptr, held)) {}
+
+  void force(const VectorX& q, VectorX& f) override {
+    q_ = q.head(system_.dof_count());
+    system_.residual(q_, 1.0, f);
+  }
+  void smooth_residual(const VectorX& q, const VectorX& a, const VectorX& v, double c_f, VectorX& out) override {
+    force(q, f_);
+    out.head(system_.dof_count()) = c_f * f_;
+    fused_.multiply_add(a, v, unused_, out);
+  }
+  void add_pieces(const VectorX&, double, VectorX&, bool) override {}
+  bool piecewise_linear() const override { return false; }
+  bool pieces_unchanged(const VectorX&) const override { return false; }
+  void active_pieces(std::vector<StiffnessPiece>&) const override {}
+  std::size_t piece_count() const override { return 0; }
+  void stiffness_and_mass(const VectorX& q, double c_K, double c_M, std::vector<double>& values) override {
+    q_ = q.head(system_.dof_count());
+    system_.combined_matrix(q_, c_K, c_M, matrix_);
+    if (matrix_.nonZeros() != system_.pattern().nonZeros())
+      throw std::logic_error("NonlinearCatenary: iteration matrix off the system's pattern");
+    values.assign(matrix_.valuePtr(), matrix_.valuePtr() + matrix_.nonZeros());
+  }
+  bool symmetric() const override { return fused_.symmetric(); }
+
+ private:
+  const assembly::System& system_;
+  FusedMatrices fused_;
+  linalg::SparseMatrix matrix_;
+  VectorX q_, f_, unused_;
+};
+
+/// The catenary linearised about q_s: f = K_lin·(q − q_s) + R(q_s) + slack corrections.
+class LinearisedCatenary final : public CatenaryFormulation {
+ public:
+  LinearisedCatenary(const assembly::System& system, linalg::SparseMatrix mass, linalg::SparseMatrix damping,
+                     const VectorX& q_static, const std::vector<char>& held, const VectorX& held_state)
+      : CatenaryFormulation(std::move(mass), std::move(damping)), q_static_(q_static), droppers_(system, q_static) {
+    const std::vector<char>& fixed = system.fixed_mask();
+    const Index n = system.dof_count();
+    linalg::SparseMatrix cables;
+    system.combined_matrix(q_static_, 1.0, 0.0, stiffness_);
+    system.cable_tangent(q_static_, cables);
+    // Same pattern: replace the droppers' full tangent by their taut axial stiffness.
+    for (Index k = 0; k < stiffness_.nonZeros(); ++k) stiffness_.valuePtr()[k] -= cables.valuePtr()[k];
+    droppers_.add_taut_stiffness(stiffness_);
+    for (Index col = 0; col < stiffness_.outerSize(); ++col)
+      for (linalg::SparseMatrix::InnerIterator it(stiffness_, col); it; ++it)
+        if (fixed[static_cast<std::size_t>(col)]) it.valueRef() = 0.0;
+    if (stiffness_.nonZeros() != mass_.nonZeros())
+      throw std::logic_error("LinearisedCatenary: linear stiffness off the system's pattern");
+    system.residual(q_static_, 1.0, static_residual_);
+    if (held_state.size() == n) {
+      // Held lateral DOFs sit at held_state: their constant share of K_lin·(q − q_s).
+      VectorX shift = VectorX::Zero(n);
+      bool any = false;
+      for (Index i = 0; i < n; ++i)
+        if (held[static_cast<std::size_t>(i)] && !fixed[static_cast<std::size_t>(i)]) {
+          shift(i) = held_state(i) - q_static_(i);
+          any = true;
+        }
+      if (any) static_residual_ += stiffness_ * shift;
+    }
+    slack_.assign(droppers_.size(), 0);
+    fused_ = pack_moving(mass_, damping_, &stiffness_, held);
+  }
+
+  void force(const VectorX& q, VectorX& f) override {
+    const Index n = q_static_.size();
+    f = stiffness_ * (q.head(n) - q_static_) + static_residual_;
+    droppers_.add_slack_corrections(q, 1.0, f, slack_);
+  }
+  void smooth_residual(const VectorX& q, const VectorX& a, const VectorX& v, double c_f, VectorX& out) override {
+    const Index n = q_static_.size();
+    out.head(n) = c_f * static_residual_;
+    blend_q_ = c_f * (q.head(n) - q_static_);
+    fused_.multiply_add(a, v, blend_q_, out);
+  }
+  void add_pieces(const VectorX& q, double factor, VectorX& out, bool remember) override {
+    droppers_.add_slack_corrections(q, factor, out, remember ? slack_ : scratch_);
+  }
+  bool piecewise_linear() const override { return true; }
+  bool pieces_unchanged(const VectorX& q) const override {
+    for (std::size_t d = 0; d < droppers_.size(); ++d)
+      if (droppers_.slack(d, q) != static_cast<bool>(slack_[d])) return false;
+    return true;
+  }
+  void active_pieces(std::vector<StiffnessPiece>& out) const override {
+    // A slack dropper removes (1 − r)·EA/L0·b·bᵀ.
+    for (std::size_t d = 0; d < slack_.size(); ++d)
+      if (slack_[d]) out.push_back({d, &droppers_.direction(d), droppers_.slack_stiffness_change(d)});
+  }
+  std::size_t piece_count() const override { return droppers_.size(); }
+  void stiffness_and_mass(const VectorX&, double c_K, double c_M, std::vector<double>& values) override {
+    const double* k = stiffness_.valuePtr();
+    const double* m = mass_.valuePtr();
+    values.resize(static_cast<std::size_t>(stiffness_.nonZeros()));
+    for (std::size_t g = 0; g < values.size(); ++g) values[g] = c_K * k[g] + c_M * m[g];
+  }
+  bool symmetric() const override { return fused_.symmetric(); }
+
+ private:
+  VectorX q_static_;
+  LinearDroppers droppers_;
+  linalg::SparseMatrix stiffness_;  // K(q_s) with the droppers' taut axial stiffness only
+  VectorX static_residual_;         // R(q_s), with the held DOFs' share
+  FusedMatrices fused_;             // M, C, K_lin for the residual pass
+  std::vector<char> slack_, scratch_;
+  VectorX blend_q_;
+};
+
+}  // namespace
+
+std::unique_ptr<CatenaryFormulation> make_catenary_formulation(
+    Formulation formulation, const assembly::System& system, linalg::SparseMatrix damping, const VectorX& q_static,
+    const std::vector<char>& held, const VectorX& held_state) {
+  linalg::SparseMatrix mass;
+  system.mass_matrix(mass);
+  if (damping.nonZeros() != mass.nonZeros())
+    throw std::invalid_argument("CatenaryFormulation: the damping matrix must be assembled on the system's pattern");
+  if (formulation == Formulation::nonlinear)
+    return std::make_unique<NonlinearCatenary>(system, std::move(mass), std::move(damping), held);
+  return std::make_unique<LinearisedCatenary>(system, std::move(mass), std::move(damping), q_static, held,
+                                              held_state);
+}
+
+}  // namespace ancat::simulation

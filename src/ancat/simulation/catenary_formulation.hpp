@@ -1,0 +1,80 @@
+#pragma once
+/// \file
+/// How the catenary's part of the interaction problem is evaluated, behind one small interface:
+/// the nonlinear ANCF model (the reference, as in the seed paper) or the model linearised about
+/// the shape-found state with piecewise-linear (slack) droppers (the fast path, methods.md §3.2).
+/// A formulation gives the catenary rows of the residual, the stiffness part of the iteration
+/// matrix, and — when piecewise linear — the pieces (slack droppers) as rank-one changes of it.
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "ancat/assembly/system.hpp"
+#include "ancat/core/types.hpp"
+#include "ancat/linalg/sparse_matrix.hpp"
+
+namespace ancat::simulation {
+
+/// How the catenary's internal force is evaluated.
+enum class Formulation {
+  nonlinear,   ///< full nonlinear ANCF model (the reference, as in the seed paper)
+  linearised,  ///< wires, steady arms and supports linear about the shape-found state; droppers
+               ///< piecewise linear (slack) and contact nonlinear: a step is one linear solve
+               ///< unless a dropper or contact changes state in it (the fast path, methods.md §3.2)
+};
+
+/// A piece's rank-one change d·u·uᵀ of the catenary stiffness (before the factor c_K).
+struct StiffnessPiece {
+  std::size_t id = 0;                                   ///< which piece (its cached column)
+  const std::vector<std::pair<Index, double>>* u = nullptr;  ///< nonzeros of u (global DOFs)
+  double stiffness = 0.0;                               ///< d (N/m)
+};
+
+/// The catenary rows of the interaction problem (unknowns 0 … system.dof_count() − 1).
+class CatenaryFormulation {
+ public:
+  virtual ~CatenaryFormulation() = default;
+  /// f(q) = f_int − f_ext of the catenary (N) into f (catenary size; q may be longer), the pieces
+  /// included; remembers the pieces' state.
+  virtual void force(const VectorX& q, VectorX& f) = 0;
+  /// out.head = c_f·f(q) + M·a + C·v without the pieces (a, v already scaled; they may be longer).
+  virtual void smooth_residual(const VectorX& q, const VectorX& a, const VectorX& v, double c_f,
+                               VectorX& out) = 0;
+  /// out += factor·(the pieces' force corrections at q); remembers the pieces' state if `remember`.
+  virtual void add_pieces(const VectorX& q, double factor, VectorX& out, bool remember) = 0;
+  /// True when f is affine in q between changes of the pieces: the step residual may then be
+  /// evaluated at blended states and a step whose pieces do not change is solved exactly.
+  virtual bool piecewise_linear() const = 0;
+  /// True when the pieces at q are those last remembered.
+  virtual bool pieces_unchanged(const VectorX& q) const = 0;
+  /// The remembered pieces that change the stiffness (e.g. slack droppers), appended to `out`.
+  virtual void active_pieces(std::vector<StiffnessPiece>& out) const = 0;
+  /// Number of pieces (ids 0 … count − 1).
+  virtual std::size_t piece_count() const = 0;
+  /// c_K·K(q) + c_M·M on the system's pattern (values array), the pieces at their base state.
+  virtual void stiffness_and_mass(const VectorX& q, double c_K, double c_M, std::vector<double>& values) = 0;
+  /// True when the smooth residual's matrices are symmetric (symmetric storage and Cholesky).
+  virtual bool symmetric() const = 0;
+
+  /// Mass matrix M (kg) on the system's pattern.
+  const linalg::SparseMatrix& mass() const { return mass_; }
+  /// Damping matrix C (N·s/m) on the system's pattern.
+  const linalg::SparseMatrix& damping() const { return damping_; }
+
+ protected:
+  /// Keeps M and C.
+  CatenaryFormulation(linalg::SparseMatrix mass, linalg::SparseMatrix damping)
+      : mass_(std::move(mass)), damping_(std::move(damping)) {}
+  linalg::SparseMatrix mass_;     ///< M
+  linalg::SparseMatrix damping_;  ///< C
+};
+
+/// The formulation of `system` with damping `damping` (system pattern), about the
+/// shape-found state q_static; `held` marks the DOFs the solver does not move (fixed, or lateral
+/// under the planar reduction) and `held_state` their values (empty: q_static).
+std::unique_ptr<CatenaryFormulation> make_catenary_formulation(
+    Formulation formulation, const assembly::System& system, linalg::SparseMatrix damping, const VectorX& q_static, const std::vector<char>& held,
+    const VectorX& held_state);
+
+}  // namespace ancat::simulation

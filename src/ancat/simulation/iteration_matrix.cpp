@@ -1,0 +1,60 @@
+#include "ancat/simulation/iteration_matrix.hpp"
+
+namespace ancat::simulation {
+
+CatenaryIterationMatrix::CatenaryIterationMatrix(const linalg::SparseMatrix& pattern, const std::vector<char>& held,
+                                                 bool symmetric) {
+  const Index n = pattern.rows();
+  std::vector<int> position(static_cast<std::size_t>(n), -1);
+  for (Index i = 0; i < n; ++i)
+    if (!held[static_cast<std::size_t>(i)]) {
+      position[static_cast<std::size_t>(i)] = static_cast<int>(moving_.size());
+      moving_.push_back(i);
+    }
+  // The pattern restricted to the moving DOFs; rows stay sorted since the map is monotone.
+  const int* outer = pattern.outerIndexPtr();
+  const int* inner = pattern.innerIndexPtr();
+  to_moving_value_.assign(static_cast<std::size_t>(pattern.nonZeros()), -1);
+  std::vector<int> moving_outer(moving_.size() + 1, 0), moving_inner;
+  for (std::size_t c = 0; c < moving_.size(); ++c) {
+    for (int k = outer[moving_[c]]; k < outer[moving_[c] + 1]; ++k) {
+      const int row = position[static_cast<std::size_t>(inner[k])];
+      if (row < 0) continue;
+      to_moving_value_[static_cast<std::size_t>(k)] = static_cast<int>(moving_inner.size());
+      moving_inner.push_back(row);
+    }
+    moving_outer[c + 1] = static_cast<int>(moving_inner.size());
+  }
+  const auto m = static_cast<Index>(moving_.size());
+  std::vector<double> zeros(moving_inner.size(), 0.0);
+  matrix_ = Eigen::Map<const linalg::SparseMatrix>(m, m, static_cast<Index>(moving_inner.size()),
+                                                   moving_outer.data(), moving_inner.data(), zeros.data());
+  solver_ = symmetric ? linalg::make_linear_solver(linalg::SolverKind::automatic,
+                                                   linalg::MatrixSymmetry::symmetric_positive_definite)
+                      : linalg::make_linear_solver(linalg::SolverKind::skyline_lu, linalg::MatrixSymmetry::general);
+}
+
+bool CatenaryIterationMatrix::factorize(const std::vector<double>& stiffness_and_mass,
+                                        const linalg::SparseMatrix& damping, double c_C) {
+  const double* c = damping.valuePtr();
+  double* values = matrix_.valuePtr();
+  for (std::size_t g = 0; g < to_moving_value_.size(); ++g) {
+    const int index = to_moving_value_[g];
+    if (index >= 0) values[index] = stiffness_and_mass[g] + c_C * c[g];
+  }
+  if (!analyzed_) {
+    solver_->analyze(matrix_);
+    analyzed_ = true;
+  }
+  return solver_->factorize(matrix_) == linalg::SolverStatus::success;
+}
+
+void CatenaryIterationMatrix::solve(const VectorX& r, VectorX& dx) const {
+  const auto m = static_cast<Index>(moving_.size());
+  rhs_.resize(m);
+  for (Index i = 0; i < m; ++i) rhs_(i) = r(moving_[static_cast<std::size_t>(i)]);
+  solver_->solve(rhs_, solution_);
+  for (Index i = 0; i < m; ++i) dx(moving_[static_cast<std::size_t>(i)]) = solution_(i);
+}
+
+}  // namespace ancat::simulation

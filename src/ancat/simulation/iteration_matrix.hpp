@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// The catenary block of the interaction problem's iteration matrix A₀ = c_K·K + c_C·C + c_M·M on
+/// the DOFs the solver moves (neither fixed nor held by the planar reduction), factorised by the
+/// envelope solvers (linalg/skyline_*.hpp; ADR 0006).
+
+#include <memory>
+#include <vector>
+
+#include "ancat/core/types.hpp"
+#include "ancat/linalg/linear_solver.hpp"
+#include "ancat/linalg/sparse_matrix.hpp"
+
+namespace ancat::simulation {
+
+/// A₀ of the catenary on its moving DOFs.
+class CatenaryIterationMatrix {
+ public:
+  /// On `pattern` (the system's) without the `held` DOFs; Cholesky when `symmetric`, else LU
+  /// without pivoting (element-wise damping: non-symmetric with a positive definite symmetric part).
+  CatenaryIterationMatrix(const linalg::SparseMatrix& pattern, const std::vector<char>& held, bool symmetric);
+  /// Factorises `stiffness_and_mass` (c_K·K + c_M·M on the pattern's values) + c_C·C; false if singular.
+  bool factorize(const std::vector<double>& stiffness_and_mass, const linalg::SparseMatrix& damping, double c_C);
+  /// dx = A₀⁻¹·r on the moving DOFs (full-length vectors; the other entries of dx are left alone).
+  void solve(const VectorX& r, VectorX& dx) const;
+  /// Number of moving DOFs.
+  Index moving_size() const { return static_cast<Index>(moving_.size()); }
+
+ private:
+  std::vector<Index> moving_;           // the solver's unknowns, ascending
+  linalg::SparseMatrix matrix_;         // A₀ on the moving DOFs
+  std::vector<int> to_moving_value_;    // value index in matrix_ of each pattern entry, or −1
+  std::unique_ptr<linalg::LinearSolver> solver_;
+  bool analyzed_ = false;
+  mutable VectorX rhs_, solution_;
+};
+
+}  // namespace ancat::simulation
