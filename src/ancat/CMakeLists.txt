@@ -30,7 +30,8 @@ ancat_module(dynamics SOURCES dynamics/generalized_alpha.cpp dynamics/event_loca
 ancat_module(simulation
   SOURCES simulation/shaped_catenary.cpp simulation/linear_droppers.cpp simulation/fused_matrices.cpp
     simulation/catenary_formulation.cpp simulation/pantograph_blocks.cpp simulation/iteration_matrix.cpp
-    simulation/woodbury_coupling.cpp simulation/interaction_problem.cpp
+    simulation/woodbury_coupling.cpp simulation/interaction_problem.cpp simulation/run_recorder.cpp
+    simulation/event_stepper.cpp
     simulation/interaction_solve.cpp simulation/interaction_run.cpp
   DEPENDS ancat::assembly ancat::contact ancat::core ancat::damping ancat::dynamics ancat::linalg ancat::mesh
     ancat::model ancat::pantograph ancat::statics fmt::fmt)
@@ -46,7 +47,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLAT
 configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)
 ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/wire_output.cpp io/catenary_output.cpp io/json_output.cpp io/catenary_config.cpp
-  io/run_config.cpp io/run_statistics.cpp io/run_summary.cpp io/csv_fields.cpp io/damping_data.cpp io/damping_output.cpp io/identify_config.cpp io/identify_output.cpp io/series_output.cpp io/vtk_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
+  io/parameter_table.cpp io/run_parameters.cpp io/run_config.cpp io/run_statistics.cpp io/run_summary.cpp io/csv_fields.cpp io/damping_data.cpp io/damping_output.cpp io/identify_config.cpp io/identify_output.cpp io/series_output.cpp io/vtk_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
   DEPENDS ancat::assembly ancat::core ancat::damping ancat::identification ancat::mesh ancat::model
     ancat::postprocess ancat::simulation ancat::statics tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
     HDF5::HDF5)

@@ -1,4 +1,5 @@
 #include "ancat/io/catenary_config.hpp"
+#include "ancat/io/run_parameters.hpp"
 
 #include <algorithm>
 
@@ -109,7 +110,7 @@ TEST(CatenaryConfig, PerSpanEntryErrorsCarryTheirLine) {
 }
 
 TEST(CatenaryConfig, TemplateParsesWithItsDefaults) {
-  const CatenaryCase c = read_catenary_case(ConfigDocument::parse(catenary_template(), "template"));
+  const CatenaryCase c = read_catenary_case(ConfigDocument::parse(configuration_template(), "template"));
   EXPECT_EQ(c.spec.spans.size(), 10u);
   EXPECT_EQ(c.spec.spans[3].dropper_positions_m.size(), 9u);
   EXPECT_DOUBLE_EQ(c.spec.contact.tension_N, 20000.0);
