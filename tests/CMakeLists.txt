@@ -19,6 +19,10 @@ if(ANCAT_BUILD_APPS)
   add_test(NAME examples.short COMMAND ${CMAKE_COMMAND} -E env ANCAT=$<TARGET_FILE:ancat>
            bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples_test.sh ${PROJECT_SOURCE_DIR})
   set_tests_properties(examples.short PROPERTIES LABELS integration)
+  # The key reference in the docs is the one generated from the parameter tables.
+  add_test(NAME docs.configuration_keys COMMAND ${CMAKE_COMMAND} -E env ANCAT=$<TARGET_FILE:ancat>
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/configuration_keys_test.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.configuration_keys PROPERTIES LABELS unit)
 endif()
 
 ancat_test(ancat_dynamics_verification_test SOURCES dynamics/interaction_test.cpp

@@ -1,4 +1,4 @@
-// `ancat config --print-defaults` and `ancat config --check FILE [--set key=value]...`
+// `ancat config --print-defaults`, `ancat config --reference` and `ancat config --check FILE [--set key=value]...`
 
 #include <iostream>
 #include <memory>
@@ -8,6 +8,7 @@
 
 #include "ancat/core/error.hpp"
 #include "ancat/io/catenary_config.hpp"
+#include "ancat/io/run_parameters.hpp"
 #include "command.hpp"
 
 namespace ancat::app {
@@ -16,17 +17,22 @@ namespace {
 
 struct ConfigCommandOptions {
   bool print_defaults = false;
+  bool reference = false;
   std::string check;
   std::vector<std::string> overrides;
 };
 
 int run_config_command(const ConfigCommandOptions& options) {
   if (options.print_defaults) {
-    std::cout << io::catenary_template();
+    std::cout << io::configuration_template();
+    return 0;
+  }
+  if (options.reference) {
+    std::cout << io::configuration_reference();
     return 0;
   }
   if (options.check.empty())
-    throw core::ConfigError("ancat config", 0, "", "give --print-defaults or --check FILE");
+    throw core::ConfigError("ancat config", 0, "", "give --print-defaults, --reference or --check FILE");
   const io::ConfigDocument document = io::ConfigDocument::load(options.check, options.overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
   std::size_t droppers = 0;
@@ -46,7 +52,11 @@ Command add_config_command(CLI::App& app) {
                                   "print the template with every key and default");
   auto* check = command->add_option("--check", options->check, "validate FILE and exit (0 valid, 2 invalid)")
                     ->type_name("FILE");
+  auto* reference = command->add_flag("--reference", options->reference,
+                                      "print the key reference of the run's sections (Markdown)");
   print->excludes(check);
+  reference->excludes(check);
+  reference->excludes(print);
   command->add_option("--set", options->overrides, "override a config key by its dotted path")
       ->type_name("KEY=VALUE");
   return {command, [options] { return run_config_command(*options); }};

@@ -132,9 +132,11 @@ std::string ParameterTable::string(const ConfigSection& section, std::string_vie
 std::vector<double> ParameterTable::numbers(const ConfigSection& section, std::string_view key) const {
   const Parameter& p = at(key);
   std::vector<double> fallback;
-  if (!p.default_text.empty())
-    if (const toml::array* array = parse_default(p)["value"].as_array())
+  if (!p.default_text.empty()) {
+    const toml::table parsed = parse_default(p);
+    if (const toml::array* array = parsed["value"].as_array())
       for (const toml::node& entry : *array) fallback.push_back(entry.value<double>().value_or(0.0));
+  }
   std::vector<double> values = section.numbers(key, fallback);
   for (double v : values)
     if ((p.min || p.max) && !in_range(p, v)) section.fail(key, requirement(key));
@@ -159,6 +161,8 @@ std::string ParameterTable::toml_template() const {
     if (p.type == ParameterType::table_array) continue;  // its own section follows
     std::string doc = p.doc;
     if (!p.unit.empty()) doc += " (" + p.unit + ")";
+    if (p.min || p.max) doc += "; " + requirement(p.key).substr(8);  // after "must be "
+
     if (p.default_text.empty())
       out += commented("# " + p.key + " = " + p.example, doc);
     else
@@ -168,14 +172,18 @@ std::string ParameterTable::toml_template() const {
 }
 
 std::string ParameterTable::markdown() const {
-  std::string out = "### `[" + name_ + "]`\n\n" + doc_ + "\n\n";
+  const auto cell = [](std::string text) {  // a '|' would end the cell
+    for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) text.insert(at, "\\");
+    return text;
+  };
+  std::string out = "### `" + std::string(array_ ? "[[" : "[") + name_ + (array_ ? "]]" : "]") + "`\n\n" + doc_ + "\n\n";
   out += "| key | type | default | allowed | unit | meaning |\n|---|---|---|---|---|---|\n";
   for (const Parameter& p : parameters_) {
     std::string allowed;
     if (!p.choices.empty() || p.min || p.max || !p.rule.empty()) allowed = requirement(p.key).substr(8);  // "must be "
     std::string default_text = p.default_text.empty() ? "computed" : "`" + p.default_text + "`";
-    out += "| `" + p.key + "` | " + type_name(p.type) + " | " + default_text + " | " + allowed + " | " + p.unit +
-           " | " + p.doc + " |\n";
+    out += "| `" + p.key + "` | " + type_name(p.type) + " | " + cell(default_text) + " | " + cell(allowed) + " | " +
+           p.unit + " | " + cell(p.doc) + " |\n";
   }
   return out + "\n";
 }
