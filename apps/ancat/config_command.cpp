@@ -8,6 +8,7 @@
 
 #include "ancat/core/error.hpp"
 #include "ancat/io/catenary_config.hpp"
+#include "ancat/io/configuration_keys.hpp"
 #include "ancat/io/run_parameters.hpp"
 #include "command.hpp"
 

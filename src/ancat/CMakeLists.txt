@@ -43,11 +43,8 @@ if(MPI_C_FOUND)
 else()
   ancat_module(campaign_mpi SOURCES campaign/mpi/mpi_session.cpp DEPENDS)
 endif()
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/catenary_template.toml CATENARY_TEMPLATE)
-configure_file(io/catenary_template.cpp.in ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS io/catenary_template.toml)
 ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/wire_output.cpp io/catenary_output.cpp io/json_output.cpp io/catenary_config.cpp
-  io/parameter_table.cpp io/run_parameters.cpp io/run_config.cpp io/run_statistics.cpp io/run_summary.cpp io/csv_fields.cpp io/damping_data.cpp io/damping_output.cpp io/identify_config.cpp io/identify_output.cpp io/series_output.cpp io/vtk_output.cpp ${PROJECT_BINARY_DIR}/generated/ancat/io/catenary_template.cpp
+  io/parameter_table.cpp io/run_parameters.cpp io/catenary_parameters.cpp io/configuration_keys.cpp io/run_config.cpp io/run_statistics.cpp io/run_summary.cpp io/csv_fields.cpp io/damping_data.cpp io/damping_output.cpp io/identify_config.cpp io/identify_output.cpp io/series_output.cpp io/vtk_output.cpp
   DEPENDS ancat::assembly ancat::core ancat::damping ancat::identification ancat::mesh ancat::model
     ancat::postprocess ancat::simulation ancat::statics tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
     HDF5::HDF5)

@@ -243,7 +243,8 @@ bad_config() {  # bad_config NAME CODE EXPECTED_TEXT SED_EXPRESSION
   [ "$(wc -l <"$work/err")" -eq 1 ] || { echo "FAIL $1: error is not one line"; cat "$work/err"; failures=$((failures + 1)); }
 }
 bad_config missing-key 2 "wires.contact.tension_N: required key is missing" '/^tension_N = 20000.0/d'
-bad_config wrong-type 2 ":17: layout.presag_m: expected a number" 's/^presag_m = 0.0 /presag_m = "none"/'
+presag_line=$(grep -n '^presag_m = 0.0 ' "$work/template.toml" | cut -d: -f1)
+bad_config wrong-type 2 ":$presag_line: layout.presag_m: expected a number" 's/^presag_m = 0.0 /presag_m = "none"/'
 bad_config negative-length 2 "layout.span_length_m: must be > 0" 's/^span_length_m = 60.0 /span_length_m = -60.0 /'
 bad_config dropper-outside 2 "layout.dropper_positions_m: dropper at 61" 's/49.5, 55.0\]/49.5, 61.0]/'
 bad_config unknown-key 2 "supports.stager_m: unknown key" 's/^stagger_m = 0.2 /stager_m = 0.2 /'

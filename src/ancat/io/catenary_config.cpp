@@ -1,6 +1,8 @@
 #include "ancat/io/catenary_config.hpp"
 
+#include "ancat/io/catenary_parameters.hpp"
 #include "ancat/io/run_config.hpp"
+#include "ancat/io/configuration_keys.hpp"
 
 #include <cmath>
 #include <map>
@@ -17,26 +19,15 @@ double required_number(const ConfigSection& section, std::string_view key) {
   return section.number(key, 0.0);
 }
 
-model::WireProperties read_wire(const ConfigSection& section) {
+model::WireProperties read_wire(const ConfigSection& section, const ParameterTable& keys) {
   model::WireProperties w;
   w.tension_N = required_number(section, "tension_N");
   w.mass_per_length_kg_per_m = required_number(section, "mass_per_length_kg_per_m");
   w.axial_stiffness_N = required_number(section, "axial_stiffness_N");
-  w.bending_stiffness_Nm2 = section.number("bending_stiffness_Nm2", 0.0);
-  section.reject_unknown_keys(
-      {"tension_N", "mass_per_length_kg_per_m", "axial_stiffness_N", "bending_stiffness_Nm2"});
+  w.bending_stiffness_Nm2 = keys.number(section, "bending_stiffness_Nm2");
+  section.reject_unknown_keys(keys.keys());
   return w;
 }
-
-const std::set<std::string> kSpanKeys{"dropper_positions_m", "dropper_positions_normalised", "presag_m",
-                                      "presag_at_droppers_m"};
-const std::set<std::string> kSupportKeys{"contact_wire_height_m",
-                                         "system_height_m",
-                                         "stagger_m",
-                                         "steady_arm_stiffness_N_per_m",
-                                         "steady_arm_mass_kg",
-                                         "messenger_support",
-                                         "messenger_support_stiffness_N_per_m"};
 
 /// Dropper positions of a span from a section holding _m or _normalised lists.
 bool read_droppers(const ConfigSection& section, double length, std::vector<double>& out) {
@@ -72,7 +63,7 @@ void read_support(const ConfigSection& section, model::SupportSpec& s) {
   else if (kind == "spring")
     s.messenger_support = model::MessengerSupport::spring;
   else
-    section.fail("messenger_support", "must be \"fixed\" or \"spring\"");
+    section.fail("messenger_support", supports_parameters().requirement("messenger_support"));
   s.messenger_support_stiffness_N_per_m =
       section.number("messenger_support_stiffness_N_per_m", s.messenger_support_stiffness_N_per_m);
 }
@@ -128,53 +119,11 @@ std::size_t entry_index(const ConfigSection& entry, std::size_t count, const cha
 
 CatenaryCase read_catenary_case(const ConfigDocument& document) {
   const ConfigSection root = document.root();
-  std::set<std::string> known = run_section_keys();
-  known.insert({"name",
-                "gravity",
-                "layout.span_count",
-                "layout.span_length_m",
-                "layout.spans_m",
-                "layout.dropper_positions_m",
-                "layout.dropper_positions_normalised",
-                "layout.presag_m",
-                "span",
-                "support",
-                "supports.contact_wire_height_m",
-                "supports.system_height_m",
-                "supports.stagger_m",
-                "supports.steady_arm_stiffness_N_per_m",
-                "supports.steady_arm_mass_kg",
-                "supports.messenger_support",
-                "supports.messenger_support_stiffness_N_per_m",
-                "stitch.length_m",
-                "stitch.dropper_offsets_m",
-                "wires.contact.tension_N",
-                "wires.contact.mass_per_length_kg_per_m",
-                "wires.contact.axial_stiffness_N",
-                "wires.contact.bending_stiffness_Nm2",
-                "wires.messenger.tension_N",
-                "wires.messenger.mass_per_length_kg_per_m",
-                "wires.messenger.axial_stiffness_N",
-                "wires.messenger.bending_stiffness_Nm2",
-                "wires.stitch.tension_N",
-                "wires.stitch.mass_per_length_kg_per_m",
-                "wires.stitch.axial_stiffness_N",
-                "wires.stitch.bending_stiffness_Nm2",
-                "droppers.stiffness_N_per_m",
-                "droppers.axial_stiffness_N",
-                "droppers.mass_per_length_kg_per_m",
-                "droppers.contact_clamp_mass_kg",
-                "droppers.messenger_clamp_mass_kg",
-                "droppers.slack_stiffness_ratio",
-                "mesh.element_length_m",
-                "mesh.contact_element_length_m",
-                "shape.force_tolerance",
-                "shape.max_iterations"});
-  root.reject_unknown_keys(known);
+  root.reject_unknown_keys(configuration_dotted_keys());
   CatenaryCase result;
   CatenarySpec& spec = result.spec;
-  spec.name = root.string("name", "unnamed catenary");
-  spec.gravity = root.boolean("gravity", true);
+  spec.name = catenary_root_parameters().string(root, "name");
+  spec.gravity = catenary_root_parameters().boolean(root, "gravity");
 
   // Spans.
   const ConfigSection layout = root.section("layout");
@@ -186,10 +135,10 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
     if (!layout.contains("span_count"))
       layout.fail("span_count", "required key is missing (or give spans_m)");
     const int count = layout.integer("span_count", 0);
-    if (count < 1 || count > 1000) layout.fail("span_count", "must be in [1, 1000]");
+    if (count < 1 || count > 1000) layout.fail("span_count", layout_parameters().requirement("span_count"));
     lengths.assign(static_cast<std::size_t>(count), required_number(layout, "span_length_m"));
   }
-  const double presag = layout.number("presag_m", 0.0);
+  const double presag = layout_parameters().number(layout, "presag_m");
   for (double length : lengths) {
     model::SpanSpec span;
     span.length_m = length;
@@ -198,11 +147,7 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
   }
   std::map<std::size_t, ConfigSection> span_entries;
   for (const ConfigSection& entry : root.sections("span")) {
-    entry.reject_unknown_keys([] {
-      auto keys = kSpanKeys;
-      keys.insert("index");
-      return keys;
-    }());
+    entry.reject_unknown_keys(span_parameters().keys());
     const std::size_t index = entry_index(entry, spec.spans.size(), "span");
     if (span_entries.count(index)) entry.fail("index", "span " + std::to_string(index) + " is given twice");
     span_entries.emplace(index, entry);
@@ -222,8 +167,14 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
 
   // Supports: defaults with alternating stagger, then per-support entries taken as given.
   const ConfigSection defaults = root.section("supports");
+  const ParameterTable& support_keys = supports_parameters();
   model::SupportSpec base;
-  base.stagger_m = 0.2;
+  base.contact_wire_height_m = support_keys.default_number("contact_wire_height_m");
+  base.system_height_m = support_keys.default_number("system_height_m");
+  base.stagger_m = support_keys.default_number("stagger_m");
+  base.steady_arm_stiffness_N_per_m = support_keys.default_number("steady_arm_stiffness_N_per_m");
+  base.steady_arm_mass_kg = support_keys.default_number("steady_arm_mass_kg");
+  base.messenger_support_stiffness_N_per_m = support_keys.default_number("messenger_support_stiffness_N_per_m");
   read_support(defaults, base);
   for (std::size_t i = 0; i <= spec.spans.size(); ++i) {
     model::SupportSpec s = base;
@@ -232,11 +183,7 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
   }
   std::map<std::size_t, ConfigSection> support_entries;
   for (const ConfigSection& entry : root.sections("support")) {
-    entry.reject_unknown_keys([] {
-      auto keys = kSupportKeys;
-      keys.insert("index");
-      return keys;
-    }());
+    entry.reject_unknown_keys(support_parameters().keys());
     const std::size_t index = entry_index(entry, spec.supports.size(), "support");
     if (support_entries.count(index))
       entry.fail("index", "support " + std::to_string(index) + " is given twice");
@@ -253,37 +200,33 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
       spec.supports[i].stitch_length_m = length;
       spec.supports[i].stitch_dropper_offsets_m = offsets;
     }
-    spec.stitch = read_wire(root.section("wires").section("stitch"));
+    spec.stitch = read_wire(root.section("wires").section("stitch"), wire_parameters("stitch"));
   }
 
   const ConfigSection wires = root.section("wires");
-  spec.contact = read_wire(wires.section("contact"));
-  spec.messenger = read_wire(wires.section("messenger"));
+  spec.contact = read_wire(wires.section("contact"), wire_parameters("contact"));
+  spec.messenger = read_wire(wires.section("messenger"), wire_parameters("messenger"));
 
   const ConfigSection droppers = root.section("droppers");
   model::DropperProperties& d = spec.droppers;
   if (droppers.contains("stiffness_N_per_m") && droppers.contains("axial_stiffness_N"))
     droppers.fail("axial_stiffness_N", "give stiffness_N_per_m or axial_stiffness_N, not both");
+  const ParameterTable& dropper_keys = dropper_parameters();
   d.axial_stiffness_N = droppers.number("axial_stiffness_N", 0.0);
-  d.stiffness_N_per_m =
-      droppers.number("stiffness_N_per_m", droppers.contains("axial_stiffness_N") ? 0.0 : 1.0e5);
-  d.mass_per_length_kg_per_m = droppers.number("mass_per_length_kg_per_m", 0.117);
-  d.contact_clamp_mass_kg = droppers.number("contact_clamp_mass_kg", 0.165);
-  d.messenger_clamp_mass_kg = droppers.number("messenger_clamp_mass_kg", 0.195);
-  d.slack_stiffness_ratio = droppers.number("slack_stiffness_ratio", 0.0);
+  d.stiffness_N_per_m = droppers.number(
+      "stiffness_N_per_m", droppers.contains("axial_stiffness_N") ? 0.0 : dropper_keys.default_number("stiffness_N_per_m"));
+  d.mass_per_length_kg_per_m = dropper_keys.number(droppers, "mass_per_length_kg_per_m");
+  d.contact_clamp_mass_kg = dropper_keys.number(droppers, "contact_clamp_mass_kg");
+  d.messenger_clamp_mass_kg = dropper_keys.number(droppers, "messenger_clamp_mass_kg");
+  d.slack_stiffness_ratio = dropper_keys.number(droppers, "slack_stiffness_ratio");
 
   const ConfigSection mesh = root.section("mesh");
-  spec.mesh.element_length_m = mesh.number("element_length_m", spec.mesh.element_length_m);
-  spec.mesh.contact_element_length_m =
-      mesh.number("contact_element_length_m", spec.mesh.contact_element_length_m);
+  spec.mesh.element_length_m = mesh_parameters().number(mesh, "element_length_m");
+  spec.mesh.contact_element_length_m = mesh_parameters().number(mesh, "contact_element_length_m");
 
   const ConfigSection shape = root.section("shape");
-  result.shape.force_tolerance = shape.number("force_tolerance", result.shape.force_tolerance);
-  if (!(result.shape.force_tolerance > 0.0 && result.shape.force_tolerance < 1e-3))
-    shape.fail("force_tolerance", "must be in (0, 1e-3)");
-  result.shape.max_iterations = shape.integer("max_iterations", result.shape.max_iterations);
-  if (result.shape.max_iterations < 1 || result.shape.max_iterations > 500)
-    shape.fail("max_iterations", "must be in [1, 500]");
+  result.shape.force_tolerance = shape_parameters().number(shape, "force_tolerance");
+  result.shape.max_iterations = shape_parameters().integer(shape, "max_iterations");
   result.shape.reference_force = std::max(spec.contact.tension_N, spec.messenger.tension_N);
 
   for (const model::SpecProblem& problem : model::validate(spec))

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Reads a catenary description (TOML) into model::CatenarySpec. Every key is documented in the
-/// template printed by `ancat config --print-defaults` (io/catenary_template.toml).
+/// template printed by `ancat config --print-defaults` (io/configuration_keys.hpp).
 
 #include <string_view>
 
@@ -19,8 +19,5 @@ struct CatenaryCase {
 
 /// Reads and validates; throws core::ConfigError naming file, line and key.
 CatenaryCase read_catenary_case(const ConfigDocument& document);
-
-/// The fully commented template with every key at its default.
-std::string_view catenary_template();
 
 }  // namespace ancat::io

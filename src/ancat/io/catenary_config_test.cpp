@@ -1,4 +1,5 @@
 #include "ancat/io/catenary_config.hpp"
+#include "ancat/io/configuration_keys.hpp"
 #include "ancat/io/run_parameters.hpp"
 
 #include <algorithm>

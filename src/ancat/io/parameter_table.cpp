@@ -64,8 +64,8 @@ std::string commented(std::string head, const std::string& text) {
 
 }  // namespace
 
-ParameterTable::ParameterTable(std::string name, std::string doc, std::vector<Parameter> parameters, bool array)
-    : name_(std::move(name)), doc_(std::move(doc)), array_(array), parameters_(std::move(parameters)) {}
+ParameterTable::ParameterTable(std::string name, std::string doc, std::vector<Parameter> parameters, TableForm form)
+    : name_(std::move(name)), doc_(std::move(doc)), form_(form), parameters_(std::move(parameters)) {}
 
 const Parameter& ParameterTable::at(std::string_view key) const {
   for (const Parameter& p : parameters_)
@@ -145,7 +145,7 @@ std::vector<double> ParameterTable::numbers(const ConfigSection& section, std::s
 
 std::set<std::string> ParameterTable::dotted_keys() const {
   std::set<std::string> keys;
-  for (const Parameter& p : parameters_) keys.insert(name_ + "." + p.key);
+  for (const Parameter& p : parameters_) keys.insert(name_.empty() ? p.key : name_ + "." + p.key);
   return keys;
 }
 
@@ -156,17 +156,20 @@ std::set<std::string> ParameterTable::keys() const {
 }
 
 std::string ParameterTable::toml_template() const {
-  std::string out = commented(array_ ? "[[" + name_ + "]]" : "[" + name_ + "]", doc_);
+  const bool array = form_ == TableForm::array || form_ == TableForm::optional_array;
+  const bool optional = form_ == TableForm::optional_array || form_ == TableForm::optional_table;
+  const std::string hash = optional ? "# " : "";
+  std::string out;
+  if (!name_.empty()) out = commented(hash + (array ? "[[" : "[") + name_ + (array ? "]]" : "]"), doc_);
   for (const Parameter& p : parameters_) {
     if (p.type == ParameterType::table_array) continue;  // its own section follows
-    std::string doc = p.doc;
+    std::string doc = p.required ? "REQUIRED: " + p.doc : p.doc;
     if (!p.unit.empty()) doc += " (" + p.unit + ")";
     if (p.min || p.max) doc += "; " + requirement(p.key).substr(8);  // after "must be "
-
-    if (p.default_text.empty())
-      out += commented("# " + p.key + " = " + p.example, doc);
-    else
-      out += commented(p.key + " = " + p.default_text, doc);
+    if (!p.example.empty() && !p.default_text.empty()) doc += "; default " + p.default_text;
+    const std::string value = p.example.empty() ? p.default_text : p.example;
+    const bool commented_out = optional || (p.default_text.empty() && !p.required);
+    out += commented((commented_out ? "# " : "") + p.key + " = " + value, doc);
   }
   return out;
 }
@@ -176,12 +179,15 @@ std::string ParameterTable::markdown() const {
     for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) text.insert(at, "\\");
     return text;
   };
-  std::string out = "### `" + std::string(array_ ? "[[" : "[") + name_ + (array_ ? "]]" : "]") + "`\n\n" + doc_ + "\n\n";
+  const bool array = form_ == TableForm::array || form_ == TableForm::optional_array;
+  const std::string title = name_.empty() ? "top level" : (array ? "[[" : "[") + name_ + (array ? "]]" : "]");
+  std::string out = "### `" + title + "`\n\n" + doc_ + "\n\n";
   out += "| key | type | default | allowed | unit | meaning |\n|---|---|---|---|---|---|\n";
   for (const Parameter& p : parameters_) {
     std::string allowed;
     if (!p.choices.empty() || p.min || p.max || !p.rule.empty()) allowed = requirement(p.key).substr(8);  // "must be "
-    std::string default_text = p.default_text.empty() ? "computed" : "`" + p.default_text + "`";
+    std::string default_text =
+        p.default_text.empty() ? (p.required ? "required" : "computed") : "`" + p.default_text + "`";
     out += "| `" + p.key + "` | " + type_name(p.type) + " | " + cell(default_text) + " | " + cell(allowed) + " | " +
            p.unit + " | " + cell(p.doc) + " |\n";
   }

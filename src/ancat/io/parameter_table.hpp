@@ -37,15 +37,24 @@ struct Parameter {
   std::optional<Bound> max;      ///< upper bound
   std::vector<std::string> choices;  ///< allowed strings (empty: any)
   std::string rule;              ///< the message when out of range, if not the generated one
-  std::string example;           ///< template line value for a key without a default (commented out)
+  std::string example;           ///< template value (a key without a default is commented out unless required)
+  bool required = false;         ///< must be given (the template shows the example)
+};
+
+/// How a table appears in a file.
+enum class TableForm {
+  table,           ///< [name]
+  array,           ///< [[name]], one entry per item
+  optional_array,  ///< [[name]], absent by default (commented out in the template)
+  optional_table,  ///< [name], absent by default (commented out in the template)
 };
 
 /// The keys of one TOML section ("run", "damping", …; "run.pantograph" for an array of tables).
 class ParameterTable {
  public:
-  /// Section `name` (dotted), described by `doc`, with its keys in template order; `array`: an
-  /// array of tables ([[name]]).
-  ParameterTable(std::string name, std::string doc, std::vector<Parameter> parameters, bool array = false);
+  /// Section `name` (dotted; "" for the top level), described by `doc`, with its keys in template order.
+  ParameterTable(std::string name, std::string doc, std::vector<Parameter> parameters,
+                 TableForm form = TableForm::table);
 
   /// The section's dotted name.
   const std::string& name() const { return name_; }
@@ -83,7 +92,7 @@ class ParameterTable {
 
   std::string name_;
   std::string doc_;
-  bool array_ = false;
+  TableForm form_ = TableForm::table;
   std::vector<Parameter> parameters_;
 };
 

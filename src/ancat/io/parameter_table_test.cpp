@@ -5,6 +5,7 @@
 #include "ancat/core/error.hpp"
 #include "ancat/io/catenary_config.hpp"
 #include "ancat/io/run_config.hpp"
+#include "ancat/io/configuration_keys.hpp"
 #include "ancat/io/run_parameters.hpp"
 
 namespace ancat::io {
@@ -107,6 +108,23 @@ TEST(ParameterTable, TheTemplateReadsAsTheDefaults) {
   EXPECT_EQ(b.run.step.tolerance, dynamics::StepOptions{}.tolerance);
   EXPECT_EQ(b.analysis.cutoffs_hz, AnalysisSpec{}.cutoffs_hz);
   EXPECT_EQ(b.analysis.filter_order, AnalysisSpec{}.filter_order);
+  EXPECT_EQ(catenary.spec.mesh.element_length_m, model::MeshSpec{}.element_length_m);
+  EXPECT_EQ(catenary.spec.mesh.contact_element_length_m, model::MeshSpec{}.contact_element_length_m);
+  EXPECT_EQ(catenary.shape.force_tolerance, statics::ShapeOptions{}.force_tolerance);
+  EXPECT_EQ(catenary.shape.max_iterations, statics::ShapeOptions{}.max_iterations);
+}
+
+TEST(ParameterTable, EveryTemplateKeyIsAKnownKey) {
+  // The template names no key the reader would reject, and the reader knows no key the tables omit.
+  const std::set<std::string> known = configuration_dotted_keys();
+  const ConfigDocument document = ConfigDocument::parse(configuration_template(), "template");
+  for (const auto& [key, value] : document.values()) {
+    const std::string base = key.substr(0, key.find('['));
+    EXPECT_TRUE(known.count(base)) << key;
+  }
+  EXPECT_TRUE(known.count("layout.span_count"));
+  EXPECT_TRUE(known.count("wires.stitch.bending_stiffness_Nm2"));
+  EXPECT_TRUE(known.count("run.pantograph"));
 }
 
 }  // namespace

@@ -25,10 +25,4 @@ std::set<std::string> run_dotted_keys();
 std::string run_template();
 /// The four sections as Markdown tables (the run part of the key reference).
 std::string run_reference();
-/// The whole input template of `ancat config --print-defaults`: the catenary sections
-/// (io/catenary_template.toml) followed by run_template().
-std::string configuration_template();
-/// The key reference of `ancat config --reference` (docs/use/configuration-keys.md).
-std::string configuration_reference();
-
 }  // namespace ancat::io
