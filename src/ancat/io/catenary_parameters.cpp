@@ -9,49 +9,14 @@ namespace {
 
 using T = ParameterType;
 
-Bound closed(double value, std::string text) { return {value, std::move(text), false}; }
-Bound open(double value, std::string text) { return {value, std::move(text), true}; }
-
-/// A key with a default: name, type, default (TOML text), unit, doc.
-Parameter key(std::string name, T type, std::string default_text, std::string unit, std::string doc) {
-  Parameter p;
-  p.key = std::move(name);
-  p.type = type;
-  p.default_text = std::move(default_text);
-  p.unit = std::move(unit);
-  p.doc = std::move(doc);
-  return p;
-}
-
-/// A key without a default: shown with `example` (commented out unless required).
-Parameter optional(std::string name, T type, std::string example, std::string unit, std::string doc,
-                   bool required = false) {
-  Parameter p = key(std::move(name), type, "", std::move(unit), std::move(doc));
-  p.example = std::move(example);
-  p.required = required;
-  return p;
-}
-
-Parameter bounded(Parameter p, std::optional<Bound> min, std::optional<Bound> max, std::string rule = {}) {
-  p.min = std::move(min);
-  p.max = std::move(max);
-  p.rule = std::move(rule);
-  return p;
-}
-
-Parameter with_example(Parameter p, std::string example) {
-  p.example = std::move(example);
-  return p;
-}
-
 std::vector<Parameter> span_keys(bool with_index) {
   std::vector<Parameter> keys;
-  if (with_index) keys.push_back(optional("index", T::integer, "3", "", "span index (0-based)", true));
-  keys.push_back(optional("dropper_positions_m", T::numbers, "[5.0, 15.0, 25.0]", "m", "droppers of this span"));
-  keys.push_back(optional("dropper_positions_normalised", T::numbers, "[0.1, 0.5, 0.9]", "",
+  if (with_index) keys.push_back(optional_parameter("index", T::integer, "3", "", "span index (0-based)", true));
+  keys.push_back(optional_parameter("dropper_positions_m", T::numbers, "[5.0, 15.0, 25.0]", "m", "droppers of this span"));
+  keys.push_back(optional_parameter("dropper_positions_normalised", T::numbers, "[0.1, 0.5, 0.9]", "",
                           "or as fractions of the span's length"));
-  keys.push_back(optional("presag_m", T::number, "0.03", "m", "contact-wire pre-sag at mid-span"));
-  keys.push_back(optional("presag_at_droppers_m", T::numbers, "[0.0, 0.03, 0.0]", "m",
+  keys.push_back(optional_parameter("presag_m", T::number, "0.03", "m", "contact-wire pre-sag at mid-span"));
+  keys.push_back(optional_parameter("presag_at_droppers_m", T::numbers, "[0.0, 0.03, 0.0]", "m",
                           "pre-sag per dropper, overrides presag_m"));
   return keys;
 }
@@ -59,12 +24,12 @@ std::vector<Parameter> span_keys(bool with_index) {
 std::vector<Parameter> support_keys(bool with_index) {
   std::vector<Parameter> keys;
   if (with_index)
-    keys.push_back(optional("index", T::integer, "0", "", "support index (0-based); stagger_m here is taken as "
+    keys.push_back(optional_parameter("index", T::integer, "0", "", "support index (0-based); stagger_m here is taken as "
                                                            "given (no alternation)",
                             true));
   const auto entry = [with_index](std::string name, T type, std::string value, std::string unit, std::string doc) {
-    return with_index ? optional(std::move(name), type, std::move(value), std::move(unit), std::move(doc))
-                      : key(std::move(name), type, std::move(value), std::move(unit), std::move(doc));
+    return with_index ? optional_parameter(std::move(name), type, std::move(value), std::move(unit), std::move(doc))
+                      : parameter(std::move(name), type, std::move(value), std::move(unit), std::move(doc));
   };
   keys.push_back(entry("contact_wire_height_m", T::number, "5.3", "m", "registration-point height"));
   keys.push_back(entry("system_height_m", T::number, "1.2", "m", "messenger above contact wire at the support"));
@@ -89,10 +54,10 @@ struct WireExample {
 ParameterTable make_wire_table(const std::string& wire, const std::string& doc, const WireExample& e) {
   return ParameterTable(
       "wires." + wire, doc,
-      {optional("tension_N", T::number, e.tension, "N", "tensioning-device force", true),
-       optional("mass_per_length_kg_per_m", T::number, e.mass, "kg/m", "rho·A", true),
-       optional("axial_stiffness_N", T::number, e.axial, "N", "E·A", true),
-       with_example(key("bending_stiffness_Nm2", T::number, "0.0", "N·m²", "E·I"), e.bending)});
+      {optional_parameter("tension_N", T::number, e.tension, "N", "tensioning-device force", true),
+       optional_parameter("mass_per_length_kg_per_m", T::number, e.mass, "kg/m", "rho·A", true),
+       optional_parameter("axial_stiffness_N", T::number, e.axial, "N", "E·A", true),
+       with_example(parameter("bending_stiffness_Nm2", T::number, "0.0", "N·m²", "E·I"), e.bending)});
 }
 
 }  // namespace
@@ -100,27 +65,27 @@ ParameterTable make_wire_table(const std::string& wire, const std::string& doc, 
 const ParameterTable& catenary_root_parameters() {
   static const ParameterTable table(
       "", "",
-      {key("name", T::string, "\"unnamed catenary\"", "", "free text"),
-       key("gravity", T::boolean, "true", "", "apply standard gravity (9.80665 m/s²)"),
-       key("span", T::table_array, "", "", "per-span overrides, [[span]]"),
-       key("support", T::table_array, "", "", "per-support overrides, [[support]]")});
+      {parameter("name", T::string, "\"unnamed catenary\"", "", "free text"),
+       parameter("gravity", T::boolean, "true", "", "apply standard gravity (9.80665 m/s²)"),
+       parameter("span", T::table_array, "", "", "per-span overrides, [[span]]"),
+       parameter("support", T::table_array, "", "", "per-support overrides, [[support]]")});
   return table;
 }
 
 const ParameterTable& layout_parameters() {
   static const ParameterTable table(
       "layout", "the spans of the tension section",
-      {bounded(optional("span_count", T::integer, "10", "",
+      {bounded(optional_parameter("span_count", T::integer, "10", "",
                         "(or spans_m) number of spans of equal length (ignored when spans_m is given)", true),
-               closed(1.0, "1"), closed(1000.0, "1000"), "must be in [1, 1000]"),
-       optional("span_length_m", T::number, "60.0", "m", "with span_count: length of each span", true),
-       optional("spans_m", T::numbers, "[60.0, 55.0]", "m",
+               closed_bound(1.0, "1"), closed_bound(1000.0, "1000"), "must be in [1, 1000]"),
+       optional_parameter("span_length_m", T::number, "60.0", "m", "with span_count: length of each span", true),
+       optional_parameter("spans_m", T::numbers, "[60.0, 55.0]", "m",
                 "individual span lengths, overrides span_count/span_length_m"),
-       optional("dropper_positions_m", T::numbers, "[5.0, 10.5, 17.0, 23.5, 30.0, 36.5, 43.0, 49.5, 55.0]", "m",
+       optional_parameter("dropper_positions_m", T::numbers, "[5.0, 10.5, 17.0, 23.5, 30.0, 36.5, 43.0, 49.5, 55.0]", "m",
                 "(or dropper_positions_normalised) droppers of every span, from its first support, ascending", true),
-       optional("dropper_positions_normalised", T::numbers, "[0.1, 0.5, 0.9]", "",
+       optional_parameter("dropper_positions_normalised", T::numbers, "[0.1, 0.5, 0.9]", "",
                 "alternatively fractions of each span's own length, in (0, 1)"),
-       key("presag_m", T::number, "0.0", "m", "contact-wire pre-sag at mid-span, parabolic between the supports")});
+       parameter("presag_m", T::number, "0.0", "m", "contact-wire pre-sag at mid-span, parabolic between the supports")});
   return table;
 }
 
@@ -144,8 +109,8 @@ const ParameterTable& support_parameters() {
 const ParameterTable& stitch_parameters() {
   static const ParameterTable table(
       "stitch", "stitch wires at every intermediate support (omit for none)",
-      {optional("length_m", T::number, "18.0", "m", "centred on the support", true),
-       optional("dropper_offsets_m", T::numbers, "[-6.7, 6.7]", "m",
+      {optional_parameter("length_m", T::number, "18.0", "m", "centred on the support", true),
+       optional_parameter("dropper_offsets_m", T::numbers, "[-6.7, 6.7]", "m",
                 "droppers hanging from it, relative to the support; each must coincide with a dropper of the "
                 "adjacent span")},
       TableForm::optional_table);
@@ -166,13 +131,13 @@ const ParameterTable& wire_parameters(const std::string& wire) {
 const ParameterTable& dropper_parameters() {
   static const ParameterTable table(
       "droppers", "every dropper",
-      {key("stiffness_N_per_m", T::number, "1.0e5", "N/m",
+      {parameter("stiffness_N_per_m", T::number, "1.0e5", "N/m",
            "k = EA/L of each dropper (EA = k × design length); or axial_stiffness_N"),
-       optional("axial_stiffness_N", T::number, "2.0e5", "N", "EA of every dropper, instead of stiffness_N_per_m"),
-       key("mass_per_length_kg_per_m", T::number, "0.117", "kg/m", "rho·A"),
-       key("contact_clamp_mass_kg", T::number, "0.165", "kg", "clamp on the contact wire"),
-       key("messenger_clamp_mass_kg", T::number, "0.195", "kg", "clamp on the messenger/stitch wire"),
-       key("slack_stiffness_ratio", T::number, "0.0", "",
+       optional_parameter("axial_stiffness_N", T::number, "2.0e5", "N", "EA of every dropper, instead of stiffness_N_per_m"),
+       parameter("mass_per_length_kg_per_m", T::number, "0.117", "kg/m", "rho·A"),
+       parameter("contact_clamp_mass_kg", T::number, "0.165", "kg", "clamp on the contact wire"),
+       parameter("messenger_clamp_mass_kg", T::number, "0.195", "kg", "clamp on the messenger/stitch wire"),
+       parameter("slack_stiffness_ratio", T::number, "0.0", "",
            "compressive stiffness / EA (0: slack droppers carry nothing)")});
   return table;
 }
@@ -180,18 +145,18 @@ const ParameterTable& dropper_parameters() {
 const ParameterTable& mesh_parameters() {
   static const ParameterTable table(
       "mesh", "the finite-element mesh",
-      {key("element_length_m", T::number, "0.25", "m", "target element length on messenger and stitch wires"),
-       key("contact_element_length_m", T::number, "0.25", "m", "target element length on the contact wire")});
+      {parameter("element_length_m", T::number, "0.25", "m", "target element length on messenger and stitch wires"),
+       parameter("contact_element_length_m", T::number, "0.25", "m", "target element length on the contact wire")});
   return table;
 }
 
 const ParameterTable& shape_parameters() {
   static const ParameterTable table(
       "shape", "shape finding",
-      {bounded(key("force_tolerance", T::number, "1e-9", "", "equilibrium residual / largest tension"),
-               open(0.0, "0"), open(1e-3, "1e-3")),
-       bounded(key("max_iterations", T::integer, "40", "", "Newton iterations"), closed(1.0, "1"),
-               closed(500.0, "500"), "must be in [1, 500]")});
+      {bounded(parameter("force_tolerance", T::number, "1e-9", "", "equilibrium residual / largest tension"),
+               open_bound(0.0, "0"), open_bound(1e-3, "1e-3")),
+       bounded(parameter("max_iterations", T::integer, "40", "", "Newton iterations"), closed_bound(1.0, "1"),
+               closed_bound(500.0, "500"), "must be in [1, 500]")});
   return table;
 }
 

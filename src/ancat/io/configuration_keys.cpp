@@ -1,6 +1,7 @@
 #include "ancat/io/configuration_keys.hpp"
 
 #include "ancat/io/catenary_parameters.hpp"
+#include "ancat/io/identify_parameters.hpp"
 #include "ancat/io/run_parameters.hpp"
 
 namespace ancat::io {
@@ -29,7 +30,10 @@ std::string configuration_reference() {
       "commented input template. \"required\": the key must be given; \"computed\": the default depends on other "
       "keys (see its meaning).\n\n";
   for (const ParameterTable* table : catenary_tables()) out += table->markdown();
-  return out + run_reference();
+  return out + run_reference() +
+         "## Identification input (ancat identify)\n\nA separate file (e.g. "
+         "examples/identification/identify.toml).\n\n" +
+         identify_reference();
 }
 
 }  // namespace ancat::io

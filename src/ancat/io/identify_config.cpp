@@ -1,5 +1,7 @@
 #include "ancat/io/identify_config.hpp"
 
+#include "ancat/io/identify_parameters.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -137,57 +139,31 @@ identification::UpliftRecord read_hdf5_record(const std::filesystem::path& path,
 
 identification::IdentifySpec read_identify_spec(const ConfigDocument& document) {
   const ConfigSection section = document.root().section("identify");
-  document.root().reject_unknown_keys({"identify.method",
-                                       "identify.time_column",
-                                       "identify.window_s",
-                                       "identify.threshold",
-                                       "identify.guard_s",
-                                       "identify.rate_Hz",
-                                       "identify.cutoff_Hz",
-                                       "identify.filter_order",
-                                       "identify.frequency_range_Hz",
-                                       "identify.min_order",
-                                       "identify.max_order",
-                                       "identify.order_step",
-                                       "identify.block_rows",
-                                       "identify.frequency_tolerance",
-                                       "identify.damping_tolerance",
-                                       "identify.min_mac",
-                                       "identify.max_damping",
-                                       "identify.min_stable_fraction",
-                                       "identify.rayleigh_weights",
-                                       "identify.joint",
-                                       "identify.channel",
-                                       "identify.passage"});
+  const ParameterTable& keys = identify_parameters();
+  document.root().reject_unknown_keys(keys.dotted_keys());
   identification::IdentifySpec spec;
-  spec.method_name = section.string("method", "era");
+  spec.method_name = keys.string(section, "method");
   if (spec.method_name == "era")
     spec.subspace.method = identification::SubspaceMethod::free_decay;
   else if (spec.method_name == "cov-ssi")
     spec.subspace.method = identification::SubspaceMethod::covariance;
-  else if (spec.method_name == "cov-ssi-decay")
-    spec.subspace.method = identification::SubspaceMethod::covariance_decay;
   else
-    section.fail("method", "must be \"era\", \"cov-ssi\" or \"cov-ssi-decay\"");
-  spec.time_column = section.string("time_column", "time_s");
+    spec.subspace.method = identification::SubspaceMethod::covariance_decay;
+  spec.time_column = keys.string(section, "time_column");
 
   auto& pre = spec.preprocess;
   pre.window_s = window_of(section);
-  pre.threshold = section.number("threshold", 0.3);
-  if (!(pre.threshold > 0.0 && pre.threshold < 1.0)) section.fail("threshold", "must be in (0, 1)");
-  pre.guard_s = section.number("guard_s", 1.0);
-  if (!(pre.guard_s >= 0.0)) section.fail("guard_s", "must be >= 0");
-  pre.target_rate_hz = section.number("rate_Hz", 100.0);
-  if (!(pre.target_rate_hz > 0.0)) section.fail("rate_Hz", "must be > 0");
+  pre.threshold = keys.number(section, "threshold");
+  pre.guard_s = keys.number(section, "guard_s");
+  pre.target_rate_hz = keys.number(section, "rate_Hz");
   if (section.contains("cutoff_Hz")) {
-    pre.cutoff_hz = section.number("cutoff_Hz", 40.0);
+    pre.cutoff_hz = section.number("cutoff_Hz", 0.0);
     if (!(*pre.cutoff_hz > 0.0 && *pre.cutoff_hz < 0.5 * pre.target_rate_hz))
       section.fail("cutoff_Hz", "must lie in (0, rate_Hz / 2)");
   }
-  pre.filter_order = section.integer("filter_order", 8);
-  if (pre.filter_order < 1 || pre.filter_order > 12) section.fail("filter_order", "must be 1 to 12");
+  pre.filter_order = keys.integer(section, "filter_order");
 
-  const std::vector<double> band = section.numbers("frequency_range_Hz", {0.5, 20.0});
+  const std::vector<double> band = keys.numbers(section, "frequency_range_Hz");
   if (band.size() != 2 || !(band[0] > 0.0 && band[1] > band[0]))
     section.fail("frequency_range_Hz", "must be [f_min, f_max] with 0 < f_min < f_max (Hz)");
   if (!(band[1] < 0.5 * pre.target_rate_hz))
@@ -195,55 +171,38 @@ identification::IdentifySpec read_identify_spec(const ConfigDocument& document) 
                  "f_max must lie below half of rate_Hz (" + std::to_string(pre.target_rate_hz) + ")");
   auto& sub = spec.subspace;
   sub.min_frequency_hz = band[0];
-  sub.min_order = section.integer("min_order", 2);
-  sub.max_order = section.integer("max_order", 40);
-  sub.order_step = section.integer("order_step", 2);
-  sub.block_rows = section.integer("block_rows", 0);
-  if (sub.min_order < 1) section.fail("min_order", "must be >= 1");
+  sub.min_order = keys.integer(section, "min_order");
+  sub.max_order = keys.integer(section, "max_order");
+  sub.order_step = keys.integer(section, "order_step");
+  sub.block_rows = keys.integer(section, "block_rows");
   if (sub.max_order < sub.min_order) section.fail("max_order", "must be >= min_order");
-  if (sub.order_step < 1) section.fail("order_step", "must be >= 1");
-  if (sub.block_rows < 0) section.fail("block_rows", "must be >= 0 (0: automatic)");
 
   auto& c = spec.criteria;
   c.min_frequency_hz = band[0];
   c.max_frequency_hz = band[1];
-  c.frequency_tolerance = section.number("frequency_tolerance", c.frequency_tolerance);
-  c.damping_tolerance = section.number("damping_tolerance", c.damping_tolerance);
-  c.min_mac = section.number("min_mac", c.min_mac);
-  c.max_damping = section.number("max_damping", c.max_damping);
-  c.min_stable_fraction = section.number("min_stable_fraction", c.min_stable_fraction);
-  if (!(c.frequency_tolerance > 0.0)) section.fail("frequency_tolerance", "must be > 0");
-  if (!(c.damping_tolerance > 0.0)) section.fail("damping_tolerance", "must be > 0");
-  if (!(c.min_mac >= 0.0 && c.min_mac <= 1.0)) section.fail("min_mac", "must be in [0, 1]");
-  if (!(c.max_damping > 0.0 && c.max_damping < 1.0)) section.fail("max_damping", "must be in (0, 1)");
-  if (!(c.min_stable_fraction > 0.0 && c.min_stable_fraction <= 1.0))
-    section.fail("min_stable_fraction", "must be in (0, 1]");
-  const std::string weights = section.string("rayleigh_weights", "uniform");
-  if (weights != "uniform" && weights != "scatter")
-    section.fail("rayleigh_weights", "must be \"uniform\" or \"scatter\"");
-  spec.weight_by_scatter = weights == "scatter";
-  spec.joint = section.boolean("joint", false);
+  c.frequency_tolerance = keys.number(section, "frequency_tolerance");
+  c.damping_tolerance = keys.number(section, "damping_tolerance");
+  c.min_mac = keys.number(section, "min_mac");
+  c.max_damping = keys.number(section, "max_damping");
+  c.min_stable_fraction = keys.number(section, "min_stable_fraction");
+  spec.weight_by_scatter = keys.string(section, "rayleigh_weights") == "scatter";
+  spec.joint = keys.boolean(section, "joint");
 
   const std::vector<ConfigSection> channels = section.sections("channel");
   if (channels.empty()) section.fail("channel", "at least one [[identify.channel]] is required");
   for (const ConfigSection& entry : channels) {
-    entry.reject_unknown_keys({"column", "point", "wire", "eta"});
+    const ParameterTable& channel_keys = identify_channel_parameters();
+    entry.reject_unknown_keys(channel_keys.keys());
     identification::IdentifyChannel channel;
     channel.column = entry.string("column", "");
     if (channel.column.empty()) entry.fail("column", "required (the column name in the records)");
     channel.point = entry.string("point", channel.column);
-    const std::string wire = entry.string("wire", "contact");
-    if (wire == "contact")
-      channel.wire = damping::Wire::contact;
-    else if (wire == "messenger")
-      channel.wire = damping::Wire::messenger;
-    else if (wire == "stitch")
-      channel.wire = damping::Wire::stitch;
-    else
-      entry.fail("wire", "must be \"contact\", \"messenger\" or \"stitch\"");
+    const std::string wire = channel_keys.string(entry, "wire");
+    channel.wire = wire == "contact" ? damping::Wire::contact
+                   : wire == "messenger" ? damping::Wire::messenger
+                                         : damping::Wire::stitch;
     if (!entry.contains("eta")) entry.fail("eta", "required (normalised position in the span, [0, 1])");
-    channel.eta = entry.number("eta", 0.0);
-    if (!(channel.eta >= 0.0 && channel.eta <= 1.0)) entry.fail("eta", "must be in [0, 1]");
+    channel.eta = channel_keys.number(entry, "eta");
     for (const identification::IdentifyChannel& other : spec.channels)
       if (other.point == channel.point && other.wire == channel.wire)
         entry.fail("point", "point " + channel.point + " of this wire is given twice");
@@ -254,7 +213,7 @@ identification::IdentifySpec read_identify_spec(const ConfigDocument& document) 
   const std::filesystem::path base = std::filesystem::path(document.source_name()).parent_path();
   for (std::size_t k = 0; k < passages.size(); ++k) {
     const ConfigSection& entry = passages[k];
-    entry.reject_unknown_keys({"file", "name", "window_s"});
+    entry.reject_unknown_keys(identify_passage_parameters().keys());
     identification::IdentifyPassage passage;
     const std::string file = entry.string("file", "");
     if (file.empty()) entry.fail("file", "required (a CSV or HDF5 record)");

@@ -64,6 +64,45 @@ std::string commented(std::string head, const std::string& text) {
 
 }  // namespace
 
+Bound closed_bound(double value, std::string text) { return {value, std::move(text), false}; }
+
+Bound open_bound(double value, std::string text) { return {value, std::move(text), true}; }
+
+Parameter parameter(std::string key, ParameterType type, std::string default_text, std::string unit, std::string doc) {
+  Parameter p;
+  p.key = std::move(key);
+  p.type = type;
+  p.default_text = std::move(default_text);
+  p.unit = std::move(unit);
+  p.doc = std::move(doc);
+  return p;
+}
+
+Parameter optional_parameter(std::string key, ParameterType type, std::string example, std::string unit,
+                             std::string doc, bool required) {
+  Parameter p = parameter(std::move(key), type, "", std::move(unit), std::move(doc));
+  p.example = std::move(example);
+  p.required = required;
+  return p;
+}
+
+Parameter bounded(Parameter p, std::optional<Bound> min, std::optional<Bound> max, std::string rule) {
+  p.min = std::move(min);
+  p.max = std::move(max);
+  p.rule = std::move(rule);
+  return p;
+}
+
+Parameter with_choices(Parameter p, std::vector<std::string> choices) {
+  p.choices = std::move(choices);
+  return p;
+}
+
+Parameter with_example(Parameter p, std::string example) {
+  p.example = std::move(example);
+  return p;
+}
+
 ParameterTable::ParameterTable(std::string name, std::string doc, std::vector<Parameter> parameters, TableForm form)
     : name_(std::move(name)), doc_(std::move(doc)), form_(form), parameters_(std::move(parameters)) {}
 

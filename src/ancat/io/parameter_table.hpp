@@ -49,6 +49,22 @@ enum class TableForm {
   optional_table,  ///< [name], absent by default (commented out in the template)
 };
 
+/// A closed bound [value (written `text`).
+Bound closed_bound(double value, std::string text);
+/// An open bound (value (written `text`).
+Bound open_bound(double value, std::string text);
+/// A key with a default (TOML text).
+Parameter parameter(std::string key, ParameterType type, std::string default_text, std::string unit, std::string doc);
+/// A key without a default, shown as `example` in the template (commented out unless required).
+Parameter optional_parameter(std::string key, ParameterType type, std::string example, std::string unit,
+                             std::string doc, bool required = false);
+/// `p` with bounds, and a message of its own if `rule` is not empty.
+Parameter bounded(Parameter p, std::optional<Bound> min, std::optional<Bound> max, std::string rule = {});
+/// `p` restricted to `choices`.
+Parameter with_choices(Parameter p, std::vector<std::string> choices);
+/// `p` shown as `example` in the template although it has a default.
+Parameter with_example(Parameter p, std::string example);
+
 /// The keys of one TOML section ("run", "damping", …; "run.pantograph" for an array of tables).
 class ParameterTable {
  public:

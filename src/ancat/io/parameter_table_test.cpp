@@ -5,7 +5,9 @@
 #include "ancat/core/error.hpp"
 #include "ancat/io/catenary_config.hpp"
 #include "ancat/io/run_config.hpp"
+#include "ancat/io/catenary_parameters.hpp"
 #include "ancat/io/configuration_keys.hpp"
+#include "ancat/io/identify_parameters.hpp"
 #include "ancat/io/run_parameters.hpp"
 
 namespace ancat::io {
@@ -79,7 +81,11 @@ TEST(ParameterTable, EveryRunKeyIsKnownAndDocumented) {
       EXPECT_FALSE(p.doc.empty()) << p.key;
       EXPECT_TRUE(!p.default_text.empty() || !p.example.empty() || p.type == ParameterType::table_array) << p.key;
     }
-  for (const Parameter& p : pantograph_parameters().parameters()) EXPECT_FALSE(p.doc.empty()) << p.key;
+  for (const ParameterTable* table : {&pantograph_parameters(), &identify_parameters(), &identify_channel_parameters(),
+                                      &identify_passage_parameters()})
+    for (const Parameter& p : table->parameters()) EXPECT_FALSE(p.doc.empty()) << p.key;
+  for (const ParameterTable* table : catenary_tables())
+    for (const Parameter& p : table->parameters()) EXPECT_FALSE(p.doc.empty()) << p.key;
 }
 
 TEST(ParameterTable, TheTemplateReadsAsTheDefaults) {

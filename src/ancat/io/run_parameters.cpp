@@ -10,24 +10,17 @@ namespace {
 
 using T = ParameterType;
 
-Bound closed(double value, std::string text) { return {value, std::move(text), false}; }
-Bound open(double value, std::string text) { return {value, std::move(text), true}; }
+const auto closed = closed_bound;
+const auto open = open_bound;
 
 /// A key: name, type, default (TOML text, "" for computed), unit, doc, then optionally the bounds,
 /// the choices, a message of its own, and an example for a key without a default.
 Parameter key(std::string name, T type, std::string default_text, std::string unit, std::string doc,
               std::optional<Bound> min = {}, std::optional<Bound> max = {}, std::vector<std::string> choices = {},
               std::string rule = {}, std::string example = {}) {
-  Parameter p;
-  p.key = std::move(name);
-  p.type = type;
-  p.default_text = std::move(default_text);
-  p.unit = std::move(unit);
-  p.doc = std::move(doc);
-  p.min = std::move(min);
-  p.max = std::move(max);
+  Parameter p = bounded(parameter(std::move(name), type, std::move(default_text), std::move(unit), std::move(doc)),
+                        std::move(min), std::move(max), std::move(rule));
   p.choices = std::move(choices);
-  p.rule = std::move(rule);
   p.example = std::move(example);
   return p;
 }
