@@ -44,7 +44,7 @@ else()
   ancat_module(campaign_mpi SOURCES campaign/mpi/mpi_session.cpp DEPENDS)
 endif()
 ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/wire_output.cpp io/catenary_output.cpp io/json_output.cpp io/catenary_config.cpp
-  io/parameter_table.cpp io/run_parameters.cpp io/catenary_parameters.cpp io/identify_parameters.cpp io/configuration_keys.cpp io/run_config.cpp io/run_statistics.cpp io/run_summary.cpp io/csv_fields.cpp io/damping_data.cpp io/damping_output.cpp io/identify_config.cpp io/identify_output.cpp io/series_output.cpp io/vtk_output.cpp
+  io/parameter_table.cpp io/run_parameters.cpp io/catenary_parameters.cpp io/identify_parameters.cpp io/wire_parameters.cpp io/configuration_keys.cpp io/run_config.cpp io/run_statistics.cpp io/run_summary.cpp io/csv_fields.cpp io/damping_data.cpp io/damping_output.cpp io/identify_config.cpp io/identify_output.cpp io/series_output.cpp io/vtk_output.cpp
   DEPENDS ancat::assembly ancat::core ancat::damping ancat::identification ancat::mesh ancat::model
     ancat::postprocess ancat::simulation ancat::statics tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
     HDF5::HDF5)

@@ -3,6 +3,7 @@
 #include "ancat/io/catenary_parameters.hpp"
 #include "ancat/io/identify_parameters.hpp"
 #include "ancat/io/run_parameters.hpp"
+#include "ancat/io/wire_parameters.hpp"
 
 namespace ancat::io {
 
@@ -33,7 +34,10 @@ std::string configuration_reference() {
   return out + run_reference() +
          "## Identification input (ancat identify)\n\nA separate file (e.g. "
          "examples/identification/identify.toml).\n\n" +
-         identify_reference();
+         identify_reference() +
+         "## Single-wire input (ancat static)\n\nThe verification case of the core; its built-in example: "
+         "`ancat static` without a file.\n\n" +
+         wire_static_reference();
 }
 
 }  // namespace ancat::io

@@ -130,7 +130,7 @@ std::string ParameterTable::requirement(std::string_view key) const {
            (p.max->open ? ")" : "]") + unit;
   if (p.min) return "must be " + integer + (p.min->open ? "> " : ">= ") + p.min->text;
   if (p.max) return "must be " + integer + (p.max->open ? "< " : "<= ") + p.max->text;
-  return "must be " + integer;
+  return p.type == ParameterType::integer ? "must be an integer" : "must be valid";
 }
 
 double ParameterTable::default_number(std::string_view key) const {

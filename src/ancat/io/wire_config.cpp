@@ -1,5 +1,7 @@
 #include "ancat/io/wire_config.hpp"
 
+#include "ancat/io/wire_parameters.hpp"
+
 #include <set>
 
 namespace ancat::io {
@@ -7,7 +9,8 @@ namespace ancat::io {
 namespace {
 
 linalg::SolverKind solver_kind(const ConfigDocument& document, const char* key) {
-  const std::string name = document.string(key, "automatic");
+  const std::string name =
+      wire_static_parameters("solver").string(document.root().section("solver"), "linear_solver");
   for (linalg::SolverKind kind :
        {linalg::SolverKind::automatic, linalg::SolverKind::banded_cholesky, linalg::SolverKind::banded_lu,
         linalg::SolverKind::sparse_ldlt, linalg::SolverKind::sparse_lu})
@@ -19,35 +22,31 @@ linalg::SolverKind solver_kind(const ConfigDocument& document, const char* key) 
 }  // namespace
 
 WireStaticCase read_wire_static_case(const ConfigDocument& document) {
-  document.reject_unknown_keys({"wire.span_length_m", "wire.tension_N", "wire.mass_per_length_kg_per_m",
-                                "wire.axial_stiffness_N", "wire.bending_stiffness_Nm2", "mesh.element_count",
-                                "load.force_N", "load.position_m", "analysis.gravity", "modal.mode_count",
-                                "solver.linear_solver", "solver.load_steps", "solver.relative_tolerance",
-                                "solver.max_iterations"});
+  std::set<std::string> known;
+  for (const ParameterTable* table : wire_static_tables()) known.merge(table->dotted_keys());
+  document.reject_unknown_keys(known);
+  const auto keys = [](const char* section) -> const ParameterTable& { return wire_static_parameters(section); };
+  const ConfigSection wire = document.root().section("wire"), load = document.root().section("load");
   WireStaticCase c;
   model::WireSpec& s = c.spec;
-  s.span_length_m = document.number("wire.span_length_m", s.span_length_m);
-  s.tension_N = document.number("wire.tension_N", s.tension_N);
-  s.mass_per_length_kg_per_m = document.number("wire.mass_per_length_kg_per_m", s.mass_per_length_kg_per_m);
-  s.axial_stiffness_N = document.number("wire.axial_stiffness_N", s.axial_stiffness_N);
-  s.bending_stiffness_Nm2 = document.number("wire.bending_stiffness_Nm2", s.bending_stiffness_Nm2);
-  s.element_count = document.integer("mesh.element_count", s.element_count);
-  s.point_load_N = document.number("load.force_N", s.point_load_N);
-  s.point_load_position_m = document.number("load.position_m", 0.5 * s.span_length_m);
-  s.gravity = document.boolean("analysis.gravity", s.gravity);
-  s.mode_count = document.integer("modal.mode_count", s.mode_count);
+  s.span_length_m = keys("wire").number(wire, "span_length_m");
+  s.tension_N = keys("wire").number(wire, "tension_N");
+  s.mass_per_length_kg_per_m = keys("wire").number(wire, "mass_per_length_kg_per_m");
+  s.axial_stiffness_N = keys("wire").number(wire, "axial_stiffness_N");
+  s.bending_stiffness_Nm2 = keys("wire").number(wire, "bending_stiffness_Nm2");
+  s.element_count = keys("mesh").integer(document.root().section("mesh"), "element_count");
+  s.point_load_N = keys("load").number(load, "force_N");
+  s.point_load_position_m = load.number("position_m", 0.5 * s.span_length_m);
+  s.gravity = keys("analysis").boolean(document.root().section("analysis"), "gravity");
+  s.mode_count = keys("modal").integer(document.root().section("modal"), "mode_count");
   for (const model::SpecProblem& problem : model::validate(s)) document.fail(problem.key, problem.reason);
 
   statics::NewtonOptions& n = c.newton;
   n.solver = solver_kind(document, "solver.linear_solver");
-  n.load_steps = document.integer("solver.load_steps", n.load_steps);
-  if (n.load_steps < 1 || n.load_steps > 10000) document.fail("solver.load_steps", "must be in [1, 10000]");
-  n.relative_tolerance = document.number("solver.relative_tolerance", n.relative_tolerance);
-  if (!(n.relative_tolerance > 0.0 && n.relative_tolerance < 1e-2))
-    document.fail("solver.relative_tolerance", "must be in (0, 0.01)");
-  n.max_iterations = document.integer("solver.max_iterations", n.max_iterations);
-  if (n.max_iterations < 1 || n.max_iterations > 1000)
-    document.fail("solver.max_iterations", "must be in [1, 1000]");
+  const ConfigSection solver = document.root().section("solver");
+  n.load_steps = keys("solver").integer(solver, "load_steps");
+  n.relative_tolerance = keys("solver").number(solver, "relative_tolerance");
+  n.max_iterations = keys("solver").integer(solver, "max_iterations");
   return c;
 }
 
