@@ -29,38 +29,6 @@ struct RunCommandOptions {
   double speed_kmh = 0.0;
 };
 
-/// The console tables: raw figures, then the filtered ones per cut-off.
-void print_statistics(const nlohmann::json& summary, const io::AnalysisSpec& analysis) {
-  const nlohmann::json& pantographs = summary["pantographs"];
-  fmt::print("contact force, raw (unfiltered), positions {:.1f}-{:.1f} m:\n", analysis.start_m, analysis.end_m);
-  fmt::print("  pantograph  model          mean_N   std_N   max_N   min_N  losses  loss_%\n");
-  for (std::size_t p = 0; p < pantographs.size(); ++p) {
-    const nlohmann::json& s = pantographs[p]["raw"];
-    fmt::print("  {:10d}  {:12s} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:7d} {:7.3f}\n", p,
-               pantographs[p]["model"].get<std::string>(), s["mean_N"].get<double>(), s["std_N"].get<double>(),
-               s["max_N"].get<double>(), s["min_N"].get<double>(), s["contact_losses"].get<int>(),
-               s["contact_loss_percent"].get<double>());
-  }
-  for (double cutoff : analysis.cutoffs_hz) {
-    const std::string key = fmt::format("{:g}Hz", cutoff);
-    if (pantographs.empty() || !pantographs[0]["stats"].contains(key)) continue;
-    fmt::print("contact force, 0-{:g} Hz (zero-phase Butterworth, order {}) in each analysis window:\n", cutoff,
-               analysis.filter_order);
-    fmt::print(
-        "  pantograph  window_m          mean_N   std_N   max_N   min_N  Fm+3s_N  Fm-3s_N  loss_%  dz_mm\n");
-    for (std::size_t p = 0; p < pantographs.size(); ++p) {
-      const nlohmann::json& entry = pantographs[p];
-      if (!entry["stats"].contains(key)) continue;
-      const nlohmann::json& s = entry["stats"][key];
-      fmt::print("  {:10d}  {:6.1f}-{:<8.1f} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:8.1f} {:8.1f} {:7.3f} {:6.1f}\n", p,
-                 entry["analysis_window_m"][0].get<double>(), entry["analysis_window_m"][1].get<double>(),
-                 s["mean_N"].get<double>(), s["std_N"].get<double>(), s["max_N"].get<double>(),
-                 s["min_N"].get<double>(), s["stat_max_N"].get<double>(), s["stat_min_N"].get<double>(),
-                 s["contact_loss_percent"].get<double>(), 1e3 * s["height_range_m"].get<double>());
-    }
-  }
-}
-
 int run_run_command(const RunCommandOptions& options) {
   const io::ConfigDocument document = io::ConfigDocument::load(options.common.file, options.common.overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
@@ -91,7 +59,7 @@ int run_run_command(const RunCommandOptions& options) {
   if (terminal) std::fprintf(stderr, "\r%60s\r", "");
 
   const nlohmann::json summary = io::run_summary(document, input, run_case, shaped, result);
-  print_statistics(summary, run_case.analysis);
+  fmt::print("{}", io::statistics_text(summary, run_case.analysis));
   const io::AnalysisSpec& analysis = run_case.analysis;
   io::write_series_hdf5(out / "series.h5", result, run.time_step_s, analysis.cutoffs_hz,
                         analysis.filter_order);

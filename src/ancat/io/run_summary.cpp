@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "ancat/core/version.hpp"
 #include "ancat/io/run_statistics.hpp"
 #include "ancat/postprocess/statistics.hpp"
@@ -120,6 +122,39 @@ nlohmann::json run_summary(const ConfigDocument& document, const CatenaryCase& i
         {"filter_order", analysis.filter_order}}},
       {"uplift_max_m", uplift_of(run_case, shaped, result)},
       {"layout", layout_of(shaped.catenary)}};
+}
+
+std::string statistics_text(const nlohmann::json& summary, const AnalysisSpec& analysis) {
+  std::string out;
+  const nlohmann::json& pantographs = summary["pantographs"];
+  out += fmt::format("contact force, raw (unfiltered), positions {:.1f}-{:.1f} m:\n", analysis.start_m, analysis.end_m);
+  out += fmt::format("  pantograph  model          mean_N   std_N   max_N   min_N  losses  loss_%\n");
+  for (std::size_t p = 0; p < pantographs.size(); ++p) {
+    const nlohmann::json& s = pantographs[p]["raw"];
+    out += fmt::format("  {:10d}  {:12s} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:7d} {:7.3f}\n", p,
+               pantographs[p]["model"].get<std::string>(), s["mean_N"].get<double>(), s["std_N"].get<double>(),
+               s["max_N"].get<double>(), s["min_N"].get<double>(), s["contact_losses"].get<int>(),
+               s["contact_loss_percent"].get<double>());
+  }
+  for (double cutoff : analysis.cutoffs_hz) {
+    const std::string key = fmt::format("{:g}Hz", cutoff);
+    if (pantographs.empty() || !pantographs[0]["stats"].contains(key)) continue;
+    out += fmt::format("contact force, 0-{:g} Hz (zero-phase Butterworth, order {}) in each analysis window:\n", cutoff,
+               analysis.filter_order);
+    out += fmt::format(
+        "  pantograph  window_m          mean_N   std_N   max_N   min_N  Fm+3s_N  Fm-3s_N  loss_%  dz_mm\n");
+    for (std::size_t p = 0; p < pantographs.size(); ++p) {
+      const nlohmann::json& entry = pantographs[p];
+      if (!entry["stats"].contains(key)) continue;
+      const nlohmann::json& s = entry["stats"][key];
+      out += fmt::format("  {:10d}  {:6.1f}-{:<8.1f} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:8.1f} {:8.1f} {:7.3f} {:6.1f}\n", p,
+                 entry["analysis_window_m"][0].get<double>(), entry["analysis_window_m"][1].get<double>(),
+                 s["mean_N"].get<double>(), s["std_N"].get<double>(), s["max_N"].get<double>(),
+                 s["min_N"].get<double>(), s["stat_max_N"].get<double>(), s["stat_min_N"].get<double>(),
+                 s["contact_loss_percent"].get<double>(), 1e3 * s["height_range_m"].get<double>());
+    }
+  }
+  return out;
 }
 
 }  // namespace ancat::io

@@ -20,4 +20,8 @@ nlohmann::json run_settings(const RunCase& run_case, const model::CatenarySpec& 
 nlohmann::json run_summary(const ConfigDocument& document, const CatenaryCase& input, const RunCase& run_case,
                            const simulation::ShapedCatenary& shaped, const simulation::RunResult& result);
 
+/// The console tables of a run's summary: raw contact-force figures, then the filtered ones per
+/// cut-off in each pantograph's analysis window (what `ancat run` prints).
+std::string statistics_text(const nlohmann::json& summary, const AnalysisSpec& analysis);
+
 }  // namespace ancat::io
