@@ -44,7 +44,7 @@ else()
   ancat_module(campaign_mpi SOURCES campaign/mpi/mpi_session.cpp DEPENDS)
 endif()
 ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/wire_output.cpp io/catenary_output.cpp io/json_output.cpp io/catenary_config.cpp
-  io/parameter_table.cpp io/run_parameters.cpp io/catenary_parameters.cpp io/identify_parameters.cpp io/wire_parameters.cpp io/configuration_keys.cpp io/run_config.cpp io/run_statistics.cpp io/run_summary.cpp io/csv_fields.cpp io/damping_data.cpp io/damping_output.cpp io/identify_config.cpp io/identify_output.cpp io/series_output.cpp io/vtk_output.cpp
+  io/parameter_table.cpp io/band_preset.cpp io/run_parameters.cpp io/catenary_parameters.cpp io/identify_parameters.cpp io/wire_parameters.cpp io/configuration_keys.cpp io/run_config.cpp io/run_statistics.cpp io/run_summary.cpp io/csv_fields.cpp io/damping_data.cpp io/damping_output.cpp io/identify_config.cpp io/identify_output.cpp io/series_output.cpp io/vtk_output.cpp
   DEPENDS ancat::assembly ancat::core ancat::damping ancat::identification ancat::mesh ancat::model
     ancat::postprocess ancat::simulation ancat::statics tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
     HDF5::HDF5)
@@ -83,6 +83,6 @@ ancat_test(ancat_identification_test
   SOURCES identification/subspace_test.cpp identification/rayleigh_fit_test.cpp
   DEPENDS ancat::identification LABEL verification)
 ancat_test(ancat_io_test SOURCES io/toml_config_test.cpp io/catenary_config_test.cpp io/damping_data_test.cpp
-  io/parameter_table_test.cpp
+  io/parameter_table_test.cpp io/band_preset_test.cpp
   DEPENDS ancat::io LABEL unit)
 target_compile_definitions(ancat_io_test PRIVATE ANCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,6 @@
 #include "ancat/io/catenary_config.hpp"
 
+#include "ancat/io/band_preset.hpp"
 #include "ancat/io/catenary_parameters.hpp"
 #include "ancat/io/run_config.hpp"
 #include "ancat/io/configuration_keys.hpp"
@@ -221,8 +222,13 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
   d.slack_stiffness_ratio = dropper_keys.number(droppers, "slack_stiffness_ratio");
 
   const ConfigSection mesh = root.section("mesh");
-  spec.mesh.element_length_m = mesh_parameters().number(mesh, "element_length_m");
-  spec.mesh.contact_element_length_m = mesh_parameters().number(mesh, "contact_element_length_m");
+  const std::optional<BandPreset> band = band_preset(document);  // run.band, unless the keys are given
+  spec.mesh.element_length_m = band && !mesh.contains("element_length_m")
+                                   ? band->element_length_m
+                                   : mesh_parameters().number(mesh, "element_length_m");
+  spec.mesh.contact_element_length_m = band && !mesh.contains("contact_element_length_m")
+                                           ? band->contact_element_length_m
+                                           : mesh_parameters().number(mesh, "contact_element_length_m");
 
   const ConfigSection shape = root.section("shape");
   result.shape.force_tolerance = shape_parameters().number(shape, "force_tolerance");

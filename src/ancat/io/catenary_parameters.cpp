@@ -145,8 +145,10 @@ const ParameterTable& dropper_parameters() {
 const ParameterTable& mesh_parameters() {
   static const ParameterTable table(
       "mesh", "the finite-element mesh",
-      {parameter("element_length_m", T::number, "0.25", "m", "target element length on messenger and stitch wires"),
-       parameter("contact_element_length_m", T::number, "0.25", "m", "target element length on the contact wire")});
+      {commented_out(parameter("element_length_m", T::number, "0.25", "m",
+                               "target element length on messenger and stitch wires; default 0.25, or run.band's")),
+       commented_out(parameter("contact_element_length_m", T::number, "0.25", "m",
+                               "target element length on the contact wire; default 0.25, or run.band's"))});
   return table;
 }
 

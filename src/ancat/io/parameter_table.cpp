@@ -103,6 +103,11 @@ Parameter with_example(Parameter p, std::string example) {
   return p;
 }
 
+Parameter commented_out(Parameter p) {
+  p.commented = true;
+  return p;
+}
+
 ParameterTable::ParameterTable(std::string name, std::string doc, std::vector<Parameter> parameters, TableForm form)
     : name_(std::move(name)), doc_(std::move(doc)), form_(form), parameters_(std::move(parameters)) {}
 
@@ -160,7 +165,7 @@ std::string ParameterTable::string(const ConfigSection& section, std::string_vie
   const Parameter& p = at(key);
   const std::string fallback = p.default_text.empty() ? "" : parse_default(p)["value"].value_or(std::string());
   std::string value = section.string(key, fallback);
-  if (!p.choices.empty()) {
+  if (!p.choices.empty() && (section.contains(key) || !p.default_text.empty())) {
     bool allowed = false;
     for (const std::string& choice : p.choices) allowed = allowed || choice == value;
     if (!allowed) section.fail(key, requirement(key));
@@ -207,7 +212,7 @@ std::string ParameterTable::toml_template() const {
     if (p.min || p.max) doc += "; " + requirement(p.key).substr(8);  // after "must be "
     if (!p.example.empty() && !p.default_text.empty()) doc += "; default " + p.default_text;
     const std::string value = p.example.empty() ? p.default_text : p.example;
-    const bool commented_out = optional || (p.default_text.empty() && !p.required);
+    const bool commented_out = optional || p.commented || (p.default_text.empty() && !p.required);
     out += commented((commented_out ? "# " : "") + p.key + " = " + value, doc);
   }
   return out;

@@ -39,6 +39,7 @@ struct Parameter {
   std::string rule;              ///< the message when out of range, if not the generated one
   std::string example;           ///< template value (a key without a default is commented out unless required)
   bool required = false;         ///< must be given (the template shows the example)
+  bool commented = false;        ///< commented out in the template although it has a default (a preset sets it)
 };
 
 /// How a table appears in a file.
@@ -64,6 +65,8 @@ Parameter bounded(Parameter p, std::optional<Bound> min, std::optional<Bound> ma
 Parameter with_choices(Parameter p, std::vector<std::string> choices);
 /// `p` shown as `example` in the template although it has a default.
 Parameter with_example(Parameter p, std::string example);
+/// `p` commented out in the template (a preset such as run.band may set it).
+Parameter commented_out(Parameter p);
 
 /// The keys of one TOML section ("run", "damping", …; "run.pantograph" for an array of tables).
 class ParameterTable {

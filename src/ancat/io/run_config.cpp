@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ancat/core/error.hpp"
+#include "ancat/io/band_preset.hpp"
 #include "ancat/io/damping_data.hpp"
 #include "ancat/io/run_parameters.hpp"
 
@@ -76,7 +77,9 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
     throw core::ConfigError("--speed", 0, "speed", "must be in (0, 600) km/h");
   const ParameterTable& keys = run_parameters();
   run.speed_kmh = speed_override_kmh > 0.0 ? speed_override_kmh : keys.number(section, "speed_kmh");
-  run.time_step_s = keys.number(section, "time_step_s");
+  const std::optional<BandPreset> band = band_preset(document);
+  if (band) result.band = band->name;
+  run.time_step_s = band && !section.contains("time_step_s") ? band->time_step_s : keys.number(section, "time_step_s");
   const std::string integrator = keys.string(section, "integrator");
   if (integrator == "hht")
     run.integrator = dynamics::AlphaParameters::hht(keys.number(section, "hht_alpha"));

@@ -51,6 +51,7 @@ struct RunCase {
   bool output_csv = false;   ///< also write series.csv
   double vtk_every_s = 0.0;  ///< ParaView snapshots every this many seconds (0: none)
   double vtk_scale = 20.0;   ///< displacement exaggeration in the snapshots
+  std::string band;          ///< run.band preset ("20Hz", "200Hz"), empty when none was chosen
 };
 
 /// Reads and validates the run settings for `catenary`; `speed_override_kmh` > 0 replaces

@@ -36,8 +36,15 @@ const ParameterTable& run_parameters() {
           key("distance_m", T::number, "", "m",
            "distance the train travels; default: the leading pantograph runs to the start of the last span", {},
            {}, {}, "", "360.0"),
-          key("time_step_s", T::number, "5e-4", "s", "nominal time step; cut to land on contact events",
-           closed(1e-6, "1e-6"), closed(1e-2, "1e-2")),
+          key("band", T::string, "", "",
+              "settings preset for a frequency band of the statistics: \"20Hz\" (all elements 0.25 m, time step "
+              "5e-4 s) or \"200Hz\" (contact wire 0.1 m, the others 0.25 m, 1e-4 s), from the convergence study of "
+              "docs/validation.md; mesh.element_length_m, mesh.contact_element_length_m and run.time_step_s given "
+              "explicitly override it; default: none (the keys' own defaults)",
+              {}, {}, {"20Hz", "200Hz"}, "", "\"200Hz\""),
+          commented_out(key("time_step_s", T::number, "5e-4", "s",
+                            "nominal time step; cut to land on contact events; default 5e-4, or run.band's",
+                            closed(1e-6, "1e-6"), closed(1e-2, "1e-2"))),
           key("integrator", T::string, "\"hht\"", "", "time integrator", {}, {}, {"hht", "newmark", "generalized_alpha"}),
           key("hht_alpha", T::number, "-0.05", "", "HHT alpha", closed(-1.0 / 3.0, "-1/3"), closed(0.0, "0")),
           key("rho_infinity", T::number, "0.8", "", "generalized-alpha spectral radius", closed(0.0, "0"),

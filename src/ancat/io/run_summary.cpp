@@ -73,7 +73,7 @@ nlohmann::json uplift_of(const RunCase& run_case, const simulation::ShapedCatena
 
 nlohmann::json run_settings(const RunCase& run_case, const model::CatenarySpec& catenary) {
   const simulation::RunSpec& run = run_case.run;
-  return {{"speed_kmh", run.speed_kmh},
+  nlohmann::json settings = {{"speed_kmh", run.speed_kmh},
           {"distance_m", run.distance_m},
           {"time_step_s", run.time_step_s},
           {"integrator", run.integrator.name},
@@ -88,6 +88,8 @@ nlohmann::json run_settings(const RunCase& run_case, const model::CatenarySpec& 
           {"contact_tolerance_m", run.contact_tolerance_m},
           {"contact_element_length_m", catenary.mesh.contact_element_length_m},
           {"element_length_m", catenary.mesh.element_length_m}};
+  if (!run_case.band.empty()) settings["band"] = run_case.band;  // the preset the lengths and step came from
+  return settings;
 }
 
 nlohmann::json run_summary(const ConfigDocument& document, const CatenaryCase& input, const RunCase& run_case,
