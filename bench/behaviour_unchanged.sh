@@ -29,7 +29,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 distance=()
 [ "$mode" = quick ] && distance=(--set run.distance_m=60)
-line=(examples/gardermoen-s25.toml --set run.formulation=linearised)
+# The Gardermoen example without run.band (an ancat before the presets reads it too; band "20Hz" is
+# the keys' own defaults), its measurements by absolute path.
+sed -e '/^band = /d' -e "s|^measurements = \"|measurements = \"$PWD/examples/|" examples/gardermoen-s25.toml \
+  >"$work/gardermoen-s25.toml"
+line=("$work/gardermoen-s25.toml" --set run.formulation=linearised)
 mc=(--samples 4 --seed 11 --speeds 220,250 --set run.distance_m=20 --threads 2)
 
 for side in old new; do

@@ -52,12 +52,15 @@ done
 # factorisation) drops out.
 distance_gm=20
 [ "$mode" = quick ] && distance_gm=6
+# The example as an ancat before run.band reads it too (this case gives its mesh and step anyway).
+gardermoen=$out/gardermoen-s25.toml
+sed -e '/^band = /d' -e "s|^measurements = \"|measurements = \"$PWD/examples/|" examples/gardermoen-s25.toml >"$gardermoen"
 for variant in nonlinear linearised linearised-planar; do
   formulation=${variant%-planar}
   planar=false; [ "$variant" != "$formulation" ] && planar=true
   for side in "${sides[@]}"; do
     for d in 1 $distance_gm; do
-      taskset -c 0 "$(binary "$side")" run examples/gardermoen-s25.toml --out "$out/$side-gm-$variant-$d" \
+      taskset -c 0 "$(binary "$side")" run "$gardermoen" --out "$out/$side-gm-$variant-$d" \
         --set run.distance_m=$d --set run.time_step_s=1e-4 --set mesh.contact_element_length_m=0.1 \
         --set mesh.element_length_m=0.25 --set run.formulation=$formulation --set run.planar=$planar > /dev/null
     done

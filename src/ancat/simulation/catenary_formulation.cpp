@@ -44,6 +44,10 @@ class NonlinearCatenary final : public CatenaryFormulation {
     out.head(system_.dof_count()) = c_f * f_;
     fused_.multiply_add(a, v, unused_, out);
   }
+  void blended_smooth_residual(const VectorX&, const VectorX&, double, const VectorX&, const VectorX&,
+                               VectorX&) override {
+    throw std::logic_error("NonlinearCatenary: no blended residual (not piecewise linear)");
+  }
   void add_pieces(const VectorX&, double, VectorX&, bool) override {}
   bool piecewise_linear() const override { return false; }
   bool pieces_unchanged(const VectorX&) const override { return false; }
@@ -109,6 +113,13 @@ class LinearisedCatenary final : public CatenaryFormulation {
     const Index n = q_static_.size();
     out.head(n) = c_f * static_residual_;
     blend_q_ = c_f * (q.head(n) - q_static_);
+    fused_.multiply_add(a, v, blend_q_, out);
+  }
+  void blended_smooth_residual(const VectorX& q0, const VectorX& q1, double w, const VectorX& a, const VectorX& v,
+                               VectorX& out) override {
+    const Index n = q_static_.size();
+    out.head(n) = static_residual_;
+    blend_q_ = w * q0.head(n) + (1.0 - w) * q1.head(n) - q_static_;
     fused_.multiply_add(a, v, blend_q_, out);
   }
   void add_pieces(const VectorX& q, double factor, VectorX& out, bool remember) override {

@@ -41,6 +41,10 @@ class CatenaryFormulation {
   /// out.head = c_f·f(q) + M·a + C·v without the pieces (a, v already scaled; they may be longer).
   virtual void smooth_residual(const VectorX& q, const VectorX& a, const VectorX& v, double c_f,
                                VectorX& out) = 0;
+  /// The smooth residual at the blended state w·q0 + (1 − w)·q1 with c_f = 1, in one pass (only
+  /// when piecewise_linear(): f is then affine between piece changes).
+  virtual void blended_smooth_residual(const VectorX& q0, const VectorX& q1, double w, const VectorX& a,
+                                       const VectorX& v, VectorX& out) = 0;
   /// out += factor·(the pieces' force corrections at q); remembers the pieces' state if `remember`.
   virtual void add_pieces(const VectorX& q, double factor, VectorX& out, bool remember) = 0;
   /// True when f is affine in q between changes of the pieces: the step residual may then be

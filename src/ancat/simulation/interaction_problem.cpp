@@ -108,9 +108,8 @@ bool InteractionProblem::step_residual(const dynamics::State& s0, const dynamics
   // The smooth part at the blended state in one pass; the pieces (droppers, contact) at both ends.
   blend_a_ = alpha_m * s0.a + (1.0 - alpha_m) * s1.a;
   blend_v_ = alpha_f * s0.v + (1.0 - alpha_f) * s1.v;
-  blend_q_ = alpha_f * s0.q + (1.0 - alpha_f) * s1.q;
   out.setZero(size_);
-  catenary_->smooth_residual(blend_q_, blend_a_, blend_v_, 1.0, out);
+  catenary_->blended_smooth_residual(s0.q, s1.q, alpha_f, blend_a_, blend_v_, out);
   blocks_.add_inertia(blend_a_, blend_v_, out);
   if (alpha_f != 0.0) {  // the t₀ pieces first: the t₁ ones set the state the solve uses
     catenary_->add_pieces(s0.q, alpha_f, out, false);

@@ -101,7 +101,8 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   // Contact state at the last residual evaluation (it selects the rank-one changes).
   std::vector<contact::WirePoint> contact_point_;
   std::vector<char> in_contact_;
-  VectorX catenary_f_, blend_a_, blend_v_, blend_q_, scaled_a_, scaled_v_;
+  VectorX catenary_f_, blend_a_, blend_v_, scaled_a_, scaled_v_;
+  mutable std::vector<StiffnessPiece> pieces_;  // scratch of active_changes()
 };
 
 }  // namespace ancat::simulation

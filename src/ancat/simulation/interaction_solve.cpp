@@ -38,9 +38,9 @@ std::vector<RankOneChange> InteractionProblem::active_changes() const {
     change.z.emplace_back(&blocks_.head_column(p), -1.0);
     changes.push_back(std::move(change));
   }
-  std::vector<StiffnessPiece> pieces;
-  catenary_->active_pieces(pieces);
-  for (const StiffnessPiece& piece : pieces)
+  pieces_.clear();
+  catenary_->active_pieces(pieces_);
+  for (const StiffnessPiece& piece : pieces_)
     changes.push_back({*piece.u, stiffness_factor_ * piece.stiffness, {{&coupling_.piece_column(piece.id, *piece.u), 1.0}}});
   return changes;
 }
