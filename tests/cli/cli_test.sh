@@ -41,7 +41,7 @@ expect_text bad-type "$work/err" "bad.toml:3: wire.tension_N: expected a number"
 
 printf '[wire]\ntension_N = 15000.0\nspan_lenght_m = 50.0\n' >"$work/typo.toml"
 check unknown-key 2 "$ANCAT" static "$work/typo.toml" --out "$work/typo"
-expect_text unknown-key "$work/err" "typo.toml:3: wire.span_lenght_m: unknown key"
+expect_text unknown-key "$work/err" "typo.toml:3: wire.span_lenght_m: unknown key (did you mean wire.span_length_m?)"
 
 check missing-file 2 "$ANCAT" static "$work/none.toml"
 expect_text missing-file "$work/err" "none.toml: cannot open the file"

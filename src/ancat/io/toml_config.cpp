@@ -191,6 +191,44 @@ std::vector<ConfigSection> ConfigSection::sections(std::string_view key) const {
   return out;
 }
 
+namespace {
+
+/// Levenshtein distance (insertions, deletions, substitutions).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+/// " (did you mean K?)" for the known key K nearest to `key` — a misspelling, or the same name in
+/// another section — or "" when none is close.
+std::string suggestion(const std::string& key, const std::set<std::string>& known) {
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  for (const std::string& candidate : known)
+    if (const std::size_t d = edit_distance(key, candidate); d < best_distance) {
+      best_distance = d;
+      best = candidate;
+    }
+  if (!best.empty() && best_distance <= std::max<std::size_t>(2, key.size() / 5))
+    return " (did you mean " + best + "?)";
+  const std::string name = key.substr(key.rfind('.') + 1);
+  for (const std::string& candidate : known)
+    if (candidate.substr(candidate.rfind('.') + 1) == name) return " (did you mean " + candidate + "?)";
+  return "";
+}
+
+}  // namespace
+
 void ConfigSection::reject_unknown_keys(const std::set<std::string>& known) const {
   if (!table_) return;
   std::vector<std::pair<std::string, const toml::node*>> leaves;
@@ -199,7 +237,7 @@ void ConfigSection::reject_unknown_keys(const std::set<std::string>& known) cons
     return a.second->source().begin.line < b.second->source().begin.line;
   });
   for (const auto& [key, node] : leaves)
-    if (!known.count(key)) fail(key, "unknown key");
+    if (!known.count(key)) fail(key, "unknown key" + suggestion(key, known));
 }
 
 ConfigDocument ConfigDocument::load(const std::filesystem::path& file,

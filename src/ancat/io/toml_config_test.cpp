@@ -1,5 +1,8 @@
 #include "ancat/io/toml_config.hpp"
 
+#include <set>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "ancat/core/error.hpp"
@@ -53,6 +56,24 @@ TEST(ConfigDocument, UnknownKeysAreRejectedWithTheirLine) {
     EXPECT_EQ(error.line(), 3);
     EXPECT_EQ(error.key(), "wire.tensoin_N");
   }
+}
+
+std::string unknown_key_message(const std::string& text, const std::set<std::string>& known) {
+  try {
+    ConfigDocument::parse(text, "t.toml").reject_unknown_keys(known);
+  } catch (const core::ConfigError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(ConfigDocument, UnknownKeysSuggestTheNearestKnownKey) {
+  const std::set<std::string> known{"run.time_step_s", "run.speed_kmh", "mesh.element_length_m"};
+  EXPECT_EQ(unknown_key_message("[run]\ntime_stp_s = 1\n", known),
+            "t.toml:2: run.time_stp_s: unknown key (did you mean run.time_step_s?)");
+  EXPECT_EQ(unknown_key_message("[mesh]\ntime_step_s = 1\n", known),
+            "t.toml:2: mesh.time_step_s: unknown key (did you mean run.time_step_s?)");  // wrong section
+  EXPECT_EQ(unknown_key_message("[run]\ncolour = 1\n", known), "t.toml:2: run.colour: unknown key");
 }
 
 TEST(WireConfig, DefaultExampleIsValidAndRangeErrorsPointAtTheKey) {
