@@ -26,8 +26,11 @@ void add_common_options(CLI::App& command, CommonOptions& options, bool file_req
 /// The results folder: --out, or results/<stem of FILE, or `fallback_stem`>.
 std::filesystem::path results_folder(const CommonOptions& options, const std::string& fallback_stem);
 
-/// The speeds (km/h) of a comma-separated `--speeds` list, each in (0, 600); `fallback` alone when
-/// the list is empty. Throws core::ConfigError naming `--speeds`.
+/// A speed given on the command line as km/h: "300", "300km/h", "300 km/h" or "83.3m/s"; a bare
+/// number is km/h. ConfigError naming `option` unless in (0, 600) km/h.
+double parse_speed_kmh(const std::string& text, const std::string& option);
+/// The speeds (km/h) of a comma-separated `--speeds` list, each as parse_speed_kmh; `fallback`
+/// alone when the list is empty. Throws core::ConfigError naming `--speeds`.
 std::vector<double> parse_speed_list(const std::string& text, double fallback);
 
 /// A registered subcommand: its parsed CLI object and the function that runs it (returns the exit

@@ -26,13 +26,14 @@ namespace {
 
 struct RunCommandOptions {
   CommonOptions common;
-  double speed_kmh = 0.0;
+  std::string speed;  // as given: 300, 300km/h, 83.3m/s
 };
 
 int run_run_command(const RunCommandOptions& options) {
   const io::ConfigDocument document = io::ConfigDocument::load(options.common.file, options.common.overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
-  const io::RunCase run_case = io::read_run_case(document, input.spec, options.speed_kmh);
+  const double speed_kmh = options.speed.empty() ? 0.0 : parse_speed_kmh(options.speed, "--speed");
+  const io::RunCase run_case = io::read_run_case(document, input.spec, speed_kmh);
   const simulation::RunSpec& run = run_case.run;
   const std::filesystem::path out = results_folder(options.common, "run");
   fmt::print("ancat {} run: {}, {:.0f} km/h, {} pantograph(s), {:.1f} m, dt {:g} s, {}\n", version_string,
@@ -84,7 +85,9 @@ Command add_run_command(CLI::App& app) {
       "Dynamic pantograph-catenary run: shape finding, pantographs lifted into contact, implicit "
       "integration with located contact events; writes summary.json and series.h5");
   add_common_options(*command, options->common, true);
-  command->add_option("--speed", options->speed_kmh, "train speed (km/h), overrides run.speed_kmh");
+  command->add_option("--speed", options->speed,
+                      "train speed, overrides run.speed_kmh: 300 (km/h), 300km/h or 83.3m/s")
+      ->type_name("SPEED");
   return {command, [options] { return run_run_command(*options); }};
 }
 

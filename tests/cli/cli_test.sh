@@ -219,6 +219,13 @@ expect_text mc-no-overwrite "$work/err" "samples.jsonl exists: pass --resume"
 
 check run-bad-speed 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --speed 900 --out "$work/rb"
 expect_text run-bad-speed "$work/err" "--speed: speed: must be in (0, 600) km/h"
+# Speeds carry their unit: a bare number is km/h, m/s is converted; the header says km/h.
+check run-speed-mps 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --speed 25m/s --out "$work/rs" \
+  --set layout.span_count=3 --set mesh.element_length_m=1.0 --set mesh.contact_element_length_m=1.0 \
+  --set run.distance_m=1
+expect_text run-speed-mps "$work/out" "90 km/h"
+check run-speed-unit 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --speed 83.3mps --out "$work/rb"
+expect_text run-speed-unit "$work/err" "'83.3mps' is not a speed: a number (km/h), 300km/h or 83.3m/s"
 
 check validate-bad-case 2 "$ANCAT" validate --case nope --out "$work/val"
 expect_text validate-bad-case "$work/err" "--case: case: unknown case 'nope'"
