@@ -61,13 +61,15 @@ done
 import json, math, sys
 work = sys.argv[1]
 IGNORED = {"wall_time_s", "shape_wall_time_s", "real_time_factor", "ancat_version", "input", "file", "out"}
+# Outputs added since (an older ancat lacks them; they are not compared).
+ADDED = {"band_adequacy"}
 
 def compare(a, b, path, worst):
     if isinstance(a, dict) and isinstance(b, dict):
-        if set(a) - IGNORED != set(b) - IGNORED:
+        if set(a) - IGNORED - ADDED != set(b) - IGNORED - ADDED:
             raise ValueError(f"{path}: keys differ: {sorted(set(a) ^ set(b))}")
         for k in a:
-            if k not in IGNORED:
+            if k not in IGNORED and k not in ADDED:
                 compare(a[k], b[k], f"{path}/{k}", worst)
     elif isinstance(a, list) and isinstance(b, list):
         if len(a) != len(b):

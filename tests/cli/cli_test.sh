@@ -73,6 +73,9 @@ expect_text run "$work/run/summary.json" '"20Hz"'
 expect_text run "$work/run/summary.json" '"std_5_20Hz_N"'
 expect_text run "$work/run/summary.json" '"mean_within_target"'
 expect_text run "$work/out" "0-20 Hz"
+# Honest bands: 1 m elements are adequate for neither band; the console and summary.json say so.
+expect_text run "$work/out" "NOT ADEQUATE for 0-200 Hz: contact-wire elements"
+expect_text run "$work/run/summary.json" '"adequate": false'
 expect_text run "$work/run/series.csv" "t_s,x_m_0,contact_force_N_0,slack_droppers"
 if /usr/bin/python3 -c "import h5py" 2>/dev/null; then
   check run-h5py 0 /usr/bin/python3 -c "

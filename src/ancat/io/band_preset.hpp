@@ -20,6 +20,17 @@ struct BandPreset {
   double time_step_s = 5e-4;              ///< nominal time step (s)
 };
 
+/// Whether a run's settings are adequate for the statistics up to a cut-off.
+struct BandAdequacy {
+  bool adequate = true;  ///< the settings are at least as fine as the study's for that band
+  std::string reason;    ///< what is too coarse (empty when adequate)
+};
+
+/// Adequacy of element lengths (m) and time step (s) for statistics up to `cutoff_hz`: up to 20 Hz
+/// the "20Hz" preset's settings or finer, up to 200 Hz the "200Hz" preset's; above 200 Hz no study.
+BandAdequacy band_adequacy(double cutoff_hz, double element_length_m, double contact_element_length_m,
+                           double time_step_s);
+
 /// The preset named by `run.band` of `document`, or none when the key is absent; a ConfigError
 /// (file, line, key) for an unknown band.
 std::optional<BandPreset> band_preset(const ConfigDocument& document);

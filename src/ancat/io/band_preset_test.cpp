@@ -60,5 +60,17 @@ TEST(BandPreset, NoBandNoPresetAndUnknownBandsAreNamed) {
   }
 }
 
+TEST(BandAdequacy, CoarseSettingsAreFlaggedAbove20Hz) {
+  EXPECT_TRUE(band_adequacy(20.0, 0.25, 0.25, 5e-4).adequate);
+  EXPECT_TRUE(band_adequacy(200.0, 0.25, 0.1, 1e-4).adequate);
+  const BandAdequacy coarse = band_adequacy(200.0, 0.25, 0.25, 5e-4);
+  EXPECT_FALSE(coarse.adequate);
+  EXPECT_EQ(coarse.reason,
+            "contact-wire elements 0.25 m > 0.1 m, time step 0.0005 s > 0.0001 s (run.band = \"200Hz\" sets adequate "
+            "values)");
+  EXPECT_FALSE(band_adequacy(20.0, 0.5, 0.25, 5e-4).adequate);
+  EXPECT_FALSE(band_adequacy(400.0, 0.05, 0.05, 1e-5).adequate);
+}
+
 }  // namespace
 }  // namespace ancat::io

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "ancat/core/version.hpp"
+#include "ancat/io/band_preset.hpp"
 #include "ancat/io/run_statistics.hpp"
 #include "ancat/postprocess/statistics.hpp"
 
@@ -92,6 +93,22 @@ nlohmann::json run_settings(const RunCase& run_case, const model::CatenarySpec& 
   return settings;
 }
 
+namespace {
+
+/// Per cut-off ("20Hz", …): whether the mesh and step are adequate for statistics up to it.
+nlohmann::json band_adequacy_of(const RunCase& run_case, const model::CatenarySpec& catenary) {
+  nlohmann::json out = nlohmann::json::object();
+  for (double cutoff : run_case.analysis.cutoffs_hz) {
+    const BandAdequacy a = band_adequacy(cutoff, catenary.mesh.element_length_m, catenary.mesh.contact_element_length_m,
+                                         run_case.run.time_step_s);
+    out[fmt::format("{:g}Hz", cutoff)] = a.adequate ? nlohmann::json{{"adequate", true}}
+                                                    : nlohmann::json{{"adequate", false}, {"reason", a.reason}};
+  }
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json run_summary(const ConfigDocument& document, const CatenaryCase& input, const RunCase& run_case,
                            const simulation::ShapedCatenary& shaped, const simulation::RunResult& result) {
   const simulation::RunSpec& run = run_case.run;
@@ -122,6 +139,7 @@ nlohmann::json run_summary(const ConfigDocument& document, const CatenaryCase& i
        {{"range_m", {analysis.start_m, analysis.end_m}},
         {"cutoffs_Hz", analysis.cutoffs_hz},
         {"filter_order", analysis.filter_order}}},
+      {"band_adequacy", band_adequacy_of(run_case, input.spec)},
       {"uplift_max_m", uplift_of(run_case, shaped, result)},
       {"layout", layout_of(shaped.catenary)}};
 }
@@ -143,6 +161,10 @@ std::string statistics_text(const nlohmann::json& summary, const AnalysisSpec& a
     if (pantographs.empty() || !pantographs[0]["stats"].contains(key)) continue;
     out += fmt::format("contact force, 0-{:g} Hz (zero-phase Butterworth, order {}) in each analysis window:\n", cutoff,
                analysis.filter_order);
+    if (summary.contains("band_adequacy") && summary["band_adequacy"].contains(key) &&
+        !summary["band_adequacy"][key]["adequate"].get<bool>())
+      out += fmt::format("  NOT ADEQUATE for 0-{:g} Hz: {}\n", cutoff,
+                         summary["band_adequacy"][key]["reason"].get<std::string>());
     out += fmt::format(
         "  pantograph  window_m          mean_N   std_N   max_N   min_N  Fm+3s_N  Fm-3s_N  loss_%  dz_mm\n");
     for (std::size_t p = 0; p < pantographs.size(); ++p) {
