@@ -54,7 +54,7 @@ Command add_config_command(CLI::App& app) {
   auto* check = command->add_option("--check", options->check, "validate FILE and exit (0 valid, 2 invalid)")
                     ->type_name("FILE");
   auto* reference = command->add_flag("--reference", options->reference,
-                                      "print the key reference of the run's sections (Markdown)");
+                                      "print the reference of every input key: type, default, range, unit (Markdown)");
   print->excludes(check);
   reference->excludes(check);
   reference->excludes(print);
