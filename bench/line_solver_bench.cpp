@@ -135,6 +135,41 @@ BENCHMARK(BM_LineSolve)
     ->Arg(static_cast<int>(linalg::SolverKind::sparse_lu))
     ->Unit(benchmark::kMillisecond);
 
+// Batched runs (issue #14): k right-hand sides solved one by one (arg 1 = 0) or in one block pass
+// (arg 1 = 1) over the envelope factor; the time is per right-hand side, so the two rows of one k
+// compare directly (old figure: one by one; new figure: block).
+void BM_LineSolveBlock(benchmark::State& state) {
+  const auto kind = static_cast<linalg::SolverKind>(state.range(0));
+  const bool block = state.range(1) == 1;
+  const Index k = state.range(2);
+  LineFixture& f = line();
+  auto solver = linalg::make_linear_solver(kind, symmetry_of(kind));
+  solver->analyze(f.matrix);
+  solver->factorize(f.matrix);
+  const Index n = f.system.dof_count();
+  std::vector<VectorX> rhs(static_cast<std::size_t>(k), VectorX::Ones(n)), x(static_cast<std::size_t>(k));
+  std::vector<double> interleaved(static_cast<std::size_t>(n * k), 1.0);
+  for (auto _ : state) {
+    if (block) {
+      solver->solve_block(interleaved.data(), n, k);
+      benchmark::DoNotOptimize(interleaved.data());
+    } else {
+      for (Index r = 0; r < k; ++r) solver->solve(rhs[static_cast<std::size_t>(r)], x[static_cast<std::size_t>(r)]);
+      benchmark::DoNotOptimize(x.data());
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * k);
+  state.counters["ms_per_rhs"] = benchmark::Counter(
+      static_cast<double>(k) * static_cast<double>(state.iterations()) * 1e-3,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(solver->name() + (block ? " block" : " one by one"));
+}
+BENCHMARK(BM_LineSolveBlock)
+    ->ArgsProduct({{static_cast<int>(linalg::SolverKind::skyline_cholesky), static_cast<int>(linalg::SolverKind::skyline_lu)},
+                   {0, 1},
+                   {1, 2, 4, 5, 8}})
+    ->Unit(benchmark::kMillisecond);
+
 void BM_LineAnalyze(benchmark::State& state) {
   const auto kind = static_cast<linalg::SolverKind>(state.range(0));
   LineFixture& f = line();

@@ -25,6 +25,6 @@ if(ANCAT_BUILD_APPS)
   set_tests_properties(docs.configuration_keys PROPERTIES LABELS unit)
 endif()
 
-ancat_test(ancat_dynamics_verification_test SOURCES dynamics/interaction_test.cpp
+ancat_test(ancat_dynamics_verification_test SOURCES dynamics/interaction_test.cpp dynamics/batched_runs_test.cpp
   DEPENDS ancat::simulation ancat::io LABEL verification)
 target_compile_definitions(ancat_dynamics_verification_test PRIVATE ANCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,6 @@
 // `ancat run FILE [--speed KMH] [--out DIR] [--set key=value]...`: a dynamic run.
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -7,6 +8,7 @@
 #include <unistd.h>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 
 #include "ancat/core/error.hpp"
@@ -17,7 +19,7 @@
 #include "ancat/io/run_summary.hpp"
 #include "ancat/io/series_output.hpp"
 #include "ancat/io/vtk_output.hpp"
-#include "ancat/simulation/interaction_run.hpp"
+#include "ancat/simulation/batched_runs.hpp"
 #include "command.hpp"
 
 namespace ancat::app {
@@ -26,12 +28,100 @@ namespace {
 
 struct RunCommandOptions {
   CommonOptions common;
-  std::string speed;  // as given: 300, 300km/h, 83.3m/s
+  std::string speed;   // as given: 300, 300km/h, 83.3m/s
+  std::string speeds;  // several, comma-separated: one batch
 };
+
+/// A terminal progress bar on stderr (nothing when stderr is not a terminal).
+void show_progress(double fraction) {
+  if (::isatty(STDERR_FILENO) == 0) return;
+  const int filled = static_cast<int>(fraction * 40.0);
+  std::fprintf(stderr, "\r[%s%s] %3.0f %%", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+               std::string(static_cast<std::size_t>(40 - filled), '.').c_str(), 100.0 * fraction);
+  std::fflush(stderr);
+}
+
+void clear_progress() {
+  if (::isatty(STDERR_FILENO) != 0) std::fprintf(stderr, "\r%60s\r", "");
+}
+
+/// The statistics on the console and summary.json, series.h5 (series.csv) in `out`.
+void write_run(const std::filesystem::path& out, const io::ConfigDocument& document, const io::CatenaryCase& input,
+               const io::RunCase& run_case, const simulation::ShapedCatenary& shaped,
+               const simulation::RunResult& result, std::size_t vtk_snapshots) {
+  std::filesystem::create_directories(out);
+  const nlohmann::json summary = io::run_summary(document, input, run_case, shaped, result);
+  fmt::print("{}", io::statistics_text(summary, run_case.analysis));
+  const io::AnalysisSpec& analysis = run_case.analysis;
+  io::write_series_hdf5(out / "series.h5", result, run_case.run.time_step_s, analysis.cutoffs_hz,
+                        analysis.filter_order);
+  if (run_case.output_csv) io::write_series_csv(out / "series.csv", result);
+  io::write_json(out / "summary.json", summary);
+  fmt::print("{} steps, {} events, wall {:.1f} s for {:.3f} s simulated (real-time factor {:.3f})\n",
+             result.steps, result.events.size(), result.wall_time_s, summary["simulated_time_s"].get<double>(),
+             summary["real_time_factor"].get<double>());
+  fmt::print("results in {}/ (summary.json, series.h5{}{})\n", out.string(),
+             run_case.output_csv ? ", series.csv" : "",
+             vtk_snapshots > 0 ? fmt::format(", vtk/run.pvd with {} snapshots", vtk_snapshots) : "");
+}
+
+/// `ancat run --speeds`: the speeds as one batch sharing the iteration matrix (bitwise the runs
+/// alone), each into out/<speed>kmh/.
+int run_speeds(const RunCommandOptions& options, const io::ConfigDocument& document, const io::CatenaryCase& input) {
+  const std::vector<double> speeds = parse_speed_list(options.speeds, 0.0);
+  std::vector<io::RunCase> cases;
+  std::vector<simulation::RunSpec> runs;
+  for (double speed : speeds) {
+    cases.push_back(io::read_run_case(document, input.spec, speed));
+    if (cases.back().vtk_every_s > 0.0)
+      throw core::ConfigError(options.common.file, 0, "run.vtk_every_s",
+                              "snapshots are written by single-speed runs: drop --speeds or set 0");
+    cases.back().run.damping = cases.front().run.damping;  // one model: one iteration matrix
+    runs.push_back(cases.back().run);
+  }
+  const std::filesystem::path out = results_folder(options.common, "run");
+  const simulation::RunSpec& first = runs.front();
+  fmt::print("ancat {} run: {}, {} speeds ({} km/h) as one batch, {} pantograph(s), {:.1f} m, dt {:g} s, {}\n",
+             version_string, input.spec.name, speeds.size(), fmt::join(speeds, ", "), first.pantographs.size(),
+             first.distance_m, first.time_step_s, first.integrator.name);
+  simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
+  if (!shaped.shape.converged) throw core::NumericalError(shaped.shape.message);
+  fmt::print("shape finding: {} ({} DOF, {:.2f} s)\n", shaped.shape.message, shaped.system.dof_count(),
+             shaped.wall_time_s);
+  std::vector<double> done(runs.size(), 0.0);
+  simulation::BatchOptions batch;
+  batch.progress = [&done](std::size_t i, double fraction) {
+    done[i] = fraction;
+    double sum = 0.0;
+    for (double d : done) sum += d;
+    show_progress(sum / static_cast<double>(done.size()));
+  };
+  const auto began = std::chrono::steady_clock::now();
+  const std::vector<simulation::RunResult> results = simulation::run_batched(shaped, runs, batch);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  clear_progress();
+  std::string failure;
+  double simulated = 0.0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    fmt::print("--- {:g} km/h\n", speeds[i]);
+    write_run(out / fmt::format("{:g}kmh", speeds[i]), document, input, cases[i], shaped, results[i], 0);
+    if (!results[i].completed && failure.empty()) failure = fmt::format("{:g} km/h: {}", speeds[i], results[i].message);
+    simulated += results[i].t_s.empty() ? 0.0 : results[i].t_s.back();
+  }
+  fmt::print("batch of {} runs: wall {:.1f} s for {:.3f} s simulated in all (real-time factor {:.3f})\n",
+             results.size(), wall, simulated, simulated / wall);
+  if (!failure.empty()) throw core::NumericalError(failure);
+  return 0;
+}
 
 int run_run_command(const RunCommandOptions& options) {
   const io::ConfigDocument document = io::ConfigDocument::load(options.common.file, options.common.overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
+  if (!options.speeds.empty()) {
+    if (!options.speed.empty())
+      throw core::ConfigError("--speeds", 0, "speeds", "give --speed or --speeds, not both");
+    return run_speeds(options, document, input);
+  }
   const double speed_kmh = options.speed.empty() ? 0.0 : parse_speed_kmh(options.speed, "--speed");
   const io::RunCase run_case = io::read_run_case(document, input.spec, speed_kmh);
   const simulation::RunSpec& run = run_case.run;
@@ -43,35 +133,14 @@ int run_run_command(const RunCommandOptions& options) {
   if (!shaped.shape.converged) throw core::NumericalError(shaped.shape.message);
   fmt::print("shape finding: {} ({} DOF, {:.2f} s)\n", shaped.shape.message, shaped.system.dof_count(),
              shaped.wall_time_s);
-  const bool terminal = ::isatty(STDERR_FILENO) != 0;
-  const auto progress = [terminal](double fraction) {
-    if (!terminal) return;
-    const int filled = static_cast<int>(fraction * 40.0);
-    std::fprintf(stderr, "\r[%s%s] %3.0f %%", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                 std::string(static_cast<std::size_t>(40 - filled), '.').c_str(), 100.0 * fraction);
-    std::fflush(stderr);
-  };
   // ParaView snapshots as the run goes (none unless run.vtk_every_s > 0).
   io::VtkRecorder vtk(out, shaped, run_case.vtk_every_s, run_case.vtk_scale);
   const auto observe = [&vtk](const dynamics::State& state, const simulation::RunResult& so_far) {
     vtk.observe(state, so_far);
   };
-  const simulation::RunResult result = simulation::run_interaction(shaped, run, progress, observe);
-  if (terminal) std::fprintf(stderr, "\r%60s\r", "");
-
-  const nlohmann::json summary = io::run_summary(document, input, run_case, shaped, result);
-  fmt::print("{}", io::statistics_text(summary, run_case.analysis));
-  const io::AnalysisSpec& analysis = run_case.analysis;
-  io::write_series_hdf5(out / "series.h5", result, run.time_step_s, analysis.cutoffs_hz,
-                        analysis.filter_order);
-  if (run_case.output_csv) io::write_series_csv(out / "series.csv", result);
-  io::write_json(out / "summary.json", summary);
-  fmt::print("{} steps, {} events, wall {:.1f} s for {:.3f} s simulated (real-time factor {:.3f})\n",
-             result.steps, result.events.size(), result.wall_time_s, summary["simulated_time_s"].get<double>(),
-             summary["real_time_factor"].get<double>());
-  fmt::print("results in {}/ (summary.json, series.h5{}{})\n", out.string(),
-             run_case.output_csv ? ", series.csv" : "",
-             vtk.count() > 0 ? fmt::format(", vtk/run.pvd with {} snapshots", vtk.count()) : "");
+  const simulation::RunResult result = simulation::run_interaction(shaped, run, show_progress, observe);
+  clear_progress();
+  write_run(out, document, input, run_case, shaped, result, vtk.count());
   if (!result.completed) throw core::NumericalError(result.message);
   return 0;
 }
@@ -88,6 +157,11 @@ Command add_run_command(CLI::App& app) {
   command->add_option("--speed", options->speed,
                       "train speed, overrides run.speed_kmh: 300 (km/h), 300km/h or 83.3m/s")
       ->type_name("SPEED");
+  command
+      ->add_option("--speeds", options->speeds,
+                   "several speeds, comma-separated (160,190,220): run as one batch sharing the iteration "
+                   "matrix (linearised), results in OUT/<speed>kmh/")
+      ->type_name("LIST");
   return {command, [options] { return run_run_command(*options); }};
 }
 

@@ -3,8 +3,23 @@ find_package(OpenSSL 3 REQUIRED)  # SHA-256 of inputs (provenance, campaign iden
 ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp core/sha256.cpp DEPENDS Eigen3::Eigen OpenSSL::Crypto)
 ancat_module(linalg
   SOURCES linalg/sparse_matrix.cpp linalg/linear_solver.cpp linalg/banded_solvers.cpp linalg/sparse_solvers.cpp
-    linalg/skyline_cholesky.cpp linalg/skyline_lu.cpp linalg/windowed_vector.cpp
+    linalg/skyline_cholesky.cpp linalg/skyline_lu.cpp linalg/windowed_vector.cpp linalg/envelope_block.cpp
+    linalg/envelope_block_baseline.cpp linalg/envelope_block_avx2.cpp
   DEPENDS ancat::core ${LAPACK_LIBRARIES})
+# The envelope solves and their block kernels round every product and sum on its own (no FMA
+# contraction), so a block solve is bitwise the single solves on any build; the AVX2 copy of the
+# block kernels is chosen at run time where the processor has it (linalg/envelope_block.hpp).
+set_source_files_properties(linalg/skyline_cholesky.cpp linalg/skyline_lu.cpp linalg/envelope_block_baseline.cpp
+  simulation/fused_matrices.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx2 -mno-fma" ANCAT_COMPILER_HAS_AVX2)
+if(ANCAT_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(linalg/envelope_block_avx2.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+  target_compile_definitions(ancat_linalg PRIVATE ANCAT_HAVE_AVX2_KERNELS=1)
+else()
+  target_compile_definitions(ancat_linalg PRIVATE ANCAT_HAVE_AVX2_KERNELS=0)
+endif()
 ancat_module(postprocess SOURCES postprocess/filters.cpp postprocess/statistics.cpp postprocess/resample.cpp
   postprocess/en50318_reference.cpp postprocess/en50367.cpp
   DEPENDS)
@@ -32,7 +47,8 @@ ancat_module(simulation
     simulation/catenary_formulation.cpp simulation/pantograph_blocks.cpp simulation/iteration_matrix.cpp
     simulation/woodbury_coupling.cpp simulation/interaction_problem.cpp simulation/run_recorder.cpp
     simulation/event_stepper.cpp
-    simulation/interaction_solve.cpp simulation/interaction_run.cpp
+    simulation/interaction_solve.cpp simulation/interaction_run.cpp simulation/shared_iteration_matrix.cpp
+    simulation/batched_runs.cpp
   DEPENDS ancat::assembly ancat::contact ancat::core ancat::damping ancat::dynamics ancat::linalg ancat::mesh
     ancat::model ancat::pantograph ancat::statics fmt::fmt)
 # MPI is optional (scripts/install-deps installs Open MPI); without it `ancat mc` runs on threads only.

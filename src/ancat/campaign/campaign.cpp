@@ -1,6 +1,7 @@
 #include "ancat/campaign/campaign.hpp"
 
 #include <chrono>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -14,7 +15,7 @@
 #include "ancat/core/error.hpp"
 #include "ancat/io/json_output.hpp"
 #include "ancat/io/run_statistics.hpp"
-#include "ancat/simulation/interaction_run.hpp"
+#include "ancat/simulation/batched_runs.hpp"
 
 namespace ancat::campaign {
 
@@ -54,33 +55,48 @@ ReferenceModels reference_models(const CampaignSpec& spec) {
   return {damping::make_model(constant, spec.catenary), damping::make_model(mean, spec.catenary)};
 }
 
-/// One run as its samples.jsonl line (a failure is recorded with its reason, never thrown).
-nlohmann::json run_task(const CampaignSpec& spec, const Task& task, const simulation::ShapedCatenary& shaped,
-                        const ReferenceModels& references) {
+/// The runs of one damping model (a reference, or one stochastic sample) at every speed still to
+/// do: they have one iteration matrix and run as one batch (simulation/batched_runs.hpp).
+struct TaskGroup {
+  std::vector<Task> tasks;
+};
+
+std::vector<TaskGroup> group_by_damping(const std::vector<Task>& tasks) {
+  std::vector<TaskGroup> groups;
+  std::map<std::pair<std::string, int>, std::size_t> where;
+  for (const Task& task : tasks) {
+    const auto [found, inserted] = where.try_emplace({task.kind, task.index}, groups.size());
+    if (inserted) groups.emplace_back();
+    groups[found->second].tasks.push_back(task);
+  }
+  return groups;
+}
+
+/// The damping model of a group's runs (built once: the runs share it, hence their matrix).
+std::shared_ptr<const damping::DampingModel> group_damping(const CampaignSpec& spec, const Task& task,
+                                                           const ReferenceModels& references) {
+  if (task.kind == "mean_spatial") return references.mean_spatial;
+  if (task.kind != "stochastic") return references.constant;
+  damping::DampingSpec sample = spec.run.damping;  // the same sample as [damping] model = "stochastic"
+  sample.kind = damping::DampingKind::stochastic;
+  sample.seed = spec.seed;
+  sample.sample = static_cast<std::uint64_t>(task.index);
+  return damping::make_model(sample, spec.catenary);
+}
+
+/// A run's samples.jsonl line (a failure is recorded with its reason, never thrown).
+nlohmann::json run_line(const CampaignSpec& spec, const Task& task, const simulation::RunSpec& run,
+                        const simulation::RunResult* result, const std::string& failure) {
   nlohmann::json line{
       {"speed_kmh", task.speed_kmh}, {"kind", task.kind}, {"index", task.index}, {"seed", spec.seed}};
-  const auto began = std::chrono::steady_clock::now();
   try {
-    simulation::RunSpec run = spec.run.run;
-    run.speed_kmh = task.speed_kmh;
-    if (task.kind == "mean_spatial") {
-      run.damping = references.mean_spatial;
-    } else if (task.kind == "stochastic") {
-      damping::DampingSpec sample = spec.run.damping;  // the same sample as [damping] model = "stochastic"
-      sample.kind = damping::DampingKind::stochastic;
-      sample.seed = spec.seed;
-      sample.sample = static_cast<std::uint64_t>(task.index);
-      run.damping = damping::make_model(sample, spec.catenary);
-    } else {
-      run.damping = references.constant;
-    }
-    const simulation::RunResult result = simulation::run_interaction(shaped, run);
-    if (!result.completed) throw core::NumericalError(result.message);
+    if (!result) throw core::NumericalError(failure);
+    if (!result->completed) throw core::NumericalError(result->message);
     const io::AnalysisSpec& analysis = spec.run.analysis;
     nlohmann::json pantographs = nlohmann::json::array();
     for (std::size_t p = 0; p < run.pantographs.size(); ++p) {
       std::vector<double> window;
-      pantographs.push_back({{"stats", io::filtered_statistics(result, run, p, analysis.start_m, analysis.end_m,
+      pantographs.push_back({{"stats", io::filtered_statistics(*result, run, p, analysis.start_m, analysis.end_m,
                                                                window, analysis.cutoffs_hz, analysis.filter_order)},
                              {"analysis_window_m", window}});
     }
@@ -90,8 +106,33 @@ nlohmann::json run_task(const CampaignSpec& spec, const Task& task, const simula
     line["status"] = "failed";
     line["message"] = error.what();
   }
-  line["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  line["wall_time_s"] = result ? result->wall_time_s : 0.0;
   return line;
+}
+
+/// Runs a group as one batch; `write` gets each run's line as soon as it has ended.
+void run_group(const CampaignSpec& spec, const TaskGroup& group, const simulation::ShapedCatenary& shaped,
+               const ReferenceModels& references, const std::function<void(const Task&, const nlohmann::json&)>& write) {
+  std::vector<simulation::RunSpec> runs;
+  std::vector<char> written(group.tasks.size(), 0);
+  try {
+    const std::shared_ptr<const damping::DampingModel> model = group_damping(spec, group.tasks.front(), references);
+    for (const Task& task : group.tasks) {
+      simulation::RunSpec run = spec.run.run;
+      run.speed_kmh = task.speed_kmh;
+      run.damping = model;
+      runs.push_back(std::move(run));
+    }
+    simulation::BatchOptions options;
+    options.finished = [&](std::size_t i, const simulation::RunResult& result) {
+      write(group.tasks[i], run_line(spec, group.tasks[i], runs[i], &result, ""));
+      written[i] = 1;
+    };
+    simulation::run_batched(shaped, runs, options);
+  } catch (const std::exception& error) {
+    for (std::size_t i = 0; i < group.tasks.size(); ++i)
+      if (!written[i]) write(group.tasks[i], run_line(spec, group.tasks[i], spec.run.run, nullptr, error.what()));
+  }
 }
 
 }  // namespace
@@ -134,9 +175,15 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   std::vector<Task> tasks = all_tasks(spec);
   std::erase_if(tasks, [&](const Task& t) { return done.count(key_of(t.speed_kmh, t.kind, t.index)) > 0; });
   const std::size_t total = tasks.size();
-  std::vector<Task> mine;
-  for (std::size_t i = 0; i < tasks.size(); ++i)
-    if (static_cast<int>(i % static_cast<std::size_t>(ranks)) == rank) mine.push_back(tasks[i]);
+  // Rank r takes the groups r, r + K, ... of the fixed group list.
+  const std::vector<TaskGroup> groups = group_by_damping(tasks);
+  std::vector<TaskGroup> mine_groups;
+  std::size_t mine = 0;
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    if (static_cast<int>(i % static_cast<std::size_t>(ranks)) == rank) {
+      mine_groups.push_back(groups[i]);
+      mine += groups[i].tasks.size();
+    }
   if (sink.started) sink.started({total, done.size(), rank, ranks});
 
   simulation::ShapedCatenary shaped = simulation::shape_catenary(spec.catenary, spec.shape);
@@ -147,18 +194,18 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   std::size_t finished = 0;
   std::string write_failure;
   const auto start = std::chrono::steady_clock::now();
-  run_tasks(mine.size(), options.threads, [&](std::size_t i) {
-    const Task& task = mine[i];
-    const nlohmann::json line = run_task(spec, task, shaped, references);
+  const auto write = [&](const Task& task, const nlohmann::json& line) {
     const std::lock_guard<std::mutex> guard(lock);
     if (!append_line(samples_path, line.dump())) write_failure = "cannot append to " + samples_path.string();
     ++finished;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double left = elapsed / static_cast<double>(finished) * static_cast<double>(mine.size() - finished);
+    const double left = elapsed / static_cast<double>(finished) * static_cast<double>(mine - finished);
     if (sink.finished)
-      sink.finished({rank, ranks, finished, mine.size(), task.speed_kmh, task.kind, task.index,
+      sink.finished({rank, ranks, finished, mine, task.speed_kmh, task.kind, task.index,
                      line["status"].get<std::string>(), line["wall_time_s"].get<double>(), left});
-  });
+  };
+  run_tasks(mine_groups.size(), options.threads,
+            [&](std::size_t i) { run_group(spec, mine_groups[i], shaped, references, write); });
 
   if (!write_failure.empty()) throw core::IoError(write_failure);
   barrier();  // all runs of all ranks are in samples.jsonl

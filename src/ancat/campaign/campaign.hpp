@@ -2,8 +2,10 @@
 /// \file
 /// A Monte Carlo campaign over the stochastic damping (seed paper §V; issue #6): per speed the
 /// constant-damping and the mean-spatial-damping reference runs, then N stochastic samples, each a
-/// pure function of (configuration, seed, index). Runs are spread over threads and, under mpirun,
-/// over MPI ranks (rank r takes runs r, r + K, … of the fixed task list); every finished run is in
+/// pure function of (configuration, seed, index). The runs of one damping model at every speed run
+/// as one batch sharing the iteration matrix (simulation/batched_runs.hpp); batches are spread over
+/// threads and, under mpirun, over MPI ranks (rank r takes batches r, r + K, … of the fixed list:
+/// the results do not depend on it, since a batched run is bitwise the run alone); every finished run is in
 /// samples.jsonl at once (sample_store.hpp); a resumed campaign skips what is there and refuses a
 /// different identity; campaign.json summarises (campaign_summary.hpp).
 

@@ -24,6 +24,18 @@ std::string_view to_string(SolverStatus status) {
   return "unknown";
 }
 
+SolverStatus LinearSolver::solve_block(double* x, Index n, Index k) const {
+  VectorX column, solution;
+  for (Index r = 0; r < k; ++r) {
+    Eigen::Map<VectorX, 0, Eigen::InnerStride<>> view(x + r, n, Eigen::InnerStride<>(k));
+    column = view;
+    const SolverStatus status = solve(column, solution);
+    if (status != SolverStatus::success) return status;
+    view = solution;
+  }
+  return SolverStatus::success;
+}
+
 std::string_view to_string(SolverKind kind) {
   switch (kind) {
     case SolverKind::banded_cholesky:

@@ -45,6 +45,9 @@ enum class SolverKind {
 /// Name of a solver kind as used in configuration files ("banded_cholesky", ...).
 std::string_view to_string(SolverKind kind);
 
+/// Right-hand sides one pass of the envelope solvers' block kernels serves (register budget).
+inline constexpr int kBlockWidth = 8;
+
 /// Square sparse linear solver A·x = b.
 class LinearSolver {
  public:
@@ -55,6 +58,11 @@ class LinearSolver {
   virtual SolverStatus factorize(const SparseMatrix& matrix) = 0;
   /// Solves with the current factors; `solution` may alias nothing else. Size of `rhs` = n.
   virtual SolverStatus solve(const VectorX& rhs, VectorX& solution) const = 0;
+  /// Solves for k right-hand sides at once, in place: x is n×k row-major (x[i·k + r] is entry i
+  /// of right-hand side r; n the analysed size). Each column's result is bitwise that of solve() on it; the envelope
+  /// solvers read their factor once per kBlockWidth columns (batched runs, ADR 0006), the others
+  /// solve column by column.
+  virtual SolverStatus solve_block(double* x, Index n, Index k) const;
   /// Status of the last analyze/factorize call.
   virtual SolverStatus status() const = 0;
   /// Short name for reports, e.g. "banded_cholesky".

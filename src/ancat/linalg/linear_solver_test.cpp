@@ -58,6 +58,35 @@ TEST_P(LinearSolverTest, SolvesToRoundOffAndRefactorises) {
   }
 }
 
+TEST_P(LinearSolverTest, BlockSolveIsBitwiseTheSingleSolves) {
+  // k right-hand sides at once (batched runs): every column exactly as solve() gives it, for block
+  // widths below, at and above the kernel's chunk (kBlockWidth = 8), with a variable envelope.
+  const Case c = GetParam();
+  const bool symmetric = c.symmetry == MatrixSymmetry::symmetric_positive_definite;
+  const SparseMatrix matrix = random_banded(257, 9, symmetric, 5);
+  auto solver = make_linear_solver(c.kind, c.symmetry);
+  ASSERT_EQ(solver->analyze(matrix), SolverStatus::success);
+  ASSERT_EQ(solver->factorize(matrix), SolverStatus::success);
+  const Index n = matrix.rows();
+  std::mt19937 generator(8);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (Index k : {1, 3, 8, 11}) {
+    std::vector<double> block(static_cast<std::size_t>(n * k));
+    for (double& value : block) value = unit(generator);
+    std::vector<VectorX> expected(static_cast<std::size_t>(k));
+    for (Index r = 0; r < k; ++r) {
+      VectorX rhs(n);
+      for (Index i = 0; i < n; ++i) rhs(i) = block[static_cast<std::size_t>(i * k + r)];
+      ASSERT_EQ(solver->solve(rhs, expected[static_cast<std::size_t>(r)]), SolverStatus::success);
+    }
+    ASSERT_EQ(solver->solve_block(block.data(), n, k), SolverStatus::success) << solver->name();
+    for (Index r = 0; r < k; ++r)
+      for (Index i = 0; i < n; ++i)
+        ASSERT_EQ(block[static_cast<std::size_t>(i * k + r)], expected[static_cast<std::size_t>(r)](i))
+            << solver->name() << " k = " << k << " column " << r << " row " << i;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Kinds, LinearSolverTest,
     ::testing::Values(Case{SolverKind::banded_cholesky, MatrixSymmetry::symmetric_positive_definite},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ancat/linalg/envelope_block.hpp"
 #include "ancat/linalg/envelope_kernels.hpp"
 
 namespace ancat::linalg {
@@ -64,7 +65,11 @@ SolverStatus SkylineCholeskySolver::solve(const VectorX& rhs, VectorX& solution)
   if (!factorized_) return SolverStatus::not_analyzed;
   if (rhs.size() != n_) return SolverStatus::pattern_mismatch;
   solution = rhs;
-  double* x = solution.data();
+  solve_in_place(solution.data());
+  return SolverStatus::success;
+}
+
+void SkylineCholeskySolver::solve_in_place(double* x) const {
   const double* l = values_.data();
   // L·y = b, row by row (dot products along the stored rows).
   for (Index i = 0; i < n_; ++i) {
@@ -80,6 +85,17 @@ SolverStatus SkylineCholeskySolver::solve(const VectorX& rhs, VectorX& solution)
     x[i] = xi;
     for (Index k = fi; k < i; ++k) x[k] -= row_i[k] * xi;
   }
+}
+
+SolverStatus SkylineCholeskySolver::solve_block(double* x, Index n, Index k) const {
+  if (!factorized_) return SolverStatus::not_analyzed;
+  if (n != n_) return SolverStatus::pattern_mismatch;
+  if (k == 1) {  // one column: the single solve's kernel (contiguous, no padding)
+    solve_in_place(x);
+    return SolverStatus::success;
+  }
+  detail::cholesky_block_solve(
+      {n_, first_.data(), row_start_.data(), values_.data(), nullptr, inverse_diagonal_.data()}, x, k);
   return SolverStatus::success;
 }
 

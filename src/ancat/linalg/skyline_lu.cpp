@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ancat/linalg/envelope_block.hpp"
 #include "ancat/linalg/envelope_kernels.hpp"
 
 namespace ancat::linalg {
@@ -70,7 +71,11 @@ SolverStatus SkylineLuSolver::solve(const VectorX& rhs, VectorX& solution) const
   if (!factorized_) return SolverStatus::not_analyzed;
   if (rhs.size() != n_) return SolverStatus::pattern_mismatch;
   solution = rhs;
-  double* x = solution.data();
+  solve_in_place(solution.data());
+  return SolverStatus::success;
+}
+
+void SkylineLuSolver::solve_in_place(double* x) const {
   for (Index i = 0; i < n_; ++i) {  // L·y = b, unit diagonal
     const Index fi = first_[static_cast<std::size_t>(i)];
     x[i] -= envelope_dot(lower_.data() + start_[static_cast<std::size_t>(i)] + fi, x + fi, i - fi);
@@ -82,6 +87,16 @@ SolverStatus SkylineLuSolver::solve(const VectorX& rhs, VectorX& solution) const
     x[i] = xi;
     for (Index k = fi; k < i; ++k) x[k] -= col_i[k] * xi;
   }
+}
+
+SolverStatus SkylineLuSolver::solve_block(double* x, Index n, Index k) const {
+  if (!factorized_) return SolverStatus::not_analyzed;
+  if (n != n_) return SolverStatus::pattern_mismatch;
+  if (k == 1) {  // one column: the single solve's kernel (contiguous, no padding)
+    solve_in_place(x);
+    return SolverStatus::success;
+  }
+  detail::lu_block_solve({n_, first_.data(), start_.data(), lower_.data(), upper_.data(), nullptr}, x, k);
   return SolverStatus::success;
 }
 

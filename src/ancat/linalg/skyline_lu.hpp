@@ -20,10 +20,13 @@ class SkylineLuSolver final : public LinearSolver {
   SolverStatus analyze(const SparseMatrix& matrix) override;
   SolverStatus factorize(const SparseMatrix& matrix) override;
   SolverStatus solve(const VectorX& rhs, VectorX& solution) const override;
+  /// k right-hand sides in one pass over L and U per kBlockWidth columns, bitwise equal to solve().
+  SolverStatus solve_block(double* x, Index n, Index k) const override;
   SolverStatus status() const override { return status_; }
   std::string name() const override { return "skyline_lu"; }
 
  private:
+  void solve_in_place(double* x) const;  // x ← A⁻¹·x, factorised
   SolverStatus status_ = SolverStatus::not_analyzed;
   bool factorized_ = false;
   Index n_ = 0;

@@ -120,7 +120,7 @@ class LinearisedCatenary final : public CatenaryFormulation {
     const Index n = q_static_.size();
     out.head(n) = static_residual_;
     blend_q_ = w * q0.head(n) + (1.0 - w) * q1.head(n) - q_static_;
-    fused_.multiply_add(a, v, blend_q_, out);
+    fused_pass(fused_, a, v, blend_q_, out);
   }
   void add_pieces(const VectorX& q, double factor, VectorX& out, bool remember) override {
     droppers_.add_slack_corrections(q, factor, out, remember ? slack_ : scratch_);

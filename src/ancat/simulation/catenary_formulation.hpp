@@ -13,6 +13,7 @@
 #include "ancat/assembly/system.hpp"
 #include "ancat/core/types.hpp"
 #include "ancat/linalg/sparse_matrix.hpp"
+#include "ancat/simulation/fused_matrices.hpp"
 
 namespace ancat::simulation {
 
@@ -61,6 +62,9 @@ class CatenaryFormulation {
   /// True when the smooth residual's matrices are symmetric (symmetric storage and Cholesky).
   virtual bool symmetric() const = 0;
 
+  /// Lets `pass` evaluate the fused residual passes (batched runs; null: evaluate them directly).
+  void share_passes(FusedPass* pass) { pass_ = pass; }
+
   /// Mass matrix M (kg) on the system's pattern.
   const linalg::SparseMatrix& mass() const { return mass_; }
   /// Damping matrix C (N·s/m) on the system's pattern.
@@ -70,8 +74,16 @@ class CatenaryFormulation {
   /// Keeps M and C.
   CatenaryFormulation(linalg::SparseMatrix mass, linalg::SparseMatrix damping)
       : mass_(std::move(mass)), damping_(std::move(damping)) {}
+  /// out += M·a + C·v + K·d with `fused`, through the shared pass when there is one.
+  void fused_pass(const FusedMatrices& fused, const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) {
+    if (pass_)
+      pass_->multiply_add(fused, a, v, d, out);
+    else
+      fused.multiply_add(a, v, d, out);
+  }
   linalg::SparseMatrix mass_;     ///< M
   linalg::SparseMatrix damping_;  ///< C
+  FusedPass* pass_ = nullptr;     ///< shared passes, when batched
 };
 
 /// The formulation of `system` with damping `damping` (system pattern), about the

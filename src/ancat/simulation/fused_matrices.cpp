@@ -1,5 +1,6 @@
 #include "ancat/simulation/fused_matrices.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace ancat::simulation {
@@ -70,6 +71,73 @@ void FusedMatrices::multiply_add(const VectorX& a, const VectorX& v, const Vecto
       }
     }
     o[col] += sum;
+  }
+}
+
+/// multiply_add for K vector sets at once, each set summed in multiply_add's order.
+template <int K>
+struct FusedPassKernel {
+  static void run(const FusedMatrices& m, const VectorX* const* a, const VectorX* const* v, const VectorX* const* d,
+                  VectorX* const* out) {
+    const double* pa[K];
+    const double* pv[K];
+    const double* pd[K];
+    double* o[K];
+    for (int r = 0; r < K; ++r) {
+      pa[r] = a[r]->data();
+      pv[r] = v[r]->data();
+      pd[r] = m.has_stiffness_ ? d[r]->data() : nullptr;
+      o[r] = out[r]->data();
+    }
+    const double* dg = m.diagonal_.data();
+    const double* val = m.values_.data();
+    const int* row = m.inner_.data();
+    for (Index col = 0; col < m.size_; ++col) {
+      double aj[K], vj[K], dj[K], sum[K];
+      for (int r = 0; r < K; ++r) {
+        aj[r] = pa[r][col];
+        vj[r] = pv[r][col];
+        dj[r] = pd[r] ? pd[r][col] : 0.0;
+        sum[r] = dg[3 * col] * aj[r] + dg[3 * col + 1] * vj[r] + dg[3 * col + 2] * dj[r];
+      }
+      const int begin = m.outer_[static_cast<std::size_t>(col)];
+      const int end = m.outer_[static_cast<std::size_t>(col) + 1];
+      if (m.symmetric_) {
+        for (int idx = begin; idx < end; ++idx) {
+          const int i = row[idx];
+          const double* e = val + 3 * idx;
+          for (int r = 0; r < K; ++r) {
+            o[r][i] += e[0] * aj[r] + e[1] * vj[r] + e[2] * dj[r];
+            sum[r] += e[0] * pa[r][i] + e[1] * pv[r][i] + (pd[r] ? e[2] * pd[r][i] : 0.0);
+          }
+        }
+      } else {
+        for (int idx = begin; idx < end; ++idx) {
+          const double* e = val + 3 * idx;
+          for (int r = 0; r < K; ++r) o[r][row[idx]] += e[0] * aj[r] + e[1] * vj[r] + e[2] * dj[r];
+        }
+      }
+      for (int r = 0; r < K; ++r) o[r][col] += sum[r];
+    }
+  }
+};
+
+void FusedMatrices::multiply_add_many(const std::vector<const VectorX*>& a, const std::vector<const VectorX*>& v,
+                                      const std::vector<const VectorX*>& d, const std::vector<VectorX*>& out) const {
+  const std::size_t count = a.size();
+  for (std::size_t first = 0; first < count;) {
+    const std::size_t width = std::min<std::size_t>(4, count - first);
+    const auto* pa = a.data() + first;
+    const auto* pv = v.data() + first;
+    const auto* pd = d.data() + first;
+    auto* po = out.data() + first;
+    switch (width) {
+      case 1: FusedPassKernel<1>::run(*this, pa, pv, pd, po); break;
+      case 2: FusedPassKernel<2>::run(*this, pa, pv, pd, po); break;
+      case 3: FusedPassKernel<3>::run(*this, pa, pv, pd, po); break;
+      default: FusedPassKernel<4>::run(*this, pa, pv, pd, po); break;
+    }
+    first += width;
   }
 }
 

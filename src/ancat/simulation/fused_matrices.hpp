@@ -14,6 +14,9 @@ namespace ancat::simulation {
 
 /// M, C and optionally K (same compressed pattern) for fused products.
 class FusedMatrices {
+  template <int K>
+  friend struct FusedPassKernel;
+
  public:
   FusedMatrices() = default;
   /// Packs the matrices; `stiffness` may be null. Symmetric storage is chosen when every matrix is
@@ -22,8 +25,14 @@ class FusedMatrices {
                 const linalg::SparseMatrix* stiffness, bool allow_symmetric = true);
   /// out += M·a + C·v + K·d (d is ignored without K); the vectors may be longer than the matrices.
   void multiply_add(const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const;
+  /// The same for several vector sets in one pass over the matrices (batched runs): for each r,
+  /// *out[r] += M·*a[r] + C·*v[r] + K·*d[r], bitwise what multiply_add gives for that set.
+  void multiply_add_many(const std::vector<const VectorX*>& a, const std::vector<const VectorX*>& v,
+                         const std::vector<const VectorX*>& d, const std::vector<VectorX*>& out) const;
   /// True when only the lower triangle is stored.
   bool symmetric() const { return symmetric_; }
+  /// True when both hold the same matrices (entry for entry).
+  bool operator==(const FusedMatrices& other) const = default;
 
  private:
   bool symmetric_ = true;
@@ -33,6 +42,16 @@ class FusedMatrices {
   std::vector<int> outer_;        // column starts of the stored off-diagonal entries
   std::vector<int> inner_;        // their rows
   std::vector<double> values_;    // (m, c, k) of each stored off-diagonal entry
+};
+
+/// Who evaluates a fused pass: the matrices themselves, or a batch that serves several runs' passes
+/// in one read of the matrices (shared_iteration_matrix.hpp).
+class FusedPass {
+ public:
+  virtual ~FusedPass() = default;
+  /// out += M·a + C·v + K·d with `matrices` (as FusedMatrices::multiply_add).
+  virtual void multiply_add(const FusedMatrices& matrices, const VectorX& a, const VectorX& v, const VectorX& d,
+                            VectorX& out) = 0;
 };
 
 }  // namespace ancat::simulation

@@ -19,6 +19,7 @@
 #include "ancat/simulation/catenary_formulation.hpp"
 #include "ancat/simulation/iteration_matrix.hpp"
 #include "ancat/simulation/pantograph_blocks.hpp"
+#include "ancat/simulation/shared_iteration_matrix.hpp"
 #include "ancat/simulation/woodbury_coupling.hpp"
 
 namespace ancat::simulation {
@@ -47,6 +48,14 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
                      std::vector<PantographOnTrack> pantographs, linalg::SparseMatrix damping, double speed,
                      Formulation formulation = Formulation::nonlinear, const VectorX& q_static = VectorX(),
                      bool planar = false, const VectorX& held_state = VectorX());
+
+  /// Solves with the iteration matrix shared by a batch of runs (shared_iteration_matrix.hpp)
+  /// whenever the step is the one it was factorised for; the member outlives the problem. Only
+  /// piecewise-linear (linearised) formulations share: their A₀ does not depend on the state.
+  void share_iteration_matrix(SharedIterationMatrix::Member* member) {
+    member_ = member;
+    catenary_->share_passes(member);
+  }
 
   Index size() const override { return size_; }
   void force(double t, const VectorX& q, VectorX& f) override;
@@ -94,7 +103,8 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   std::unique_ptr<CatenaryFormulation> catenary_;
   PantographBlocks blocks_;  // the pantographs' dense blocks (unknowns after the catenary's)
   Index size_;
-  CatenaryIterationMatrix matrix_;
+  CatenaryIterationMatrix matrix_;          // this run's own A₀ (alone, or off the shared step)
+  SharedIterationMatrix::Member* member_ = nullptr;  // batch membership, when sharing
   WoodburyCoupling coupling_;
   std::vector<double> stiffness_and_mass_;  // c_K·K + c_M·M of the last factorisation
   double stiffness_factor_ = 1.0;           // its c_K

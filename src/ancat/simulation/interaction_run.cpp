@@ -31,7 +31,8 @@ VectorX preload(const assembly::System& system, const contact::ContactWire& wire
 }  // namespace
 
 RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
-                          const std::function<void(double)>& progress, const RunObserver& observe) {
+                          const std::function<void(double)>& progress, const RunObserver& observe,
+                          SharedIterationMatrix::Member* member) {
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
   const assembly::System& system = shaped.system;
@@ -68,6 +69,7 @@ RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
   spec.damping->assemble(system, shaped.shape.q, damping);
   InteractionProblem problem(system, wire, list, std::move(damping), speed, spec.formulation, shaped.shape.q,
                              spec.planar, q_static);
+  problem.share_iteration_matrix(member);
   dynamics::GeneralizedAlpha integrator(spec.integrator, spec.step);
 
   dynamics::State state{0.0, q0, VectorX::Zero(total), VectorX::Zero(total)};  // static equilibrium: a₀ = 0

@@ -7,7 +7,16 @@ namespace ancat::simulation {
 
 bool InteractionProblem::factorize(double /*t*/, const VectorX& q, double c_K, double c_C, double c_M) {
   catenary_->stiffness_and_mass(q, c_K, c_M, stiffness_and_mass_);
-  if (!matrix_.factorize(stiffness_and_mass_, catenary_->damping(), c_C)) return false;
+  // A batch member uses the shared factor when this is its step, its own otherwise (events).
+  const bool shared = member_ && catenary_->piecewise_linear() &&
+                      member_->shared().adopt(system_.pattern(), held_, catenary_->symmetric(), stiffness_and_mass_,
+                                              catenary_->damping(), c_K, c_C, c_M);
+  if (shared) {
+    member_->rejoin();
+  } else {
+    if (member_) member_->stand_aside();
+    if (!matrix_.factorize(stiffness_and_mass_, catenary_->damping(), c_C)) return false;
+  }
   blocks_.factorize(c_K, c_C, c_M);
   coupling_.clear();
   stiffness_factor_ = c_K;
@@ -16,7 +25,10 @@ bool InteractionProblem::factorize(double /*t*/, const VectorX& q, double c_K, d
 
 void InteractionProblem::solve_blocks(const VectorX& r, VectorX& dx) const {
   dx.setZero(size_);
-  matrix_.solve(r, dx);
+  if (member_ && member_->active())
+    member_->shared().solve(r, dx);
+  else
+    matrix_.solve(r, dx);
   blocks_.solve(r, dx);
 }
 

@@ -57,4 +57,24 @@ void CatenaryIterationMatrix::solve(const VectorX& r, VectorX& dx) const {
   for (Index i = 0; i < m; ++i) dx(moving_[static_cast<std::size_t>(i)]) = solution_(i);
 }
 
+void CatenaryIterationMatrix::solve_many(const std::vector<const VectorX*>& rhs, const std::vector<VectorX*>& dx,
+                                         std::vector<double>& block) const {
+  const auto m = static_cast<Index>(moving_.size());
+  const auto count = static_cast<Index>(rhs.size());
+  // Zero columns up to a multiple of four: the block kernels' vector width (envelope_block.hpp).
+  const Index k = count == 1 ? 1 : (count + 3) / 4 * 4;
+  block.assign(static_cast<std::size_t>(m * k), 0.0);
+  for (Index i = 0; i < m; ++i) {
+    const Index dof = moving_[static_cast<std::size_t>(i)];
+    for (Index r = 0; r < count; ++r)
+      block[static_cast<std::size_t>(i * k + r)] = (*rhs[static_cast<std::size_t>(r)])(dof);
+  }
+  solver_->solve_block(block.data(), m, k);
+  for (Index i = 0; i < m; ++i) {
+    const Index dof = moving_[static_cast<std::size_t>(i)];
+    for (Index r = 0; r < count; ++r)
+      (*dx[static_cast<std::size_t>(r)])(dof) = block[static_cast<std::size_t>(i * k + r)];
+  }
+}
+
 }  // namespace ancat::simulation

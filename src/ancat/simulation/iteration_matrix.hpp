@@ -23,6 +23,10 @@ class CatenaryIterationMatrix {
   bool factorize(const std::vector<double>& stiffness_and_mass, const linalg::SparseMatrix& damping, double c_C);
   /// dx = A₀⁻¹·r on the moving DOFs (full-length vectors; the other entries of dx are left alone).
   void solve(const VectorX& r, VectorX& dx) const;
+  /// dx[r] = A₀⁻¹·rhs[r] for every r in one pass over the factor (bitwise the solve() of each);
+  /// `block` is scratch.
+  void solve_many(const std::vector<const VectorX*>& rhs, const std::vector<VectorX*>& dx,
+                  std::vector<double>& block) const;
   /// Number of moving DOFs.
   Index moving_size() const { return static_cast<Index>(moving_.size()); }
 

@@ -1,0 +1,120 @@
+// Batched runs (issue #14): runs sharing one iteration matrix give bitwise the results of the same
+// runs alone — with contact losses (own factor for the event steps), different lengths, several
+// pantographs, symmetric (Cholesky) and non-symmetric spatial (LU) damping — and the sharing is
+// real (fewer passes over the factor than solves).
+
+#include <gtest/gtest.h>
+
+#include "ancat/damping/damping_profile.hpp"
+#include "ancat/damping/rayleigh.hpp"
+#include "ancat/damping/spatial_damping.hpp"
+#include "ancat/io/catenary_config.hpp"
+#include "ancat/simulation/batched_runs.hpp"
+
+namespace ancat {
+namespace {
+
+simulation::ShapedCatenary short_line() {
+  const io::CatenaryCase input = io::read_catenary_case(io::ConfigDocument::load(
+      std::string(ANCAT_SOURCE_DIR) + "/examples/en50318-2002.toml",
+      {"layout.span_count=3", "mesh.element_length_m=1.0", "mesh.contact_element_length_m=0.5"}));
+  simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
+  EXPECT_TRUE(shaped.shape.converged);
+  return shaped;
+}
+
+simulation::RunSpec linearised_run(double speed_kmh, double static_force_N, double distance_m,
+                                   std::shared_ptr<const damping::DampingModel> damping) {
+  simulation::RunSpec run;
+  run.speed_kmh = speed_kmh;
+  pantograph::PantographSpec p = pantograph::en50318_2002();
+  p.static_force_N = static_force_N;
+  run.pantographs.push_back({p, 60.0});
+  run.distance_m = distance_m;
+  run.time_step_s = 5e-4;
+  run.formulation = simulation::Formulation::linearised;
+  run.damping = std::move(damping);
+  return run;
+}
+
+void expect_identical(const simulation::RunResult& alone, const simulation::RunResult& batched, double speed) {
+  ASSERT_TRUE(alone.completed) << alone.message;
+  ASSERT_TRUE(batched.completed) << batched.message;
+  EXPECT_EQ(batched.t_s, alone.t_s) << speed;
+  EXPECT_EQ(batched.force_N, alone.force_N) << speed;
+  EXPECT_EQ(batched.head_z_m, alone.head_z_m) << speed;
+  EXPECT_EQ(batched.pantograph_displacement_m, alone.pantograph_displacement_m) << speed;
+  EXPECT_EQ(batched.support_uplift_m, alone.support_uplift_m) << speed;
+  EXPECT_EQ(batched.slack_droppers, alone.slack_droppers) << speed;
+  ASSERT_EQ(batched.events.size(), alone.events.size()) << speed;
+  for (std::size_t e = 0; e < alone.events.size(); ++e) {
+    EXPECT_EQ(batched.events[e].t_s, alone.events[e].t_s);
+    EXPECT_EQ(batched.events[e].separation, alone.events[e].separation);
+  }
+  EXPECT_EQ(batched.steps, alone.steps);
+  EXPECT_EQ(batched.newton_iterations, alone.newton_iterations);
+  EXPECT_EQ(batched.factorizations, alone.factorizations);
+  EXPECT_EQ(batched.event_trials, alone.event_trials);
+}
+
+void check_batch(const std::shared_ptr<const damping::DampingModel>& damping) {
+  const simulation::ShapedCatenary shaped = short_line();
+  // 25 N at 250 km/h loses contact (events); the lengths differ (runs drop out); one run has two
+  // pantographs (another number of unknowns, same catenary matrix).
+  std::vector<simulation::RunSpec> specs{linearised_run(200.0, 120.0, 30.0, damping),
+                                         linearised_run(250.0, 25.0, 25.0, damping),
+                                         linearised_run(280.0, 120.0, 40.0, damping)};
+  simulation::RunSpec two = linearised_run(230.0, 90.0, 30.0, damping);
+  two.pantographs.push_back({two.pantographs.front().spec, 40.0});
+  specs.push_back(two);
+  std::vector<std::size_t> order;
+  simulation::BatchCounts counts;
+  simulation::BatchOptions options;
+  options.finished = [&order](std::size_t i, const simulation::RunResult&) { order.push_back(i); };
+  options.counts = &counts;
+  const std::vector<simulation::RunResult> batched = simulation::run_batched(shaped, specs, options);
+  ASSERT_EQ(batched.size(), specs.size());
+  EXPECT_EQ(order.size(), specs.size());
+  bool events = false;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const simulation::RunResult alone = simulation::run_interaction(shaped, specs[i]);
+    expect_identical(alone, batched[i], specs[i].speed_kmh);
+    events = events || !alone.events.empty();
+  }
+  EXPECT_TRUE(events) << "the batch must include runs with contact events";
+  EXPECT_GT(counts.shared_solves, 0);
+  EXPECT_LT(static_cast<double>(counts.passes), 0.5 * static_cast<double>(counts.shared_solves))
+      << "one pass over the shared factor should serve several runs";
+}
+
+TEST(BatchedRuns, SymmetricDampingGivesBitwiseTheRunsAlone) {
+  check_batch(std::make_shared<const damping::RayleighDamping>(0.0125, 1.0e-4));
+}
+
+TEST(BatchedRuns, SpatialDampingGivesBitwiseTheRunsAlone) {
+  const damping::DampingProfile profile = damping::fit_profile({{damping::Wire::contact, 0.0, 0.01, 5e-5},
+                                                                {damping::Wire::contact, 0.5, 0.05, 3e-4},
+                                                                {damping::Wire::messenger, 0.0, 0.01, 5e-5},
+                                                                {damping::Wire::messenger, 0.5, 0.04, 2e-4}},
+                                                               1.0);
+  check_batch(std::make_shared<const damping::SpatialDamping>(profile, std::vector<double>{0.0, 60.0, 120.0, 180.0}));
+}
+
+TEST(BatchedRuns, OnlyRunsWithTheSameIterationMatrixShare) {
+  const auto damping = std::make_shared<const damping::RayleighDamping>(0.0125, 1.0e-4);
+  const simulation::RunSpec a = linearised_run(200.0, 120.0, 30.0, damping);
+  simulation::RunSpec b = a;
+  b.speed_kmh = 280.0;
+  EXPECT_TRUE(simulation::share_iteration_matrix(a, b));
+  b.time_step_s = 2.5e-4;
+  EXPECT_FALSE(simulation::share_iteration_matrix(a, b));
+  b = a;
+  b.damping = std::make_shared<const damping::RayleighDamping>(0.0125, 1.0e-4);  // another model
+  EXPECT_FALSE(simulation::share_iteration_matrix(a, b));
+  b = a;
+  b.formulation = simulation::Formulation::nonlinear;
+  EXPECT_FALSE(simulation::share_iteration_matrix(a, b));
+}
+
+}  // namespace
+}  // namespace ancat
