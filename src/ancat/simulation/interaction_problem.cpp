@@ -38,10 +38,14 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
       blocks_(specs_of(pantographs_), catenary_size_),
       size_(catenary_size_ + blocks_.unknowns()),
       matrix_(system.pattern(), held_, catenary_->symmetric()),
-      coupling_(size_, catenary_->piece_count(), [this](const VectorX& r, VectorX& dx) { solve_blocks(r, dx); }) {
+      coupling_(size_, catenary_->piece_count(), [this](const VectorX& r, VectorX& dx) { solve_blocks(r, dx); },
+                [this](const std::vector<const VectorX*>& r, const std::vector<VectorX*>& dx) {
+                  solve_blocks_many(r, dx);
+                }) {
   for (Index i = 0; i < catenary_size_; ++i)
     if (held_[static_cast<std::size_t>(i)]) held_list_.push_back(i);
   contact_point_.resize(pantographs_.size());
+  contact_x_.assign(pantographs_.size(), 0.0);
   in_contact_.assign(pantographs_.size(), 0);
 }
 
@@ -80,6 +84,7 @@ void InteractionProblem::add_pantograph_and_contact_forces(double t, const Vecto
     const double delta = head_height(p, q) - wire_.height(point, q);
     const double fc = contact::penalty_force(pantographs_[p].spec.contact_stiffness_N_per_m, delta);
     contact_point_[p] = point;
+    contact_x_[p] = contact_x(p, t);
     in_contact_[p] = fc > 0.0;
     if (fc == 0.0) continue;
     // The contact force pushes the wire up (an external load on it) and the head down.

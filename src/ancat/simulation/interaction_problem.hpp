@@ -91,6 +91,8 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
  private:
   void add_pantograph_and_contact_forces(double t, const VectorX& q, double factor, VectorX& f);
   void solve_blocks(const VectorX& r, VectorX& dx) const;
+  void solve_blocks_many(const std::vector<const VectorX*>& r, const std::vector<VectorX*>& dx) const;
+  void prefetch_columns(std::size_t p) const;  // A₀⁻¹·e_j of the wire DOFs pantograph p will reach
   std::vector<RankOneChange> active_changes() const;
 
   const assembly::System& system_;
@@ -110,9 +112,11 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   double stiffness_factor_ = 1.0;           // its c_K
   // Contact state at the last residual evaluation (it selects the rank-one changes).
   std::vector<contact::WirePoint> contact_point_;
+  std::vector<double> contact_x_;  // their track positions (m)
   std::vector<char> in_contact_;
   VectorX catenary_f_, blend_a_, blend_v_, scaled_a_, scaled_v_;
   mutable std::vector<StiffnessPiece> pieces_;  // scratch of active_changes()
+  mutable std::vector<double> block_;           // scratch of block solves
 };
 
 }  // namespace ancat::simulation

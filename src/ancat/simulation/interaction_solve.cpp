@@ -1,6 +1,8 @@
 // The iteration matrix of InteractionProblem: factorisation, the block solve and the rank-one
 // changes (contact springs, slack droppers) by the Woodbury identity.
 
+#include <algorithm>
+
 #include "ancat/simulation/interaction_problem.hpp"
 
 namespace ancat::simulation {
@@ -32,6 +34,36 @@ void InteractionProblem::solve_blocks(const VectorX& r, VectorX& dx) const {
   blocks_.solve(r, dx);
 }
 
+void InteractionProblem::solve_blocks_many(const std::vector<const VectorX*>& r,
+                                           const std::vector<VectorX*>& dx) const {
+  for (VectorX* x : dx) x->setZero(size_);
+  if (member_ && member_->active())
+    member_->shared().solve_many_now(r, dx, block_);
+  else
+    matrix_.solve_many(r, dx, block_);
+  for (std::size_t i = 0; i < r.size(); ++i) blocks_.solve(*r[i], *dx[i]);
+}
+
+void InteractionProblem::prefetch_columns(std::size_t p) const {
+  // The wire's z DOFs at the contact point and just ahead of it (the train moves in +x): their
+  // columns in one block solve instead of one solve each as the pantograph reaches them.
+  constexpr double ahead_m = 1.0, spacing_m = 0.05;
+  constexpr std::size_t most = 8;
+  const std::vector<char>& fixed = system_.fixed_mask();
+  std::vector<Index> dofs;
+  for (double s = 0.0; s <= ahead_m && dofs.size() < most; s += spacing_m) {
+    const contact::WirePoint point = wire_.locate(contact_x_[p] + s);
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Index dof = point.z_dofs[i];
+      if (!fixed[static_cast<std::size_t>(dof)] && !coupling_.has_dof_column(dof) &&
+          std::find(dofs.begin(), dofs.end(), dof) == dofs.end())
+        dofs.push_back(dof);
+    }
+  }
+  if (dofs.size() > most) dofs.resize(most);
+  coupling_.prefetch(dofs);
+}
+
 std::vector<RankOneChange> InteractionProblem::active_changes() const {
   std::vector<RankOneChange> changes;
   const std::vector<char>& fixed = system_.fixed_mask();
@@ -41,6 +73,12 @@ std::vector<RankOneChange> InteractionProblem::active_changes() const {
     RankOneChange change;
     change.d = stiffness_factor_ * pantographs_[p].spec.contact_stiffness_N_per_m;
     const contact::WirePoint& point = contact_point_[p];
+    for (std::size_t i = 0; i < 4; ++i)
+      if (!fixed[static_cast<std::size_t>(point.z_dofs[i])] && point.shape[i] != 0.0 &&
+          !coupling_.has_dof_column(point.z_dofs[i])) {
+        prefetch_columns(p);
+        break;
+      }
     for (std::size_t i = 0; i < 4; ++i) {
       if (fixed[static_cast<std::size_t>(point.z_dofs[i])] || point.shape[i] == 0.0) continue;
       change.u.emplace_back(point.z_dofs[i], point.shape[i]);

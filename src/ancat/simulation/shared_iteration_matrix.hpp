@@ -43,6 +43,13 @@ class SharedIterationMatrix {
   /// solved together with the other members' pending solves. Only by an active Member after
   /// adopt() == true.
   void solve(const VectorX& r, VectorX& dx);
+  /// dx[i] = A₀⁻¹·r[i] at once, without waiting for the other members (the shared factor is read
+  /// only after adoption, so members may do this concurrently); `block` is the caller's scratch.
+  /// Only by an active Member after adopt() == true.
+  void solve_many_now(const std::vector<const VectorX*>& r, const std::vector<VectorX*>& dx,
+                      std::vector<double>& block) const {
+    matrix_->solve_many(r, dx, block);
+  }
   /// out += M·a + C·v + K·d with `fused` (every member's fused matrices are the same; checked at a
   /// member's first pass), evaluated together with the other members' pending passes in one read
   /// of the matrices (FusedMatrices::multiply_add_many). Only by an active Member.

@@ -1,6 +1,7 @@
 #include "ancat/simulation/woodbury_coupling.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include <Eigen/Dense>
 
@@ -10,8 +11,47 @@ namespace {
 constexpr std::size_t max_cached_columns = 48;  // A₀⁻¹·e_j kept for the DOFs under the pantographs
 }
 
-WoodburyCoupling::WoodburyCoupling(Index size, std::size_t pieces, BaseSolve solve)
-    : size_(size), solve_(std::move(solve)), piece_columns_(pieces) {}
+WoodburyCoupling::WoodburyCoupling(Index size, std::size_t pieces, BaseSolve solve, BlockSolve block)
+    : size_(size), solve_(std::move(solve)), block_solve_(std::move(block)), piece_columns_(pieces) {}
+
+void WoodburyCoupling::make_room(std::size_t count) const {
+  if (dof_columns_.size() + count <= max_cached_columns) return;
+  // Drop the least recently used half (at least `count`).
+  std::vector<long> stamps;
+  for (const auto& [key, entry] : dof_columns_) stamps.push_back(entry.used);
+  const std::size_t keep = std::min(stamps.size() / 2, max_cached_columns - std::min(count, max_cached_columns));
+  std::nth_element(stamps.begin(), stamps.begin() + static_cast<long>(stamps.size() - keep), stamps.end());
+  const long cut = keep == 0 ? std::numeric_limits<long>::max() : stamps[stamps.size() - keep];
+  std::erase_if(dof_columns_, [cut](const auto& entry) { return entry.second.used < cut; });
+}
+
+void WoodburyCoupling::prefetch(const std::vector<Index>& dofs) const {
+  std::vector<Index> missing;
+  for (Index dof : dofs)
+    if (!has_dof_column(dof) && std::find(missing.begin(), missing.end(), dof) == missing.end())
+      missing.push_back(dof);
+  if (missing.empty()) return;
+  if (!block_solve_ || missing.size() == 1) {
+    for (Index dof : missing) dof_column(dof);
+    return;
+  }
+  missing.resize(std::min(missing.size(), max_cached_columns / 2));
+  make_room(missing.size());
+  std::vector<VectorX> units(missing.size(), VectorX::Zero(size_)), columns(missing.size());
+  std::vector<const VectorX*> rhs;
+  std::vector<VectorX*> out;
+  for (std::size_t i = 0; i < missing.size(); ++i) {
+    units[i](missing[i]) = 1.0;
+    rhs.push_back(&units[i]);
+    out.push_back(&columns[i]);
+  }
+  block_solve_(rhs, out);
+  for (std::size_t i = 0; i < missing.size(); ++i) {
+    CachedColumn& entry = dof_columns_[missing[i]];
+    entry.column = linalg::WindowedVector::trimmed(columns[i]);
+    entry.used = ++solves_;
+  }
+}
 
 void WoodburyCoupling::clear() {
   dof_columns_.clear();
@@ -25,13 +65,7 @@ const linalg::WindowedVector& WoodburyCoupling::dof_column(Index dof) const {
     found->second.used = solves_;
     return found->second.column;
   }
-  if (dof_columns_.size() >= max_cached_columns) {  // drop the least recently used half
-    std::vector<long> stamps;
-    for (const auto& [key, entry] : dof_columns_) stamps.push_back(entry.used);
-    std::nth_element(stamps.begin(), stamps.begin() + static_cast<long>(stamps.size() / 2), stamps.end());
-    const long cut = stamps[stamps.size() / 2];
-    std::erase_if(dof_columns_, [cut](const auto& entry) { return entry.second.used < cut; });
-  }
+  make_room(1);
   VectorX unit = VectorX::Zero(size_), column;
   unit(dof) = 1.0;
   solve_(unit, column);

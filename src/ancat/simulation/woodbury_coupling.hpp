@@ -29,12 +29,20 @@ class WoodburyCoupling {
  public:
   /// dx = A₀⁻¹·r (full length, overwritten).
   using BaseSolve = std::function<void(const VectorX& r, VectorX& dx)>;
-  /// For `size` unknowns and `pieces` piece directions, solving with `solve`.
-  WoodburyCoupling(Index size, std::size_t pieces, BaseSolve solve);
+  /// dx[i] = A₀⁻¹·r[i] for several right-hand sides in one pass (bitwise BaseSolve's results).
+  using BlockSolve = std::function<void(const std::vector<const VectorX*>& r, const std::vector<VectorX*>& dx)>;
+  /// For `size` unknowns and `pieces` piece directions, solving with `solve` (and `block` for
+  /// prefetch(); empty: one by one).
+  WoodburyCoupling(Index size, std::size_t pieces, BaseSolve solve, BlockSolve block = {});
   /// Forgets the columns (A₀ was factorised anew).
   void clear();
   /// A₀⁻¹·e_dof (least-recently-used cache of at most 48 columns).
   const linalg::WindowedVector& dof_column(Index dof) const;
+  /// True when A₀⁻¹·e_dof is cached.
+  bool has_dof_column(Index dof) const { return dof_columns_.count(dof) > 0; }
+  /// Computes the columns A₀⁻¹·e_dof of `dofs` not yet cached in one block solve — the DOFs a
+  /// pantograph is about to reach, so that their columns cost a fraction of single solves.
+  void prefetch(const std::vector<Index>& dofs) const;
   /// A₀⁻¹·b of piece `id` with direction b (nonzeros).
   const linalg::WindowedVector& piece_column(std::size_t id, const std::vector<std::pair<Index, double>>& b) const;
   /// dx ← (A₀ + Σ d·u·uᵀ)⁻¹·r, given dx = A₀⁻¹·r.
@@ -45,8 +53,10 @@ class WoodburyCoupling {
     linalg::WindowedVector column;
     long used = 0;
   };
+  void make_room(std::size_t count) const;  // evicts least-recently-used columns for `count` new ones
   Index size_;
   BaseSolve solve_;
+  BlockSolve block_solve_;
   mutable std::unordered_map<Index, CachedColumn> dof_columns_;
   mutable std::vector<std::unique_ptr<linalg::WindowedVector>> piece_columns_;
   mutable long solves_ = 0;
