@@ -5,8 +5,6 @@
 #include <cstdio>
 #include <memory>
 
-#include <unistd.h>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
@@ -21,6 +19,7 @@
 #include "ancat/io/vtk_output.hpp"
 #include "ancat/simulation/batched_runs.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace ancat::app {
 
@@ -32,23 +31,10 @@ struct RunCommandOptions {
   std::string speeds;  // several, comma-separated: one batch
 };
 
-/// A terminal progress bar on stderr (nothing when stderr is not a terminal).
-void show_progress(double fraction) {
-  if (::isatty(STDERR_FILENO) == 0) return;
-  const int filled = static_cast<int>(fraction * 40.0);
-  std::fprintf(stderr, "\r[%s%s] %3.0f %%", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-               std::string(static_cast<std::size_t>(40 - filled), '.').c_str(), 100.0 * fraction);
-  std::fflush(stderr);
-}
-
-void clear_progress() {
-  if (::isatty(STDERR_FILENO) != 0) std::fprintf(stderr, "\r%60s\r", "");
-}
-
 /// The statistics on the console and summary.json, series.h5 (series.csv) in `out`.
 void write_run(const std::filesystem::path& out, const io::ConfigDocument& document, const io::CatenaryCase& input,
                const io::RunCase& run_case, const simulation::ShapedCatenary& shaped,
-               const simulation::RunResult& result, std::size_t vtk_snapshots) {
+               const simulation::RunResult& result, std::size_t vtk_snapshots, bool batched) {
   std::filesystem::create_directories(out);
   const nlohmann::json summary = io::run_summary(document, input, run_case, shaped, result);
   fmt::print("{}", io::statistics_text(summary, run_case.analysis));
@@ -57,9 +43,13 @@ void write_run(const std::filesystem::path& out, const io::ConfigDocument& docum
                         analysis.filter_order);
   if (run_case.output_csv) io::write_series_csv(out / "series.csv", result);
   io::write_json(out / "summary.json", summary);
-  fmt::print("{} steps, {} events, wall {:.1f} s for {:.3f} s simulated (real-time factor {:.3f})\n",
-             result.steps, result.events.size(), result.wall_time_s, summary["simulated_time_s"].get<double>(),
-             summary["real_time_factor"].get<double>());
+  if (batched)  // the runs of a batch share the wall time: the batch line gives it
+    fmt::print("{} steps, {} events, {:.3f} s simulated\n", result.steps, result.events.size(),
+               summary["simulated_time_s"].get<double>());
+  else
+    fmt::print("{} steps, {} events, wall {:.1f} s for {:.3f} s simulated (real-time factor {:.3f})\n",
+               result.steps, result.events.size(), result.wall_time_s, summary["simulated_time_s"].get<double>(),
+               summary["real_time_factor"].get<double>());
   fmt::print("results in {}/ (summary.json, series.h5{}{})\n", out.string(),
              run_case.output_csv ? ", series.csv" : "",
              vtk_snapshots > 0 ? fmt::format(", vtk/run.pvd with {} snapshots", vtk_snapshots) : "");
@@ -84,27 +74,36 @@ int run_speeds(const RunCommandOptions& options, const io::ConfigDocument& docum
   fmt::print("ancat {} run: {}, {} speeds ({} km/h) as one batch, {} pantograph(s), {:.1f} m, dt {:g} s, {}\n",
              version_string, input.spec.name, speeds.size(), fmt::join(speeds, ", "), first.pantographs.size(),
              first.distance_m, first.time_step_s, first.integrator.name);
+  flush_output();
   simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
   if (!shaped.shape.converged) throw core::NumericalError(shaped.shape.message);
   fmt::print("shape finding: {} ({} DOF, {:.2f} s)\n", shaped.shape.message, shaped.system.dof_count(),
              shaped.wall_time_s);
-  std::vector<double> done(runs.size(), 0.0);
+  flush_output();
+  // The batch's fraction done: its runs' simulated time over their total.
+  std::vector<double> done(runs.size(), 0.0), duration;
+  double total = 0.0;
+  for (const simulation::RunSpec& run : runs) {
+    duration.push_back(run.distance_m / (run.speed_kmh / 3.6));
+    total += duration.back();
+  }
+  Progress progress("batch");
   simulation::BatchOptions batch;
-  batch.progress = [&done](std::size_t i, double fraction) {
-    done[i] = fraction;
+  batch.progress = [&](std::size_t i, double fraction) {
+    done[i] = fraction * duration[i];
     double sum = 0.0;
     for (double d : done) sum += d;
-    show_progress(sum / static_cast<double>(done.size()));
+    progress.update(sum / total);
   };
   const auto began = std::chrono::steady_clock::now();
   const std::vector<simulation::RunResult> results = simulation::run_batched(shaped, runs, batch);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  clear_progress();
+  progress.finish();
   std::string failure;
   double simulated = 0.0;
   for (std::size_t i = 0; i < results.size(); ++i) {
     fmt::print("--- {:g} km/h\n", speeds[i]);
-    write_run(out / fmt::format("{:g}kmh", speeds[i]), document, input, cases[i], shaped, results[i], 0);
+    write_run(out / fmt::format("{:g}kmh", speeds[i]), document, input, cases[i], shaped, results[i], 0, true);
     if (!results[i].completed && failure.empty()) failure = fmt::format("{:g} km/h: {}", speeds[i], results[i].message);
     simulated += results[i].t_s.empty() ? 0.0 : results[i].t_s.back();
   }
@@ -129,18 +128,22 @@ int run_run_command(const RunCommandOptions& options) {
   fmt::print("ancat {} run: {}, {:.0f} km/h, {} pantograph(s), {:.1f} m, dt {:g} s, {}\n", version_string,
              input.spec.name, run.speed_kmh, run.pantographs.size(), run.distance_m, run.time_step_s,
              run.integrator.name);
+  flush_output();
   simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
   if (!shaped.shape.converged) throw core::NumericalError(shaped.shape.message);
   fmt::print("shape finding: {} ({} DOF, {:.2f} s)\n", shaped.shape.message, shaped.system.dof_count(),
              shaped.wall_time_s);
+  flush_output();
   // ParaView snapshots as the run goes (none unless run.vtk_every_s > 0).
   io::VtkRecorder vtk(out, shaped, run_case.vtk_every_s, run_case.vtk_scale);
   const auto observe = [&vtk](const dynamics::State& state, const simulation::RunResult& so_far) {
     vtk.observe(state, so_far);
   };
-  const simulation::RunResult result = simulation::run_interaction(shaped, run, show_progress, observe);
-  clear_progress();
-  write_run(out, document, input, run_case, shaped, result, vtk.count());
+  Progress progress("run");
+  const simulation::RunResult result =
+      simulation::run_interaction(shaped, run, [&progress](double f) { progress.update(f); }, observe);
+  progress.finish();
+  write_run(out, document, input, run_case, shaped, result, vtk.count(), false);
   if (!result.completed) throw core::NumericalError(result.message);
   return 0;
 }

@@ -68,6 +68,9 @@ check run 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/r
   --set layout.span_count=3 --set mesh.element_length_m=1.0 --set run.distance_m=3 --set run.output_csv=true \
   --set "run.uplift_points_m=[90.0, 95.0]"
 expect_text run "$work/out" "en50318-2002"
+# Not on a terminal: the header comes first and progress lines follow while the run goes.
+head -n 1 "$work/out" | grep -q "^ancat .* run: " || { echo "FAIL run: the header is not the first line"; failures=$((failures + 1)); }
+expect_text run "$work/out" " % after 0:00, about "
 expect_text run "$work/run/summary.json" '"real_time_factor"'
 expect_text run "$work/run/summary.json" '"20Hz"'
 expect_text run "$work/run/summary.json" '"std_5_20Hz_N"'
@@ -171,6 +174,20 @@ line = [l for l in lines if l.get('kind') == 'stochastic' and l['index'] == 1 an
 mc = line['pantographs'][0]['stats']['20Hz']
 assert all(run[k] == mc[k] for k in mc), (run, mc)
 print('replayed sample identical')" "$work/replay/summary.json" "$work/mc1/samples.jsonl"
+# Several speeds as one batch (shared iteration matrix): each speed's figures are those of the run alone.
+check run-speeds 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/speeds" --speeds 200,250km/h \
+  "${mc_args[@]:6}" --set run.distance_m=6
+expect_text run-speeds "$work/out" "2 speeds (200, 250 km/h) as one batch"
+check run-speeds-alone 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/speed250" --speed 250 \
+  "${mc_args[@]:6}" --set run.distance_m=6
+check run-speeds-identical 0 /usr/bin/python3 -c "
+import json, sys
+batch, alone = (json.load(open(p)) for p in sys.argv[1:3])
+assert batch['pantographs'] == alone['pantographs'] and batch['steps'] == alone['steps'], 'batched run differs'
+print('batched run identical')" "$work/speeds/250kmh/summary.json" "$work/speed250/summary.json"
+check run-speeds-and-speed 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/both" --speeds 200,250 \
+  --speed 250
+expect_text run-speeds-and-speed "$work/err" "give --speed or --speeds, not both"
 [ "$(wc -l <"$work/mc1/samples.jsonl")" -eq 9 ] || { echo "FAIL mc: not a campaign line and 8 sample lines"; failures=$((failures + 1)); }
 mkdir -p "$work/mc3"
 head -n 4 "$work/mc1/samples.jsonl" >"$work/mc3/samples.jsonl"

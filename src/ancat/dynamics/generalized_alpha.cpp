@@ -1,6 +1,8 @@
 #include "ancat/dynamics/generalized_alpha.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ancat::dynamics {
 
@@ -36,15 +38,32 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     report.refactorized = true;
   }
   bool previous_known = false;  // αm·M·a₀ + αf·(C·v₀ + f(q₀, t₀)), when the problem has no fused residual
-  // Predictor: a₁ = a₀ (constant acceleration), q₁ and v₁ from the Newmark formulas.
+  // Predictor: a₁ = a₀ (constant acceleration), q₁ and v₁ from the Newmark formulas — one pass
+  // over the vectors, each entry computed as the vector expressions would (same operations, same order).
   next.t = state.t + h;
-  q_base_ = state.q + h * state.v + (h * h * (0.5 - beta)) * state.a;
-  v_base_ = state.v + (h * (1.0 - gamma)) * state.a;
-  const VectorX& q_base = q_base_;
-  const VectorX& v_base = v_base_;
+  const Index n = state.q.size();
+  const double c_qa = h * h * (0.5 - beta), c_va = h * (1.0 - gamma), c_q = beta * h * h, c_v = gamma * h;
+  q_base_.resize(n);
+  v_base_.resize(n);
+  next.q.resize(n);
+  next.v.resize(n);
   next.a = state.a;
-  next.q = q_base + (beta * h * h) * next.a;
-  next.v = v_base + (gamma * h) * next.a;
+  {
+    const double* q0 = state.q.data();
+    const double* v0 = state.v.data();
+    const double* a0 = state.a.data();
+    double* qb = q_base_.data();
+    double* vb = v_base_.data();
+    double* q1 = next.q.data();
+    double* v1 = next.v.data();
+    for (Index i = 0; i < n; ++i) {
+      qb[i] = q0[i] + h * v0[i] + c_qa * a0[i];
+      vb[i] = v0[i] + c_va * a0[i];
+      q1[i] = qb[i] + c_q * a0[i];
+      v1[i] = vb[i] + c_v * a0[i];
+    }
+  }
+  const double inverse_c_q = 1.0 / (beta * h * h);
   for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
     if (!problem.step_residual(state, next, am, af, residual_)) {
       if (!previous_known) {
@@ -58,11 +77,26 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     residual_ *= -1.0;
     problem.solve(residual_, correction_);
     problem.constrain(correction_);
-    next.q += correction_;
-    next.a = (next.q - q_base) * (1.0 / (beta * h * h));
-    next.v = v_base + (gamma * h) * next.a;
+    // q₁ += Δq, then a₁ and v₁ from it, and max|Δq|: one pass.
+    double change = 0.0;
+    bool finite = true;
+    {
+      const double* dq = correction_.data();
+      const double* qb = q_base_.data();
+      const double* vb = v_base_.data();
+      double* q1 = next.q.data();
+      double* a1 = next.a.data();
+      double* v1 = next.v.data();
+      for (Index i = 0; i < n; ++i) {
+        q1[i] += dq[i];
+        a1[i] = (q1[i] - qb[i]) * inverse_c_q;
+        v1[i] = vb[i] + c_v * a1[i];
+        change = std::max(change, std::abs(dq[i]));
+        finite = finite && std::isfinite(dq[i]);
+      }
+    }
+    if (!finite) change = std::numeric_limits<double>::quiet_NaN();
     report.iterations = iteration;
-    const double change = correction_.cwiseAbs().maxCoeff();
     if (!std::isfinite(change)) return report;
     if (change <= options_.tolerance || problem.correction_exact(next.t, next.q)) {
       report.converged = true;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 #include "ancat/contact/contact_wire.hpp"
 #include "ancat/core/error.hpp"
@@ -84,11 +85,11 @@ RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
   double reported = 0.0;
   while (state.t < end_time - 1e-12) {
     if (!stepper.advance(state, std::min(spec.time_step_s, end_time - state.t), next, result)) break;
-    state = next;
+    std::swap(state, next);  // next is overwritten by the next step
     ++result.steps;
     recorder.record(state);
     if (observe) observe(state, result);
-    if (progress && state.t - reported >= 0.01 * end_time) {
+    if (progress && state.t - reported >= 0.001 * end_time) {  // every 0.1 %
       reported = state.t;
       progress(state.t / end_time);
     }

@@ -83,7 +83,7 @@ struct RunResult {
 using RunObserver = std::function<void(const dynamics::State&, const RunResult&)>;
 
 /// Runs the interaction on a shape-found catenary (read only: runs may share it across threads).
-/// `progress` (may be empty) is called with the fraction done, `observe` (may be empty) after
+/// `progress` (may be empty) is called with the fraction done (every 0.1 %), `observe` (may be empty) after
 /// every accepted step. `member` (may be null): the run's membership of a batch sharing the
 /// iteration matrix (batched_runs.hpp); the results do not depend on it.
 RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
