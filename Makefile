@@ -2,6 +2,7 @@
 # (scripts/install-deps, idempotent), then configures and builds with the CMake presets.
 #   make run    build Release and run the main job: the Gardermoen line, two pantographs at 220 km/h (40 m)
 #   make test   build and run every test (Release), then the unit and verification tests under ASan+UBSan
+#   make install [PREFIX=~/.local]  build Release and install the ancat command into PREFIX/bin
 #   make bench  build Release and run the micro benchmarks (one core)
 #   make bench-runs [MODE=quick] [OLD=path/to/old/ancat]  whole-run benchmarks of `ancat run` (wall time,
 #               real-time factor); with OLD, each case runs with both binaries, side by side
@@ -9,8 +10,9 @@
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 ANCAT := build/release/apps/ancat/ancat
 SKIP_ASAN ?= 0
+PREFIX ?= $(HOME)/.local
 
-.PHONY: run test bench bench-runs deps release asan test-release test-asan clean
+.PHONY: run test bench bench-runs deps release asan test-release test-asan clean install
 
 deps:
 	@scripts/install-deps
@@ -25,6 +27,12 @@ asan: deps
 
 run: release
 	$(ANCAT) run examples/gardermoen-s25.toml --set run.distance_m=40
+	@echo "ancat is $(ANCAT); 'make install' puts it on PATH as $(PREFIX)/bin/ancat"
+
+install: release
+	@cmake --install build/release --prefix "$(PREFIX)" >/dev/null
+	@echo "installed $(PREFIX)/bin/ancat"
+	@case ":$$PATH:" in *":$(PREFIX)/bin:"*) ;; *) echo "add it to PATH: export PATH=\"$(PREFIX)/bin:\$$PATH\"";; esac
 
 test-release: release
 	ctest --preset release -j $(JOBS)

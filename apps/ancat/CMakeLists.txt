@@ -10,3 +10,8 @@ target_compile_definitions(ancat_cli PRIVATE ANCAT_PYTHON_DIR="${PROJECT_BINARY_
 add_executable(ancat main.cpp)
 target_link_libraries(ancat PRIVATE ancat_cli ancat_build_flags)
 
+
+# `make install` (PREFIX, default ~/.local): the ancat command on PATH.
+# The installed binary keeps the non-default library paths it was linked with (HDF5, Open MPI).
+set_target_properties(ancat PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
+install(TARGETS ancat RUNTIME DESTINATION bin)

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Convergence at 0-200 Hz settings with the mesh and the time step varied SEPARATELY (issue #14
+# item 3), at a speed where the trailing pantograph loses contact: Gardermoen, 2 x DSA380 200 m
+# apart, 250 km/h, spans 6-8 (310-460 m), linearised, planar. Reference: contact wire 0.1 m,
+# other wires 0.25 m, dt 1e-4 s (the "200Hz" preset); dt halved and coarsened with the mesh kept,
+# the mesh halved and coarsened with dt kept. Reports every 20 Hz and 200 Hz statistic of both
+# pantographs (contact-loss percentage, count and longest loss included) as the change against the
+# halved run. Usage: bench/gardermoen_separate_convergence.sh [OUT_DIR]   (about 40 min on one core)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-results/convergence-separate}
+ancat=${ANCAT:-build/release/apps/ancat/ancat}
+mkdir -p "$out"
+common=(--set run.formulation=linearised --set run.planar=true --set run.distance_m=430
+        --set "analysis.spans=[6, 8]" --speed 250)
+# name, contact-wire element, other wires' element, time step
+while read -r name element other dt; do
+  [ -f "$out/$name/summary.json" ] && continue  # resume
+  "$ancat" run examples/gardermoen-s25.toml --out "$out/$name" "${common[@]}" \
+    --set mesh.element_length_m=$other --set mesh.contact_element_length_m=$element \
+    --set run.time_step_s=$dt > "$out/$name.log"
+done <<'CASES'
+reference 0.1 0.25 1e-4
+dt-5e-5 0.1 0.25 5e-5
+dt-2e-4 0.1 0.25 2e-4
+dt-5e-4 0.1 0.25 5e-4
+mesh-0.05 0.05 0.125 1e-4
+mesh-0.2 0.2 0.5 1e-4
+CASES
+/usr/bin/python3 - "$out" <<'PY'
+import json, sys
+out = sys.argv[1]
+keys = ["mean_N", "std_N", "max_N", "min_N", "std_0_5Hz_N", "std_5_20Hz_N", "height_range_m",
+        "contact_loss_percent", "contact_losses", "longest_loss_s"]
+run = {n: json.load(open(f"{out}/{n}/summary.json")) for n in
+       ("reference", "dt-5e-5", "dt-2e-4", "dt-5e-4", "mesh-0.05", "mesh-0.2")}
+def value(name, p, band, key):
+    v = run[name]["pantographs"][p]["stats"][band][key]
+    return v * 1e3 if key in ("height_range_m", "longest_loss_s") else v
+for band in ("20Hz", "200Hz"):
+    for study, halved, others in (("time step (mesh 0.1 m / 0.25 m)", "dt-5e-5", ["reference", "dt-2e-4", "dt-5e-4"]),
+                                  ("mesh (dt 1e-4 s)", "mesh-0.05", ["reference", "mesh-0.2"])):
+        print(f"\n{band}, {study}: value, and change against {halved} (the halved run)")
+        print("| pantograph | statistic | " + " | ".join([halved] + others) + " |")
+        print("| --- | --- | " + " | ".join("---" for _ in [halved] + others) + " |")
+        for p in range(len(run["reference"]["pantographs"])):
+            for key in keys:
+                fine = value(halved, p, band, key)
+                cells = [f"{fine:.3f}"]
+                for n in others:
+                    v = value(n, p, band, key)
+                    cells.append(f"{v:.3f} ({100 * (v - fine) / fine:+.2f} %)" if fine != 0 else f"{v:.3f}")
+                label = key.replace("height_range_m", "height_range_mm").replace("longest_loss_s", "longest_loss_ms")
+                print(f"| {p} | {label} | " + " | ".join(cells) + " |")
+print("\nwall: " + ", ".join(f"{n} {r['wall_time_s']:.0f} s" for n, r in run.items()))
+PY
