@@ -31,6 +31,16 @@ struct RunCommandOptions {
   std::string speeds;  // several, comma-separated: one batch
 };
 
+/// The shape-found catenary, its line on the console (flushed: a log shows it at once).
+simulation::ShapedCatenary shape_for_runs(const io::CatenaryCase& input) {
+  simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
+  if (!shaped.shape.converged) throw core::NumericalError(shaped.shape.message);
+  fmt::print("shape finding: {} ({} DOF, {:.2f} s)\n", shaped.shape.message, shaped.system.dof_count(),
+             shaped.wall_time_s);
+  flush_output();
+  return shaped;
+}
+
 /// The statistics on the console and summary.json, series.h5 (series.csv) in `out`.
 void write_run(const std::filesystem::path& out, const io::ConfigDocument& document, const io::CatenaryCase& input,
                const io::RunCase& run_case, const simulation::ShapedCatenary& shaped,
@@ -75,11 +85,7 @@ int run_speeds(const RunCommandOptions& options, const io::ConfigDocument& docum
              version_string, input.spec.name, speeds.size(), fmt::join(speeds, ", "), first.pantographs.size(),
              first.distance_m, first.time_step_s, first.integrator.name);
   flush_output();
-  simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
-  if (!shaped.shape.converged) throw core::NumericalError(shaped.shape.message);
-  fmt::print("shape finding: {} ({} DOF, {:.2f} s)\n", shaped.shape.message, shaped.system.dof_count(),
-             shaped.wall_time_s);
-  flush_output();
+  const simulation::ShapedCatenary shaped = shape_for_runs(input);
   // The batch's fraction done: its runs' simulated time over their total.
   std::vector<double> done(runs.size(), 0.0), duration;
   double total = 0.0;
@@ -129,11 +135,7 @@ int run_run_command(const RunCommandOptions& options) {
              input.spec.name, run.speed_kmh, run.pantographs.size(), run.distance_m, run.time_step_s,
              run.integrator.name);
   flush_output();
-  simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
-  if (!shaped.shape.converged) throw core::NumericalError(shaped.shape.message);
-  fmt::print("shape finding: {} ({} DOF, {:.2f} s)\n", shaped.shape.message, shaped.system.dof_count(),
-             shaped.wall_time_s);
-  flush_output();
+  const simulation::ShapedCatenary shaped = shape_for_runs(input);
   // ParaView snapshots as the run goes (none unless run.vtk_every_s > 0).
   io::VtkRecorder vtk(out, shaped, run_case.vtk_every_s, run_case.vtk_scale);
   const auto observe = [&vtk](const dynamics::State& state, const simulation::RunResult& so_far) {

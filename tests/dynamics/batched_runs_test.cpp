@@ -9,19 +9,13 @@
 #include "ancat/damping/rayleigh.hpp"
 #include "ancat/damping/spatial_damping.hpp"
 #include "ancat/io/catenary_config.hpp"
+#include "support/short_line.hpp"
 #include "ancat/simulation/batched_runs.hpp"
 
 namespace ancat {
 namespace {
 
-simulation::ShapedCatenary short_line() {
-  const io::CatenaryCase input = io::read_catenary_case(io::ConfigDocument::load(
-      std::string(ANCAT_SOURCE_DIR) + "/examples/en50318-2002.toml",
-      {"layout.span_count=3", "mesh.element_length_m=1.0", "mesh.contact_element_length_m=0.5"}));
-  simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
-  EXPECT_TRUE(shaped.shape.converged);
-  return shaped;
-}
+using testing::short_line;
 
 simulation::RunSpec linearised_run(double speed_kmh, double static_force_N, double distance_m,
                                    std::shared_ptr<const damping::DampingModel> damping) {

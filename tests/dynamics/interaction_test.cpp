@@ -7,6 +7,7 @@
 
 #include "ancat/damping/rayleigh.hpp"
 #include "ancat/io/catenary_config.hpp"
+#include "support/short_line.hpp"
 #include "ancat/simulation/interaction_problem.hpp"
 #include "ancat/simulation/linear_droppers.hpp"
 #include "ancat/simulation/interaction_run.hpp"
@@ -14,15 +15,7 @@
 namespace ancat {
 namespace {
 
-/// The EN 50318 example cut to three spans and a coarse mesh, to keep the tests fast.
-simulation::ShapedCatenary short_line() {
-  const io::CatenaryCase input = io::read_catenary_case(io::ConfigDocument::load(
-      std::string(ANCAT_SOURCE_DIR) + "/examples/en50318-2002.toml",
-      {"layout.span_count=3", "mesh.element_length_m=1.0", "mesh.contact_element_length_m=0.5"}));
-  simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
-  EXPECT_TRUE(shaped.shape.converged);
-  return shaped;
-}
+using testing::short_line;
 
 TEST(Interaction, UndampedCatenaryWithoutContactConservesEnergy) {
   simulation::ShapedCatenary shaped = short_line();
