@@ -5,14 +5,16 @@
 # other wires 0.25 m, dt 1e-4 s (the "200Hz" preset); dt halved and coarsened with the mesh kept,
 # the mesh halved and coarsened with dt kept. Reports every 20 Hz and 200 Hz statistic of both
 # pantographs (contact-loss percentage, count and longest loss included) as the change against the
-# halved run. Usage: bench/gardermoen_separate_convergence.sh [OUT_DIR]   (about 40 min on one core)
+# halved run. Usage: [SPEED=km/h] bench/gardermoen_separate_convergence.sh [OUT_DIR]
+# (SPEED default 250; about 40 min on one core; 280-300 km/h for a case with contact losses)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out=${1:-results/convergence-separate}
+speed=${SPEED:-250}
+out=${1:-results/convergence-separate-${speed}kmh}
 ancat=${ANCAT:-build/release/apps/ancat/ancat}
 mkdir -p "$out"
 common=(--set run.formulation=linearised --set run.planar=true --set run.distance_m=430
-        --set "analysis.spans=[6, 8]" --speed 250)
+        --set "analysis.spans=[6, 8]" --speed "$speed")
 # name, contact-wire element, other wires' element, time step
 while read -r name element other dt; do
   [ -f "$out/$name/summary.json" ] && continue  # resume

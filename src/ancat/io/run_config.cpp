@@ -99,6 +99,11 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
   run.formulation = keys.string(section, "formulation") == "nonlinear" ? simulation::Formulation::nonlinear
                                                                          : simulation::Formulation::linearised;
   run.planar = keys.boolean(section, "planar");
+  if (keys.string(section, "precision") == "mixed") {
+    if (run.formulation != simulation::Formulation::linearised)
+      section.fail("precision", "\"mixed\" needs run.formulation = \"linearised\"");
+    run.precision = simulation::Precision::mixed;
+  }
 
   const double first_span = catenary.support_x(1);
   const double wire_end = catenary.length();

@@ -57,6 +57,12 @@ const ParameterTable& run_parameters() {
            "\"nonlinear\" (full ANCF) or \"linearised\" (wires linear about the shape-found state, droppers "
            "piecewise linear, contact nonlinear: one linear solve per step, the fast path)",
            {}, {}, {"nonlinear", "linearised"}),
+          key("precision", T::string, "\"double\"", "",
+           "storage of the fast path's matrices: \"double\", or \"mixed\" (the factor of the iteration "
+           "matrix and the packed M and C rounded to float, K and every product and sum in double: statistics "
+           "within about 1e-6 relative of double, 6-8 % faster on the seed case at 0-200 Hz; ADR 0006); "
+           "\"mixed\" needs run.formulation = \"linearised\"",
+           {}, {}, {"double", "mixed"}),
           key("planar", T::boolean, "false", "",
            "hold lateral (y) DOFs at the lifted static state: the (x, z) reduction, exact without stagger, an "
            "approximation with it"),

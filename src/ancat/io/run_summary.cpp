@@ -90,6 +90,8 @@ nlohmann::json run_settings(const RunCase& run_case, const model::CatenarySpec& 
           {"contact_element_length_m", catenary.mesh.contact_element_length_m},
           {"element_length_m", catenary.mesh.element_length_m}};
   if (!run_case.band.empty()) settings["band"] = run_case.band;  // the preset the lengths and step came from
+  // Only when not the default, so that the settings of earlier runs and campaigns read the same.
+  if (run.precision == simulation::Precision::mixed) settings["precision"] = "mixed";
   return settings;
 }
 

@@ -3,8 +3,10 @@
 namespace ancat::linalg::detail {
 
 void baseline_block_solve(const EnvelopeFactor& factor, double* x, Index k);
+void baseline_block_solve(const EnvelopeFactorSingle& factor, double* x, Index k);
 #if ANCAT_HAVE_AVX2_KERNELS
 void avx2_block_solve(const EnvelopeFactor& factor, double* x, Index k);
+void avx2_block_solve(const EnvelopeFactorSingle& factor, double* x, Index k);
 #endif
 
 namespace {
@@ -17,7 +19,8 @@ bool use_avx2() {
 #endif
 }
 
-void block_solve(const EnvelopeFactor& factor, double* x, Index k) {
+template <class T>
+void block_solve(const EnvelopeFactorOf<T>& factor, double* x, Index k) {
 #if ANCAT_HAVE_AVX2_KERNELS
   if (use_avx2()) return avx2_block_solve(factor, x, k);
 #endif
@@ -28,6 +31,8 @@ void block_solve(const EnvelopeFactor& factor, double* x, Index k) {
 void cholesky_block_solve(const EnvelopeFactor& factor, double* x, Index k) { block_solve(factor, x, k); }
 
 void lu_block_solve(const EnvelopeFactor& factor, double* x, Index k) { block_solve(factor, x, k); }
+
+void envelope_block_solve(const EnvelopeFactorSingle& factor, double* x, Index k) { block_solve(factor, x, k); }
 
 const char* block_kernel_isa() { return use_avx2() ? "avx2" : "baseline"; }
 

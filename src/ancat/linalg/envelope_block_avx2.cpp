@@ -13,4 +13,5 @@ namespace ancat::linalg::detail::avx2 {
 
 namespace ancat::linalg::detail {
 void avx2_block_solve(const EnvelopeFactor& factor, double* x, Index k) { avx2::solve_block(factor, x, k); }
+void avx2_block_solve(const EnvelopeFactorSingle& factor, double* x, Index k) { avx2::solve_block(factor, x, k); }
 }  // namespace ancat::linalg::detail

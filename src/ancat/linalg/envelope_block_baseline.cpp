@@ -12,4 +12,5 @@ namespace ancat::linalg::detail::baseline {
 
 namespace ancat::linalg::detail {
 void baseline_block_solve(const EnvelopeFactor& factor, double* x, Index k) { baseline::solve_block(factor, x, k); }
+void baseline_block_solve(const EnvelopeFactorSingle& factor, double* x, Index k) { baseline::solve_block(factor, x, k); }
 }  // namespace ancat::linalg::detail

@@ -16,27 +16,27 @@ inline Lanes load(const double* p) {
 inline void store(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
 
 /// out[r] = Σ_j a[j]·x[j·k + r] for r < 4V, each r in envelope_dot's order (four partial sums).
-template <int V>
-inline void dot_lanes(const double* __restrict a, const double* __restrict x, Index n, Index k, Lanes* out) {
+template <int V, class T>
+inline void dot_lanes(const T* __restrict a, const double* __restrict x, Index n, Index k, Lanes* out) {
   Lanes s0[V] = {}, s1[V] = {}, s2[V] = {}, s3[V] = {};
   Index j = 0;
   for (; j + 4 <= n; j += 4) {
     const double* x0 = x + j * k;
     for (int v = 0; v < V; ++v) {
-      s0[v] += a[j] * load(x0 + 4 * v);
-      s1[v] += a[j + 1] * load(x0 + k + 4 * v);
-      s2[v] += a[j + 2] * load(x0 + 2 * k + 4 * v);
-      s3[v] += a[j + 3] * load(x0 + 3 * k + 4 * v);
+      s0[v] += static_cast<double>(a[j]) * load(x0 + 4 * v);
+      s1[v] += static_cast<double>(a[j + 1]) * load(x0 + k + 4 * v);
+      s2[v] += static_cast<double>(a[j + 2]) * load(x0 + 2 * k + 4 * v);
+      s3[v] += static_cast<double>(a[j + 3]) * load(x0 + 3 * k + 4 * v);
     }
   }
   for (; j < n; ++j)
-    for (int v = 0; v < V; ++v) s0[v] += a[j] * load(x + j * k + 4 * v);
+    for (int v = 0; v < V; ++v) s0[v] += static_cast<double>(a[j]) * load(x + j * k + 4 * v);
   for (int v = 0; v < V; ++v) out[v] = (s0[v] + s1[v]) + (s2[v] + s3[v]);
 }
 
 /// Columns [0, 4V) of the block at x (stride k).
-template <int V>
-void solve_lanes(const EnvelopeFactor& f, double* __restrict x, Index k) {
+template <int V, class T>
+void solve_lanes(const EnvelopeFactorOf<T>& f, double* __restrict x, Index k) {
   Lanes dot[V];
   for (Index i = 0; i < f.n; ++i) {  // L·y = b (row by row)
     const Index fi = f.first[i];
@@ -49,23 +49,24 @@ void solve_lanes(const EnvelopeFactor& f, double* __restrict x, Index k) {
   }
   for (Index i = f.n - 1; i >= 0; --i) {  // Lᵀ·x = y or U·x = y (column by column)
     const Index fi = f.first[i];
-    const double* __restrict column = (f.upper ? f.upper : f.lower) + f.start[i];
+    const T* __restrict column = (f.upper ? f.upper : f.lower) + f.start[i];
     Lanes xi[V];
     for (int v = 0; v < V; ++v) {
       const Lanes y = load(x + i * k + 4 * v);
-      xi[v] = f.inverse_diagonal ? y * f.inverse_diagonal[i] : y / column[i];
+      xi[v] = f.inverse_diagonal ? y * f.inverse_diagonal[i] : y / static_cast<double>(column[i]);
       store(x + i * k + 4 * v, xi[v]);
     }
     for (Index j = fi; j < i; ++j)
       for (int v = 0; v < V; ++v) {
         double* xj = x + j * k + 4 * v;
-        store(xj, load(xj) - column[j] * xi[v]);
+        store(xj, load(xj) - static_cast<double>(column[j]) * xi[v]);
       }
   }
 }
 
 /// All k columns, k a multiple of four: chunks of eight and four.
-inline void solve_multiple_of_four(const EnvelopeFactor& f, double* x, Index k) {
+template <class T>
+inline void solve_multiple_of_four(const EnvelopeFactorOf<T>& f, double* x, Index k) {
   Index first = 0;
   for (; first + 8 <= k; first += 8) solve_lanes<2>(f, x + first, k);
   for (; first + 4 <= k; first += 4) solve_lanes<1>(f, x + first, k);
@@ -73,7 +74,8 @@ inline void solve_multiple_of_four(const EnvelopeFactor& f, double* x, Index k) 
 
 /// All k columns; other widths are padded with zero columns to a multiple of four (a zero column
 /// solves to zero and costs only arithmetic, the factor is read as often).
-inline void solve_block(const EnvelopeFactor& f, double* x, Index k) {
+template <class T>
+inline void solve_block(const EnvelopeFactorOf<T>& f, double* x, Index k) {
   if (k % 4 == 0) return solve_multiple_of_four(f, x, k);
   const Index padded_k = (k + 3) / 4 * 4;
   thread_local std::vector<double> padded;

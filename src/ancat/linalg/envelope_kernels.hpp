@@ -12,17 +12,25 @@ namespace ancat::linalg::detail {
 
 /// Σ a[k]·b[k] over k < n with four partial sums, so that the loop vectorises without
 /// reassociation flags (the order of the sums is fixed: results do not depend on the build).
-inline double envelope_dot(const double* a, const double* b, Index n) {
+/// `a` may be a single-precision factor: each entry is widened, the sums are in double.
+template <class A>
+inline double envelope_dot(const A* a, const double* b, Index n) {
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
   Index k = 0;
   for (; k + 4 <= n; k += 4) {
-    s0 += a[k] * b[k];
-    s1 += a[k + 1] * b[k + 1];
-    s2 += a[k + 2] * b[k + 2];
-    s3 += a[k + 3] * b[k + 3];
+    s0 += static_cast<double>(a[k]) * b[k];
+    s1 += static_cast<double>(a[k + 1]) * b[k + 1];
+    s2 += static_cast<double>(a[k + 2]) * b[k + 2];
+    s3 += static_cast<double>(a[k + 3]) * b[k + 3];
   }
-  for (; k < n; ++k) s0 += a[k] * b[k];
+  for (; k < n; ++k) s0 += static_cast<double>(a[k]) * b[k];
   return (s0 + s1) + (s2 + s3);
+}
+
+/// Rounds a double-precision factor to single-precision storage (mixed-precision solves).
+inline void round_to_single(const std::vector<double>& from, std::vector<float>& to) {
+  to.resize(from.size());
+  for (std::size_t i = 0; i < from.size(); ++i) to[i] = static_cast<float>(from[i]);
 }
 
 /// First column of each row of the envelope of the symmetrised pattern (row i and column i start

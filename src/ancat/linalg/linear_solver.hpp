@@ -45,6 +45,13 @@ enum class SolverKind {
 /// Name of a solver kind as used in configuration files ("banded_cholesky", ...).
 std::string_view to_string(SolverKind kind);
 
+/// Storage precision of the factor that the solves read.
+enum class FactorPrecision {
+  double_precision,  ///< the factor as computed (default)
+  single_precision,  ///< factorised in double, stored rounded to float; solves widen each entry and
+                     ///< sum in double (mixed precision: half the bytes per solve, ADR 0006)
+};
+
 /// Right-hand sides one pass of the envelope solvers' block kernels serves (register budget).
 inline constexpr int kBlockWidth = 8;
 
@@ -63,6 +70,12 @@ class LinearSolver {
   /// solvers read their factor once per kBlockWidth columns (batched runs, ADR 0006), the others
   /// solve column by column.
   virtual SolverStatus solve_block(double* x, Index n, Index k) const;
+  /// Chooses the factor's storage precision, effective from the next factorize(); returns false
+  /// (and keeps double) where the solver has no single-precision storage (only the envelope
+  /// solvers have it).
+  virtual bool set_factor_precision(FactorPrecision precision) {
+    return precision == FactorPrecision::double_precision;
+  }
   /// Status of the last analyze/factorize call.
   virtual SolverStatus status() const = 0;
   /// Short name for reports, e.g. "banded_cholesky".

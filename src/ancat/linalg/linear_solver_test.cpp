@@ -87,6 +87,52 @@ TEST_P(LinearSolverTest, BlockSolveIsBitwiseTheSingleSolves) {
   }
 }
 
+TEST(SinglePrecisionFactor, SolvesToFloatAccuracyAndBlocksAreBitwise) {
+  // Mixed precision (issue #14 item 2): the envelope factors stored in float solve to a relative
+  // error of a few float epsilons (not to double accuracy: the storage is really single), and the
+  // block solve is bitwise the single solves with the same stored factor.
+  for (const bool symmetric : {true, false}) {
+    const SparseMatrix matrix = random_banded(257, 9, symmetric, 5);
+    auto solver = make_linear_solver(symmetric ? SolverKind::skyline_cholesky : SolverKind::skyline_lu,
+                                     symmetric ? MatrixSymmetry::symmetric_positive_definite : MatrixSymmetry::general);
+    ASSERT_TRUE(solver->set_factor_precision(FactorPrecision::single_precision));
+    ASSERT_EQ(solver->analyze(matrix), SolverStatus::success);
+    ASSERT_EQ(solver->factorize(matrix), SolverStatus::success);
+    const Index n = matrix.rows();
+    std::mt19937 generator(3);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    VectorX exact(n), x;
+    for (Index i = 0; i < n; ++i) exact(i) = unit(generator);
+    const VectorX rhs = matrix * exact;
+    ASSERT_EQ(solver->solve(rhs, x), SolverStatus::success);
+    const double error = (x - exact).norm() / exact.norm();
+    EXPECT_LT(error, 1e-5) << solver->name();
+    EXPECT_GT(error, 1e-12) << solver->name() << ": the factor is not stored in single precision";
+    const Index k = 5;
+    std::vector<double> block(static_cast<std::size_t>(n * k));
+    for (double& value : block) value = unit(generator);
+    std::vector<VectorX> expected(static_cast<std::size_t>(k));
+    for (Index r = 0; r < k; ++r) {
+      VectorX column(n);
+      for (Index i = 0; i < n; ++i) column(i) = block[static_cast<std::size_t>(i * k + r)];
+      ASSERT_EQ(solver->solve(column, expected[static_cast<std::size_t>(r)]), SolverStatus::success);
+    }
+    ASSERT_EQ(solver->solve_block(block.data(), n, k), SolverStatus::success);
+    for (Index r = 0; r < k; ++r)
+      for (Index i = 0; i < n; ++i)
+        ASSERT_EQ(block[static_cast<std::size_t>(i * k + r)], expected[static_cast<std::size_t>(r)](i)) << solver->name();
+    // Back to double: the next factorisation solves to double accuracy again.
+    ASSERT_TRUE(solver->set_factor_precision(FactorPrecision::double_precision));
+    ASSERT_EQ(solver->factorize(matrix), SolverStatus::success);
+    ASSERT_EQ(solver->solve(rhs, x), SolverStatus::success);
+    EXPECT_LT((x - exact).norm() / exact.norm(), 1e-12) << solver->name();
+  }
+  // The other kinds have no single-precision storage and say so.
+  auto banded = make_linear_solver(SolverKind::banded_cholesky, MatrixSymmetry::symmetric_positive_definite);
+  EXPECT_FALSE(banded->set_factor_precision(FactorPrecision::single_precision));
+  EXPECT_TRUE(banded->set_factor_precision(FactorPrecision::double_precision));
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Kinds, LinearSolverTest,
     ::testing::Values(Case{SolverKind::banded_cholesky, MatrixSymmetry::symmetric_positive_definite},

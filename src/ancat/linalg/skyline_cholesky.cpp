@@ -57,8 +57,16 @@ SolverStatus SkylineCholeskySolver::factorize(const SparseMatrix& matrix) {
     row_i[i] = std::sqrt(pivot);
     inverse_diagonal_[static_cast<std::size_t>(i)] = 1.0 / row_i[i];
   }
+  if (precision_ == FactorPrecision::single_precision) detail::round_to_single(values_, single_values_);
   factorized_ = true;
   return status_ = SolverStatus::success;
+}
+
+bool SkylineCholeskySolver::set_factor_precision(FactorPrecision precision) {
+  if (precision != precision_) factorized_ = false;
+  precision_ = precision;
+  if (precision_ == FactorPrecision::double_precision) std::vector<float>().swap(single_values_);
+  return true;
 }
 
 SolverStatus SkylineCholeskySolver::solve(const VectorX& rhs, VectorX& solution) const {
@@ -70,20 +78,27 @@ SolverStatus SkylineCholeskySolver::solve(const VectorX& rhs, VectorX& solution)
 }
 
 void SkylineCholeskySolver::solve_in_place(double* x) const {
-  const double* l = values_.data();
+  if (precision_ == FactorPrecision::single_precision)
+    solve_with(single_values_.data(), x);
+  else
+    solve_with(values_.data(), x);
+}
+
+template <class T>
+void SkylineCholeskySolver::solve_with(const T* l, double* x) const {
   // L·y = b, row by row (dot products along the stored rows).
   for (Index i = 0; i < n_; ++i) {
     const Index fi = first_[static_cast<std::size_t>(i)];
-    const double* row_i = l + row_start_[static_cast<std::size_t>(i)];
+    const T* row_i = l + row_start_[static_cast<std::size_t>(i)];
     x[i] = (x[i] - envelope_dot(row_i + fi, x + fi, i - fi)) * inverse_diagonal_[static_cast<std::size_t>(i)];
   }
   // Lᵀ·x = y, column by column of Lᵀ (axpy along the same rows).
   for (Index i = n_ - 1; i >= 0; --i) {
     const Index fi = first_[static_cast<std::size_t>(i)];
-    const double* row_i = l + row_start_[static_cast<std::size_t>(i)];
+    const T* row_i = l + row_start_[static_cast<std::size_t>(i)];
     const double xi = x[i] * inverse_diagonal_[static_cast<std::size_t>(i)];
     x[i] = xi;
-    for (Index k = fi; k < i; ++k) x[k] -= row_i[k] * xi;
+    for (Index k = fi; k < i; ++k) x[k] -= static_cast<double>(row_i[k]) * xi;
   }
 }
 
@@ -94,8 +109,12 @@ SolverStatus SkylineCholeskySolver::solve_block(double* x, Index n, Index k) con
     solve_in_place(x);
     return SolverStatus::success;
   }
-  detail::cholesky_block_solve(
-      {n_, first_.data(), row_start_.data(), values_.data(), nullptr, inverse_diagonal_.data()}, x, k);
+  if (precision_ == FactorPrecision::single_precision)
+    detail::envelope_block_solve(
+        {n_, first_.data(), row_start_.data(), single_values_.data(), nullptr, inverse_diagonal_.data()}, x, k);
+  else
+    detail::cholesky_block_solve(
+        {n_, first_.data(), row_start_.data(), values_.data(), nullptr, inverse_diagonal_.data()}, x, k);
   return SolverStatus::success;
 }
 

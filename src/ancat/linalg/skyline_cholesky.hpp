@@ -22,6 +22,7 @@ class SkylineCholeskySolver final : public LinearSolver {
   SolverStatus solve(const VectorX& rhs, VectorX& solution) const override;
   /// k right-hand sides in one pass over L per kBlockWidth columns, bitwise equal to solve().
   SolverStatus solve_block(double* x, Index n, Index k) const override;
+  bool set_factor_precision(FactorPrecision precision) override;
   SolverStatus status() const override { return status_; }
   std::string name() const override { return "skyline_cholesky"; }
   /// Number of stored entries of L (the envelope including the diagonal).
@@ -29,6 +30,8 @@ class SkylineCholeskySolver final : public LinearSolver {
 
  private:
   void solve_in_place(double* x) const;  // x ← A⁻¹·x, factorised
+  template <class T>
+  void solve_with(const T* l, double* x) const;  // the same with L stored as T
   SolverStatus status_ = SolverStatus::not_analyzed;
   bool factorized_ = false;
   Index n_ = 0;
@@ -38,6 +41,8 @@ class SkylineCholeskySolver final : public LinearSolver {
   std::vector<long> value_to_envelope_;  // CSC value index → envelope index, −1 above the diagonal
   std::vector<double> values_;
   std::vector<double> inverse_diagonal_;
+  FactorPrecision precision_ = FactorPrecision::double_precision;
+  std::vector<float> single_values_;     // L rounded to float (single_precision)
 };
 
 }  // namespace ancat::linalg

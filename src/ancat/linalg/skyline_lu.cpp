@@ -63,8 +63,22 @@ SolverStatus SkylineLuSolver::factorize(const SparseMatrix& matrix) {
     col_i[i] -= envelope_dot(row_i + fi, col_i + fi, i - fi);  // U(i, i)
     if (!std::isfinite(col_i[i]) || col_i[i] == 0.0) return status_ = SolverStatus::singular;
   }
+  if (precision_ == FactorPrecision::single_precision) {
+    detail::round_to_single(lower_, single_lower_);
+    detail::round_to_single(upper_, single_upper_);
+  }
   factorized_ = true;
   return status_ = SolverStatus::success;
+}
+
+bool SkylineLuSolver::set_factor_precision(FactorPrecision precision) {
+  if (precision != precision_) factorized_ = false;
+  precision_ = precision;
+  if (precision_ == FactorPrecision::double_precision) {
+    std::vector<float>().swap(single_lower_);
+    std::vector<float>().swap(single_upper_);
+  }
+  return true;
 }
 
 SolverStatus SkylineLuSolver::solve(const VectorX& rhs, VectorX& solution) const {
@@ -76,16 +90,24 @@ SolverStatus SkylineLuSolver::solve(const VectorX& rhs, VectorX& solution) const
 }
 
 void SkylineLuSolver::solve_in_place(double* x) const {
+  if (precision_ == FactorPrecision::single_precision)
+    solve_with(single_lower_.data(), single_upper_.data(), x);
+  else
+    solve_with(lower_.data(), upper_.data(), x);
+}
+
+template <class T>
+void SkylineLuSolver::solve_with(const T* lower, const T* upper, double* x) const {
   for (Index i = 0; i < n_; ++i) {  // L·y = b, unit diagonal
     const Index fi = first_[static_cast<std::size_t>(i)];
-    x[i] -= envelope_dot(lower_.data() + start_[static_cast<std::size_t>(i)] + fi, x + fi, i - fi);
+    x[i] -= envelope_dot(lower + start_[static_cast<std::size_t>(i)] + fi, x + fi, i - fi);
   }
   for (Index i = n_ - 1; i >= 0; --i) {  // U·x = y, by columns
     const Index fi = first_[static_cast<std::size_t>(i)];
-    const double* col_i = upper_.data() + start_[static_cast<std::size_t>(i)];
-    const double xi = x[i] / col_i[i];
+    const T* col_i = upper + start_[static_cast<std::size_t>(i)];
+    const double xi = x[i] / static_cast<double>(col_i[i]);
     x[i] = xi;
-    for (Index k = fi; k < i; ++k) x[k] -= col_i[k] * xi;
+    for (Index k = fi; k < i; ++k) x[k] -= static_cast<double>(col_i[k]) * xi;
   }
 }
 
@@ -96,7 +118,11 @@ SolverStatus SkylineLuSolver::solve_block(double* x, Index n, Index k) const {
     solve_in_place(x);
     return SolverStatus::success;
   }
-  detail::lu_block_solve({n_, first_.data(), start_.data(), lower_.data(), upper_.data(), nullptr}, x, k);
+  if (precision_ == FactorPrecision::single_precision)
+    detail::envelope_block_solve(
+        {n_, first_.data(), start_.data(), single_lower_.data(), single_upper_.data(), nullptr}, x, k);
+  else
+    detail::lu_block_solve({n_, first_.data(), start_.data(), lower_.data(), upper_.data(), nullptr}, x, k);
   return SolverStatus::success;
 }
 

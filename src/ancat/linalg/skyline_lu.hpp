@@ -22,11 +22,14 @@ class SkylineLuSolver final : public LinearSolver {
   SolverStatus solve(const VectorX& rhs, VectorX& solution) const override;
   /// k right-hand sides in one pass over L and U per kBlockWidth columns, bitwise equal to solve().
   SolverStatus solve_block(double* x, Index n, Index k) const override;
+  bool set_factor_precision(FactorPrecision precision) override;
   SolverStatus status() const override { return status_; }
   std::string name() const override { return "skyline_lu"; }
 
  private:
   void solve_in_place(double* x) const;  // x ← A⁻¹·x, factorised
+  template <class T>
+  void solve_with(const T* lower, const T* upper, double* x) const;  // the same with L, U stored as T
   SolverStatus status_ = SolverStatus::not_analyzed;
   bool factorized_ = false;
   Index n_ = 0;
@@ -36,6 +39,8 @@ class SkylineLuSolver final : public LinearSolver {
   std::vector<long> value_to_lower_;   // CSC value index → L(i, j) (i > j) slot, or −1
   std::vector<long> value_to_upper_;   // CSC value index → U(i, j) (i ≤ j) slot, or −1
   std::vector<double> lower_, upper_;  // L rows (diagonal slot unused), U columns
+  FactorPrecision precision_ = FactorPrecision::double_precision;
+  std::vector<float> single_lower_, single_upper_;  // L, U rounded to float (single_precision)
 };
 
 }  // namespace ancat::linalg

@@ -73,7 +73,8 @@ class NonlinearCatenary final : public CatenaryFormulation {
 class LinearisedCatenary final : public CatenaryFormulation {
  public:
   LinearisedCatenary(const assembly::System& system, linalg::SparseMatrix mass, linalg::SparseMatrix damping,
-                     const VectorX& q_static, const std::vector<char>& held, const VectorX& held_state)
+                     const VectorX& q_static, const std::vector<char>& held, const VectorX& held_state,
+                     Precision precision)
       : CatenaryFormulation(std::move(mass), std::move(damping)), q_static_(q_static), droppers_(system, q_static) {
     const std::vector<char>& fixed = system.fixed_mask();
     const Index n = system.dof_count();
@@ -102,6 +103,7 @@ class LinearisedCatenary final : public CatenaryFormulation {
     }
     slack_.assign(droppers_.size(), 0);
     fused_ = pack_moving(mass_, damping_, &stiffness_, held);
+    fused_.use_single_precision(precision == Precision::mixed);
   }
 
   void force(const VectorX& q, VectorX& f) override {
@@ -159,15 +161,17 @@ class LinearisedCatenary final : public CatenaryFormulation {
 
 std::unique_ptr<CatenaryFormulation> make_catenary_formulation(
     Formulation formulation, const assembly::System& system, linalg::SparseMatrix damping, const VectorX& q_static,
-    const std::vector<char>& held, const VectorX& held_state) {
+    const std::vector<char>& held, const VectorX& held_state, Precision precision) {
   linalg::SparseMatrix mass;
   system.mass_matrix(mass);
   if (damping.nonZeros() != mass.nonZeros())
     throw std::invalid_argument("CatenaryFormulation: the damping matrix must be assembled on the system's pattern");
+  if (formulation == Formulation::nonlinear && precision != Precision::double_precision)
+    throw std::invalid_argument("CatenaryFormulation: mixed precision needs the linearised formulation");
   if (formulation == Formulation::nonlinear)
     return std::make_unique<NonlinearCatenary>(system, std::move(mass), std::move(damping), held);
   return std::make_unique<LinearisedCatenary>(system, std::move(mass), std::move(damping), q_static, held,
-                                              held_state);
+                                              held_state, precision);
 }
 
 }  // namespace ancat::simulation

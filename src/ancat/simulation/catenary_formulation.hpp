@@ -25,6 +25,14 @@ enum class Formulation {
                ///< unless a dropper or contact changes state in it (the fast path, methods.md §3.2)
 };
 
+/// Storage precision of the linearised fast path's matrices (issue #14 item 2, ADR 0006).
+enum class Precision {
+  double_precision,  ///< everything in double (the default and the reference)
+  mixed,             ///< the factor of A₀ and the packed M and C stored rounded to float (K stays in
+                     ///< double), every product and sum in double: fewer bytes per step; statistics
+                     ///< bounded at 0.05 % of double (tests/dynamics/precision_test.cpp); linearised only
+};
+
 /// A piece's rank-one change d·u·uᵀ of the catenary stiffness (before the factor c_K).
 struct StiffnessPiece {
   std::size_t id = 0;                                   ///< which piece (its cached column)
@@ -88,9 +96,10 @@ class CatenaryFormulation {
 
 /// The formulation of `system` with damping `damping` (system pattern), about the
 /// shape-found state q_static; `held` marks the DOFs the solver does not move (fixed, or lateral
-/// under the planar reduction) and `held_state` their values (empty: q_static).
+/// under the planar reduction) and `held_state` their values (empty: q_static). `precision` mixed
+/// packs the linearised formulation's M and C in float (the nonlinear formulation rejects it).
 std::unique_ptr<CatenaryFormulation> make_catenary_formulation(
     Formulation formulation, const assembly::System& system, linalg::SparseMatrix damping, const VectorX& q_static, const std::vector<char>& held,
-    const VectorX& held_state);
+    const VectorX& held_state, Precision precision = Precision::double_precision);
 
 }  // namespace ancat::simulation

@@ -13,6 +13,20 @@ bool is_symmetric(const linalg::SparseMatrix& matrix) {
   const double scale = matrix.coeffs().cwiseAbs().maxCoeff();
   return difference.coeffs().cwiseAbs().maxCoeff() <= 1e-12 * scale;
 }
+
+/// The (m, c, k) of stored entry idx, in double.
+struct Entry {
+  double m[3];
+  double operator[](int i) const { return m[i]; }
+};
+inline Entry entry(const double* values, int idx) {
+  const double* e = values + 3 * idx;
+  return {{e[0], e[1], e[2]}};
+}
+inline Entry entry(const FusedMatrices::MixedEntry* values, int idx) {
+  const FusedMatrices::MixedEntry& e = values[idx];
+  return {{static_cast<double>(e.m), static_cast<double>(e.c), e.k}};
+}
 }  // namespace
 
 FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
@@ -45,13 +59,29 @@ FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::Spa
   }
 }
 
+void FusedMatrices::use_single_precision(bool single) {
+  std::vector<MixedEntry>().swap(mixed_values_);
+  if (!single) return;
+  mixed_values_.resize(values_.size() / 3);
+  for (std::size_t i = 0; i < mixed_values_.size(); ++i)
+    mixed_values_[i] = {static_cast<float>(values_[3 * i]), static_cast<float>(values_[3 * i + 1]), values_[3 * i + 2]};
+}
+
 void FusedMatrices::multiply_add(const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const {
+  if (!mixed_values_.empty())
+    multiply_add_with(mixed_values_.data(), a, v, d, out);
+  else
+    multiply_add_with(values_.data(), a, v, d, out);
+}
+
+template <class T>
+void FusedMatrices::multiply_add_with(const T* val, const VectorX& a, const VectorX& v, const VectorX& d,
+                                      VectorX& out) const {
   const double* pa = a.data();
   const double* pv = v.data();
   const double* pd = has_stiffness_ ? d.data() : nullptr;
   double* o = out.data();
   const double* dg = diagonal_.data();
-  const double* val = values_.data();
   const int* row = inner_.data();
   for (Index col = 0; col < size_; ++col) {
     const double aj = pa[col], vj = pv[col], dj = pd ? pd[col] : 0.0;
@@ -60,13 +90,13 @@ void FusedMatrices::multiply_add(const VectorX& a, const VectorX& v, const Vecto
     if (symmetric_) {
       for (int idx = outer_[static_cast<std::size_t>(col)]; idx < end; ++idx) {
         const int i = row[idx];
-        const double* e = val + 3 * idx;
+        const Entry e = entry(val, idx);
         o[i] += e[0] * aj + e[1] * vj + e[2] * dj;
         sum += e[0] * pa[i] + e[1] * pv[i] + (pd ? e[2] * pd[i] : 0.0);
       }
     } else {
       for (int idx = outer_[static_cast<std::size_t>(col)]; idx < end; ++idx) {
-        const double* e = val + 3 * idx;
+        const Entry e = entry(val, idx);
         o[row[idx]] += e[0] * aj + e[1] * vj + e[2] * dj;
       }
     }
@@ -79,6 +109,14 @@ template <int K>
 struct FusedPassKernel {
   static void run(const FusedMatrices& m, const VectorX* const* a, const VectorX* const* v, const VectorX* const* d,
                   VectorX* const* out) {
+    if (!m.mixed_values_.empty())
+      run_with(m, m.mixed_values_.data(), a, v, d, out);
+    else
+      run_with(m, m.values_.data(), a, v, d, out);
+  }
+  template <class T>
+  static void run_with(const FusedMatrices& m, const T* val, const VectorX* const* a, const VectorX* const* v, const VectorX* const* d,
+                  VectorX* const* out) {
     const double* pa[K];
     const double* pv[K];
     const double* pd[K];
@@ -90,7 +128,6 @@ struct FusedPassKernel {
       o[r] = out[r]->data();
     }
     const double* dg = m.diagonal_.data();
-    const double* val = m.values_.data();
     const int* row = m.inner_.data();
     for (Index col = 0; col < m.size_; ++col) {
       double aj[K], vj[K], dj[K], sum[K];
@@ -105,7 +142,7 @@ struct FusedPassKernel {
       if (m.symmetric_) {
         for (int idx = begin; idx < end; ++idx) {
           const int i = row[idx];
-          const double* e = val + 3 * idx;
+          const Entry e = entry(val, idx);
           for (int r = 0; r < K; ++r) {
             o[r][i] += e[0] * aj[r] + e[1] * vj[r] + e[2] * dj[r];
             sum[r] += e[0] * pa[r][i] + e[1] * pv[r][i] + (pd[r] ? e[2] * pd[r][i] : 0.0);
@@ -113,7 +150,7 @@ struct FusedPassKernel {
         }
       } else {
         for (int idx = begin; idx < end; ++idx) {
-          const double* e = val + 3 * idx;
+          const Entry e = entry(val, idx);
           for (int r = 0; r < K; ++r) o[r][row[idx]] += e[0] * aj[r] + e[1] * vj[r] + e[2] * dj[r];
         }
       }

@@ -29,6 +29,20 @@ class FusedMatrices {
   /// *out[r] += M·*a[r] + C·*v[r] + K·*d[r], bitwise what multiply_add gives for that set.
   void multiply_add_many(const std::vector<const VectorX*>& a, const std::vector<const VectorX*>& v,
                          const std::vector<const VectorX*>& d, const std::vector<VectorX*>& out) const;
+  /// An off-diagonal entry under mixed precision: M and C rounded to float, K kept in double (the
+  /// stiffness' large entries cancel in K·d: rounded, they would excite the line; ADR 0006).
+  struct MixedEntry {
+    float m;   ///< mass (kg), rounded
+    float c;   ///< damping (N·s/m), rounded
+    double k;  ///< stiffness (N/m), exact
+    /// Entry for entry equality.
+    bool operator==(const MixedEntry& other) const = default;
+  };
+  /// Stores the off-diagonal M and C values rounded to float (mixed precision: the products and
+  /// sums stay in double; the pass reads 20 instead of 28 bytes per stored entry), or back in double.
+  void use_single_precision(bool single);
+  /// True when the off-diagonal M and C values are read in single precision.
+  bool single_precision() const { return !mixed_values_.empty(); }
   /// True when only the lower triangle is stored.
   bool symmetric() const { return symmetric_; }
   /// True when both hold the same matrices (entry for entry).
@@ -42,6 +56,10 @@ class FusedMatrices {
   std::vector<int> outer_;        // column starts of the stored off-diagonal entries
   std::vector<int> inner_;        // their rows
   std::vector<double> values_;    // (m, c, k) of each stored off-diagonal entry
+  std::vector<MixedEntry> mixed_values_;  // the same with M, C rounded, when single precision
+
+  template <class T>
+  void multiply_add_with(const T* values, const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const;
 };
 
 /// Who evaluates a fused pass: the matrices themselves, or a batch that serves several runs' passes

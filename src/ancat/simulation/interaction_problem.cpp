@@ -26,7 +26,8 @@ std::vector<char> held_dofs(const assembly::System& system, bool planar) {
 InteractionProblem::InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
                                        std::vector<PantographOnTrack> pantographs,
                                        linalg::SparseMatrix damping, double speed, Formulation formulation,
-                                       const VectorX& q_static, bool planar, const VectorX& held_state)
+                                       const VectorX& q_static, bool planar, const VectorX& held_state,
+                                       Precision precision)
     : system_(system),
       wire_(wire),
       pantographs_(std::move(pantographs)),
@@ -34,10 +35,12 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
       catenary_size_(system.dof_count()),
       held_(held_dofs(system, planar)),
       catenary_(make_catenary_formulation(formulation, system, std::move(damping), q_static, held_,
-                                          planar ? held_state : VectorX())),
+                                          planar ? held_state : VectorX(), precision)),
+      factor_precision_(precision == Precision::mixed ? linalg::FactorPrecision::single_precision
+                                                      : linalg::FactorPrecision::double_precision),
       blocks_(specs_of(pantographs_), catenary_size_),
       size_(catenary_size_ + blocks_.unknowns()),
-      matrix_(system.pattern(), held_, catenary_->symmetric()),
+      matrix_(system.pattern(), held_, catenary_->symmetric(), factor_precision_),
       coupling_(size_, catenary_->piece_count(), [this](const VectorX& r, VectorX& dx) { solve_blocks(r, dx); },
                 [this](const std::vector<const VectorX*>& r, const std::vector<VectorX*>& dx) {
                   solve_blocks_many(r, dx);

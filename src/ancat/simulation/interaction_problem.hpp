@@ -47,7 +47,8 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
                      std::vector<PantographOnTrack> pantographs, linalg::SparseMatrix damping, double speed,
                      Formulation formulation = Formulation::nonlinear, const VectorX& q_static = VectorX(),
-                     bool planar = false, const VectorX& held_state = VectorX());
+                     bool planar = false, const VectorX& held_state = VectorX(),
+                     Precision precision = Precision::double_precision);
 
   /// Solves with the iteration matrix shared by a batch of runs (shared_iteration_matrix.hpp)
   /// whenever the step is the one it was factorised for; the member outlives the problem. Only
@@ -103,6 +104,7 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   std::vector<char> held_;        // fixed, or lateral under `planar`
   std::vector<Index> held_list_;  // their indices
   std::unique_ptr<CatenaryFormulation> catenary_;
+  linalg::FactorPrecision factor_precision_;  // of A₀'s factor (single under Precision::mixed)
   PantographBlocks blocks_;  // the pantographs' dense blocks (unknowns after the catenary's)
   Index size_;
   CatenaryIterationMatrix matrix_;          // this run's own A₀ (alone, or off the shared step)

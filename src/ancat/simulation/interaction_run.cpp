@@ -69,7 +69,7 @@ RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
   ANCAT_ASSERT(spec.damping);
   spec.damping->assemble(system, shaped.shape.q, damping);
   InteractionProblem problem(system, wire, list, std::move(damping), speed, spec.formulation, shaped.shape.q,
-                             spec.planar, q_static);
+                             spec.planar, q_static, spec.precision);
   problem.share_iteration_matrix(member);
   dynamics::GeneralizedAlpha integrator(spec.integrator, spec.step);
 

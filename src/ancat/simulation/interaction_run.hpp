@@ -40,6 +40,7 @@ struct RunSpec {
   double contact_tolerance_m = 1e-6;                 ///< δ_critical for event location (m)
   dynamics::StepOptions step;                        ///< Newton settings per step
   Formulation formulation = Formulation::nonlinear;  ///< catenary model
+  Precision precision = Precision::double_precision;  ///< storage of the fast path's matrices
   bool planar = false;                  ///< hold lateral DOFs at the lifted static state ((x, z) reduction)
   std::vector<double> uplift_points_m;  ///< extra contact-wire points to record (m)
 };

@@ -12,7 +12,7 @@ bool InteractionProblem::factorize(double /*t*/, const VectorX& q, double c_K, d
   // A batch member uses the shared factor when this is its step, its own otherwise (events).
   const bool shared = member_ && catenary_->piecewise_linear() &&
                       member_->shared().adopt(system_.pattern(), held_, catenary_->symmetric(), stiffness_and_mass_,
-                                              catenary_->damping(), c_K, c_C, c_M);
+                                              catenary_->damping(), c_K, c_C, c_M, factor_precision_);
   if (shared) {
     member_->rejoin();
   } else {

@@ -1,9 +1,11 @@
 #include "ancat/simulation/iteration_matrix.hpp"
 
+#include <stdexcept>
+
 namespace ancat::simulation {
 
 CatenaryIterationMatrix::CatenaryIterationMatrix(const linalg::SparseMatrix& pattern, const std::vector<char>& held,
-                                                 bool symmetric) {
+                                                 bool symmetric, linalg::FactorPrecision precision) {
   const Index n = pattern.rows();
   std::vector<int> position(static_cast<std::size_t>(n), -1);
   for (Index i = 0; i < n; ++i)
@@ -32,6 +34,8 @@ CatenaryIterationMatrix::CatenaryIterationMatrix(const linalg::SparseMatrix& pat
   solver_ = symmetric ? linalg::make_linear_solver(linalg::SolverKind::automatic,
                                                    linalg::MatrixSymmetry::symmetric_positive_definite)
                       : linalg::make_linear_solver(linalg::SolverKind::skyline_lu, linalg::MatrixSymmetry::general);
+  if (!solver_->set_factor_precision(precision))
+    throw std::logic_error("CatenaryIterationMatrix: the solver " + solver_->name() + " has no single-precision factor");
 }
 
 bool CatenaryIterationMatrix::factorize(const std::vector<double>& stiffness_and_mass,

@@ -17,8 +17,10 @@ namespace ancat::simulation {
 class CatenaryIterationMatrix {
  public:
   /// On `pattern` (the system's) without the `held` DOFs; Cholesky when `symmetric`, else LU
-  /// without pivoting (element-wise damping: non-symmetric with a positive definite symmetric part).
-  CatenaryIterationMatrix(const linalg::SparseMatrix& pattern, const std::vector<char>& held, bool symmetric);
+  /// without pivoting (element-wise damping: non-symmetric with a positive definite symmetric part);
+  /// the factor stored in `precision`.
+  CatenaryIterationMatrix(const linalg::SparseMatrix& pattern, const std::vector<char>& held, bool symmetric,
+                          linalg::FactorPrecision precision = linalg::FactorPrecision::double_precision);
   /// Factorises `stiffness_and_mass` (c_K·K + c_M·M on the pattern's values) + c_C·C; false if singular.
   bool factorize(const std::vector<double>& stiffness_and_mass, const linalg::SparseMatrix& damping, double c_C);
   /// dx = A₀⁻¹·r on the moving DOFs (full-length vectors; the other entries of dx are left alone).

@@ -9,11 +9,12 @@ SharedIterationMatrix::SharedIterationMatrix(int members) : active_(members) {}
 
 bool SharedIterationMatrix::adopt(const linalg::SparseMatrix& pattern, const std::vector<char>& held, bool symmetric,
                                   const std::vector<double>& stiffness_and_mass, const linalg::SparseMatrix& damping,
-                                  double c_K, double c_C, double c_M) {
+                                  double c_K, double c_C, double c_M, linalg::FactorPrecision precision) {
   const std::lock_guard<std::mutex> guard(mutex_);
   const double* c = damping.valuePtr();
   if (!matrix_) {
-    matrix_ = std::make_unique<CatenaryIterationMatrix>(pattern, held, symmetric);
+    matrix_ = std::make_unique<CatenaryIterationMatrix>(pattern, held, symmetric, precision);
+    precision_ = precision;
     factorized_ = matrix_->factorize(stiffness_and_mass, damping, c_C);
     c_K_ = c_K;
     c_C_ = c_C;
@@ -22,7 +23,7 @@ bool SharedIterationMatrix::adopt(const linalg::SparseMatrix& pattern, const std
     damping_.assign(c, c + damping.nonZeros());
   } else if (c_K != c_K_ || c_C != c_C_ || c_M != c_M_) {
     return false;
-  } else if (stiffness_and_mass != stiffness_and_mass_ ||
+  } else if (precision != precision_ || stiffness_and_mass != stiffness_and_mass_ ||
              !std::equal(damping_.begin(), damping_.end(), c, c + damping.nonZeros())) {
     throw std::logic_error("SharedIterationMatrix: a member's iteration matrix differs from the shared one");
   }

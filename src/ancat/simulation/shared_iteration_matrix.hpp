@@ -38,7 +38,7 @@ class SharedIterationMatrix {
   /// coefficients or a singular A₀: the member then factorises its own and stands aside.
   bool adopt(const linalg::SparseMatrix& pattern, const std::vector<char>& held, bool symmetric,
              const std::vector<double>& stiffness_and_mass, const linalg::SparseMatrix& damping, double c_K,
-             double c_C, double c_M);
+             double c_C, double c_M, linalg::FactorPrecision precision = linalg::FactorPrecision::double_precision);
   /// dx = A₀⁻¹·r on the moving DOFs (full-length vectors; the other entries of dx are left alone),
   /// solved together with the other members' pending solves. Only by an active Member after
   /// adopt() == true.
@@ -107,6 +107,7 @@ class SharedIterationMatrix {
   bool factorized_ = false;
   double c_K_ = 0.0, c_C_ = 0.0, c_M_ = 0.0;
   std::vector<double> stiffness_and_mass_, damping_;  // the adopted values (offers are checked)
+  linalg::FactorPrecision precision_ = linalg::FactorPrecision::double_precision;  // the adopted factor's
   std::vector<double> block_;                         // the pending right-hand sides, interleaved
   long solves_ = 0, passes_ = 0;
   const FusedMatrices* checked_fused_ = nullptr;       // the first member's (the reference)
