@@ -23,6 +23,10 @@ if(ANCAT_BUILD_APPS)
   add_test(NAME docs.configuration_keys COMMAND ${CMAKE_COMMAND} -E env ANCAT=$<TARGET_FILE:ancat>
            bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/configuration_keys_test.sh ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs.configuration_keys PROPERTIES LABELS unit)
+  # Every command block of README.md and docs/use/*.md runs as written (short settings; issue #17).
+  add_test(NAME docs.commands COMMAND ${CMAKE_COMMAND} -E env ANCAT=$<TARGET_FILE:ancat> BUILD=${PROJECT_BINARY_DIR}
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/commands_test.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.commands PROPERTIES LABELS integration)
 endif()
 
 ancat_test(ancat_dynamics_verification_test SOURCES dynamics/interaction_test.cpp dynamics/batched_runs_test.cpp

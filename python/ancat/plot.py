@@ -335,10 +335,11 @@ def figures(folder):
 
 def plot(folder, formats=("png", "svg")):
     """Writes every figure of `folder` to folder/figures/ and returns the file paths."""
+    found = figures(folder)  # before any folder is made: a wrong folder leaves nothing behind
     target = os.path.join(folder, "figures")
     os.makedirs(target, exist_ok=True)
     written = []
-    for name, fig in figures(folder):
+    for name, fig in found:
         fig.tight_layout()
         for fmt in formats:
             path = os.path.join(target, f"{name}.{fmt}")

@@ -38,6 +38,20 @@ def _number(value, digits=4):
     return f"{value:.{digits}g}" if isinstance(value, (int, float)) else str(value)
 
 
+def _setting(value):
+    """A setting as read: floats to 10 significant digits (719.4, not 719.3999999999997)."""
+    return f"{value:.10g}" if isinstance(value, float) else value
+
+
+def _shown(path):
+    """A path as the report shows it: relative to the working folder when inside it (no machine's
+    absolute paths in a report that travels), else as given."""
+    full, here = os.path.abspath(path), os.getcwd()
+    if full == here or full.startswith(here + os.sep):
+        return os.path.relpath(full, here)
+    return path
+
+
 def _file_provenance(path, base):
     """(shown path, sha256, text or None) of an input file named in a summary."""
     candidates = [path] if os.path.isabs(path) else [path, os.path.join(base, path)]
@@ -46,7 +60,7 @@ def _file_provenance(path, base):
             with open(candidate, "rb") as f:
                 data = f.read()
             text = data.decode("utf-8", errors="replace") if len(data) < 200_000 else None
-            return candidate, hashlib.sha256(data).hexdigest(), text
+            return _shown(candidate), hashlib.sha256(data).hexdigest(), text
     return path, "(file not found when the report was made)", None
 
 
@@ -73,7 +87,7 @@ def _run_tables(summary):
             ["pantograph", "mean target", "mean within", "max ≤ 350 N", "Fm − 3σ > 0"], checks, "en50367")
         out += f"<p class='note'>{html.escape(summary['pantographs'][0]['stats']['en50367']['reference'])}</p>"
     s = summary["settings"]
-    out += "<h2>Run settings</h2>" + _table(["setting", "value"], [[k, v] for k, v in s.items()] + [
+    out += "<h2>Run settings</h2>" + _table(["setting", "value"], [[k, _setting(v)] for k, v in s.items()] + [
         ["DOF", summary["dof"]], ["steps", summary["steps"]], ["wall time (s)", _number(summary["wall_time_s"])],
         ["simulated time (s)", _number(summary["simulated_time_s"])],
         ["real-time factor", _number(summary["real_time_factor"])]], "settings")
@@ -134,7 +148,7 @@ def report(folder):
         figures.append(f'<figure><img class="figure" alt="{html.escape(name)}" src="data:image/png;base64,{data}">'
                        f"<figcaption>{html.escape(name)}</figcaption></figure>")
 
-    provenance = [["results folder", os.path.abspath(folder)], ["kind", kind],
+    provenance = [["results folder", _shown(folder)], ["kind", kind],
                   ["ancat version", summary.get("ancat_version", "")],
                   ["report made", datetime.datetime.now().astimezone().isoformat(timespec="seconds")]]
     written = os.path.join(folder, summary_path) if summary_path else None

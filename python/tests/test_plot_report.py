@@ -82,3 +82,26 @@ def test_identify_and_mc_reports_render(campaign_result, identify_result):
 def test_report_of_a_non_results_folder_fails_cleanly(tmp_path):
     with pytest.raises(ValueError, match="not an ancat results folder"):
         report.report(str(tmp_path))
+
+
+def test_plot_of_a_wrong_folder_leaves_nothing_behind(tmp_path):
+    missing = tmp_path / "missing"
+    done = executable("plot", str(missing))
+    assert done.returncode == 2 and "not an ancat results folder" in done.stderr
+    assert not missing.exists()  # no empty missing/figures/
+    with pytest.raises(ValueError):
+        plot.plot(str(tmp_path))
+    assert not (tmp_path / "figures").exists()
+
+
+def test_report_provenance_is_relative_and_settings_read_as_typed(run_result, tmp_path, monkeypatch):
+    # A report travels: no absolute path of the machine it was made on when the folder is below
+    # the working folder, and settings as a user reads them (no 719.3999999999997).
+    folder = tmp_path / "work" / "results" / "run"
+    shutil.copytree(run_result["out"], folder)
+    monkeypatch.chdir(tmp_path / "work")
+    text = open(report.report("results/run"), encoding="utf-8").read()
+    assert "<td>results folder</td><td>results/run</td>" in text
+    assert str(tmp_path) not in text.split("<h2>Input file</h2>")[0]
+    assert report._setting(719.3999999999997) == "719.4" and report._setting(5e-4) == "0.0005"
+    assert report._setting(True) is True and report._setting(220) == 220

@@ -39,6 +39,13 @@ nlohmann::json pantograph_entry(const RunCase& run_case, const simulation::RunRe
   std::vector<double> window;
   const nlohmann::json stats = filtered_statistics(result, run, p, analysis.start_m, analysis.end_m, window,
                                                    analysis.cutoffs_hz, analysis.filter_order);
+  // The stretch the raw figures cover: where this pantograph ran inside the analysis section.
+  nlohmann::json stretch = nullptr;
+  if (!result.x_m[p].empty()) {
+    const double from = std::max(analysis.start_m, result.x_m[p].front());
+    const double to = std::min(analysis.end_m, result.x_m[p].back());
+    if (to > from) stretch = {from, to};
+  }
   return {{"model", run.pantographs[p].spec.name},
           {"stats", stats},
           {"analysis_window_m", window},
@@ -51,7 +58,8 @@ nlohmann::json pantograph_entry(const RunCase& run_case, const simulation::RunRe
             {"max_N", raw.max},
             {"min_N", raw.min},
             {"contact_losses", raw.losses},
-            {"contact_loss_percent", raw.loss_percent}}}};
+            {"contact_loss_percent", raw.loss_percent},
+            {"range_m", stretch}}}};
 }
 
 /// Maximum uplift of each steady arm in the analysis section, over the whole run.
@@ -149,12 +157,18 @@ nlohmann::json run_summary(const ConfigDocument& document, const CatenaryCase& i
 std::string statistics_text(const nlohmann::json& summary, const AnalysisSpec& analysis) {
   std::string out;
   const nlohmann::json& pantographs = summary["pantographs"];
-  out += fmt::format("contact force, raw (unfiltered), positions {:.1f}-{:.1f} m:\n", analysis.start_m, analysis.end_m);
-  out += fmt::format("  pantograph  model          mean_N   std_N   max_N   min_N  losses  loss_%\n");
+  out += fmt::format("contact force, raw (unfiltered), where each pantograph ran in the analysis section {:.1f}-{:.1f} m:\n",
+                     analysis.start_m, analysis.end_m);
+  out += fmt::format("  pantograph  model         stretch_m          mean_N   std_N   max_N   min_N  losses  loss_%\n");
   for (std::size_t p = 0; p < pantographs.size(); ++p) {
     const nlohmann::json& s = pantographs[p]["raw"];
-    out += fmt::format("  {:10d}  {:12s} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:7d} {:7.3f}\n", p,
-               pantographs[p]["model"].get<std::string>(), s["mean_N"].get<double>(), s["std_N"].get<double>(),
+    if (!s.contains("range_m") || s["range_m"].is_null()) {
+      out += fmt::format("  {:10d}  {:12s}  (not in the analysis section)\n", p, pantographs[p]["model"].get<std::string>());
+      continue;
+    }
+    const std::string stretch = fmt::format("{:.1f}-{:.1f}", s["range_m"][0].get<double>(), s["range_m"][1].get<double>());
+    out += fmt::format("  {:10d}  {:12s}  {:17s} {:7.1f} {:7.1f} {:7.1f} {:7.1f} {:7d} {:7.3f}\n", p,
+               pantographs[p]["model"].get<std::string>(), stretch, s["mean_N"].get<double>(), s["std_N"].get<double>(),
                s["max_N"].get<double>(), s["min_N"].get<double>(), s["contact_losses"].get<int>(),
                s["contact_loss_percent"].get<double>());
   }
