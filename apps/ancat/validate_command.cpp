@@ -44,6 +44,24 @@ int run_validate_command(const ValidateOptions& options) {
   io::write_json(out / "validation.json", validation::validation_report(speeds, options.case_name, options.overrides));
   fmt::print("\n{} — results in {}/validation.json\n",
              pass ? "all quantities in range" : "SOME QUANTITIES OUT OF RANGE", out.string());
+  // Say which failures are the documented deviations of this reconstructed case, and why.
+  int known = 0, other = 0;
+  for (const validation::SpeedValidation& v : speeds)
+    for (const validation::QuantityCheck& row : v.rows) {
+      if (row.pass) continue;
+      const std::string why = validation::known_deviation(v.speed_kmh, row, options.overrides);
+      if (why.empty()) {
+        ++other;
+        continue;
+      }
+      if (known++ == 0)
+        fmt::print("known deviations of this reconstructed case (docs/validation.md §1; the exit code still "
+                   "says out of range):\n");
+      fmt::print("  {:.0f} km/h, {}: {}\n", v.speed_kmh, row.label, why);
+    }
+  if (other > 0)
+    fmt::print("{} quantit{} out of range {}: not a documented deviation\n", other, other == 1 ? "y" : "ies",
+               options.overrides.empty() ? "beyond those" : "with the --set overrides");
   return pass ? 0 : 1;
 }
 

@@ -255,12 +255,24 @@ expect_text validate-bad-case "$work/err" "--case: case: unknown case 'nope'"
 # another quantity leaves its range or if these come back into range (then update this list).
 check validate-en50318 1 "$ANCAT" validate --out "$work/val-full"
 expect_text validate-en50318 "$work/out" "SOME QUANTITIES OUT OF RANGE"
+# The known deviations say so, with their cause and the page that documents them (issue #17 item 6).
+expect_text validate-en50318 "$work/out" "known deviations of this reconstructed case (docs/validation.md"
+expect_text validate-en50318 "$work/out" "250 km/h, standard deviation (N): about 0.5 N (2 %) under 26-31 N"
+# With overrides nothing is excused: a 3 m run fails for its own reasons, not the documented ones.
+check validate-overrides-not-excused 1 "$ANCAT" validate --set run.distance_m=3 --out "$work/val-short"
+expect_text validate-overrides-not-excused "$work/out" "with the --set overrides: not a documented deviation"
+if grep -q "known deviations of this" "$work/out"; then
+  echo "FAIL validate-overrides-not-excused: a run with overrides claims known deviations"; failures=$((failures + 1))
+fi
 check validate-known-deviations 0 /usr/bin/python3 -c "
 import json, sys
 v = json.load(open(sys.argv[1]))
 failing = sorted((speed, row['quantity']) for speed, entry in v['speeds'].items() for row in entry['rows']
                  if not row['pass'])
 assert failing == [('250', 'stat_min_N'), ('250', 'std_N')], failing
+explained = sorted((speed, row['quantity']) for speed, entry in v['speeds'].items() for row in entry['rows']
+                   if row.get('known_deviation'))
+assert explained == failing, explained
 print('validation: only the known deviations', failing)" "$work/val-full/validation.json"
 
 bad_config() {  # bad_config NAME CODE EXPECTED_TEXT SED_EXPRESSION

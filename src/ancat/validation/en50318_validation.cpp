@@ -71,6 +71,24 @@ bool all_pass(const std::vector<SpeedValidation>& speeds) {
   return true;
 }
 
+const std::vector<KnownDeviation>& known_deviations() {
+  static const std::vector<KnownDeviation> list{
+      {250.0, "std_N",
+       "about 0.5 N (2 %) under 26-31 N: the reconstructed case has no pre-sag (a 30 mm pre-sag gives 26.5 N); no "
+       "other plausible change of an assumed input reaches the range, none was tuned (docs/validation.md §1)"},
+      {250.0, "stat_min_N",
+       "follows from the low sigma: Fm - 3 sigma about 2.7 N over 20-40 N (docs/validation.md §1)"},
+  };
+  return list;
+}
+
+std::string known_deviation(double speed_kmh, const QuantityCheck& row, const std::vector<std::string>& overrides) {
+  if (row.pass || !overrides.empty()) return {};
+  for (const KnownDeviation& known : known_deviations())
+    if (known.speed_kmh == speed_kmh && known.quantity == row.quantity) return known.explanation;
+  return {};
+}
+
 nlohmann::json validation_report(const std::vector<SpeedValidation>& speeds, const std::string& case_name,
                                  const std::vector<std::string>& overrides) {
   nlohmann::json report{{"ancat_version", version_string},
@@ -79,13 +97,16 @@ nlohmann::json validation_report(const std::vector<SpeedValidation>& speeds, con
                         {"analysis_spans", {kFirstSpan, kLastSpan}}};
   for (const SpeedValidation& v : speeds) {
     nlohmann::json rows = nlohmann::json::array();
-    for (const QuantityCheck& row : v.rows)
+    for (const QuantityCheck& row : v.rows) {
       rows.push_back({{"quantity", row.quantity},
                       {"low", row.low},
                       {"high", row.high},
                       {"value", row.value},
                       {"tag", row.tag},
                       {"pass", row.pass}});
+      if (const std::string why = known_deviation(v.speed_kmh, row, overrides); !why.empty())
+        rows.back()["known_deviation"] = why;
+    }
     report["speeds"][fmt::format("{:.0f}", v.speed_kmh)] = {
         {"rows", rows}, {"statistics_20Hz", v.statistics_20Hz}, {"wall_time_s", v.wall_time_s}, {"dof", v.dof}};
   }

@@ -57,4 +57,19 @@ nlohmann::json validation_report(const std::vector<SpeedValidation>& speeds, con
 /// True when every quantity at every speed is in range.
 bool all_pass(const std::vector<SpeedValidation>& speeds);
 
+/// A documented deviation of the case at its nominal settings: which quantity at which speed
+/// leaves its range, and why (docs/validation.md §1).
+struct KnownDeviation {
+  double speed_kmh = 0.0;    ///< train speed (km/h)
+  std::string quantity;      ///< QuantityCheck::quantity
+  std::string explanation;   ///< one line: the size of the deviation and its documented cause
+};
+
+/// The known deviations of the nominal case (no overrides), docs/validation.md §1.
+const std::vector<KnownDeviation>& known_deviations();
+
+/// The explanation of a failing `row` at `speed_kmh` when it is a known deviation — only without
+/// overrides: with changed settings every failure is the user's to explain — else empty.
+std::string known_deviation(double speed_kmh, const QuantityCheck& row, const std::vector<std::string>& overrides);
+
 }  // namespace ancat::validation
