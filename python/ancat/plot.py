@@ -76,8 +76,15 @@ def kind_of(folder):
     return None
 
 
+def inadequate_bands(summary):
+    """{"200Hz": reason, ...}: the cut-offs whose mesh and time step are not adequate (summary.json)."""
+    return {band: entry.get("reason", "") for band, entry in summary.get("band_adequacy", {}).items()
+            if not entry.get("adequate", True)}
+
+
 def run_figures(folder):
     summary = _json(os.path.join(folder, "summary.json"))
+    inadequate = inadequate_bands(summary)
     series = read_series(os.path.join(folder, "series.h5"))
     layout = summary.get("layout", {})
     x0, x1 = summary["analysis"]["range_m"]
@@ -91,9 +98,15 @@ def run_figures(folder):
         for name in sorted(data):
             if name.startswith("uniform_contact_force_") and name.endswith("Hz_N"):
                 cutoff = name[len("uniform_contact_force_"):-len("Hz_N")]
-                ax.plot(x, data[name], lw=1.0, label=f"0–{cutoff} Hz")
+                flagged = f"{cutoff}Hz" in inadequate
+                ax.plot(x, data[name], lw=1.0, ls="--" if flagged else "-",
+                        label=f"0–{cutoff} Hz" + (" (settings NOT adequate)" if flagged else ""))
         _marks(ax, layout, x.min(), x.max())
-        ax.axvspan(x0, x1, color="tab:green", alpha=0.05, label="analysis section")
+        # The analysis section where this pantograph has data (not past the end of its run).
+        shade0, shade1 = max(x0, x.min()), min(x1, x.max())
+        if shade1 > shade0:
+            ax.axvspan(shade0, shade1, color="tab:green", alpha=0.05, label="analysis section")
+        ax.set_xlim(x.min(), x.max())
         ax.set_xlabel("contact position (m)")
         ax.set_ylabel("contact force (N)")
         ax.set_title(f"Pantograph {k} ({entry['model']}), {summary['settings']['speed_kmh']:g} km/h")
@@ -125,7 +138,7 @@ def run_figures(folder):
         for band, stats in entry["stats"].items():
             if band == "en50367":
                 continue
-            rows.append(f"p{k} {band}")
+            rows.append(f"p{k} {band}" + (" NOT ADEQUATE" if band in inadequate else ""))
             cells.append([f"{stats['mean_N']:.1f}", f"{stats['std_N']:.1f}", f"{stats['max_N']:.1f}",
                           f"{stats['min_N']:.1f}", f"{stats['stat_max_N']:.1f}", f"{stats['stat_min_N']:.1f}",
                           f"{stats['contact_loss_percent']:.3f}"])
@@ -139,7 +152,10 @@ def run_figures(folder):
                      colLabels=["Fm (N)", "σ (N)", "max (N)", "min (N)", "Fm+3σ (N)", "Fm−3σ (N)", "loss (%)"])
     table.auto_set_font_size(False)
     table.set_fontsize(8)
-    ax.set_title("Contact-force statistics in the analysis section and the EN 50367 limits", fontsize=9)
+    title = "Contact-force statistics in the analysis section and the EN 50367 limits"
+    for band, reason in inadequate.items():
+        title += f"\n{band} NOT ADEQUATE: {reason}"
+    ax.set_title(title, fontsize=9)
     out.append(("statistics", fig))
 
     if summary.get("uplift_max_m"):
@@ -214,9 +230,11 @@ def damping_figures(folder):
     out = [("damping_profile", fig)]
     ratio = read_csv(os.path.join(folder, "damping_ratio.csv"))
     fig, ax = _figure(8, 4)
-    for name in ratio:
-        if name != "f_Hz":
-            ax.loglog(ratio["f_Hz"], ratio[name], lw=0.9, label=name)
+    names = [name for name in ratio if name != "f_Hz"]
+    colors = plt.cm.tab20(np.linspace(0.0, 1.0, max(len(names), 1), endpoint=False)) if len(names) > 10 else \
+        [f"C{i}" for i in range(len(names))]
+    for name, color in zip(names, colors):  # one distinguishable colour per point (tab20 above ten)
+        ax.loglog(ratio["f_Hz"], ratio[name], lw=0.9, color=color, label=name)
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("damping ratio ζ")
     ax.set_title("Rayleigh damping ratio ζ(f) = α/(4πf) + πβf of each point")
@@ -228,6 +246,7 @@ def damping_figures(folder):
 def mc_figures(folder):
     campaign = _json(os.path.join(folder, "campaign.json"))
     speeds = campaign["speeds_kmh"]
+    inadequate = inadequate_bands(campaign)
     out = []
     first = campaign["speeds"][f"{speeds[0]:g}"]["stochastic"]["pantographs"]  # {"0": {band: {stat: ...}}}
     for p, entry in first.items():
@@ -246,7 +265,11 @@ def mc_figures(folder):
                 if not boxes:
                     continue
                 fig, ax = _figure(7, 4)
-                ax.bxp(boxes, showmeans=True)
+                mean_style = {"marker": "^", "markerfacecolor": "tab:green", "markeredgecolor": "tab:green"}
+                ax.bxp(boxes, showmeans=True, meanprops=mean_style)
+                # Legend entries for what the boxes show: the samples' mean and median.
+                ax.plot([], [], ls="none", label="mean of the samples", **mean_style)
+                ax.plot([], [], color="tab:orange", label="median (box: quartiles, whiskers: min-max)")
                 # The reference runs at each speed (the seed's Figures 11-12: constant against the
                 # mean spatial damping).
                 for kind, marker, color in (("constant", "s", "tab:red"), ("mean_spatial", "D", "tab:purple")):
@@ -259,18 +282,20 @@ def mc_figures(folder):
                             ys.append(runs[int(p)]["stats"][band][stat])
                     if xs:
                         ax.plot(xs, ys, marker, color=color, ms=5, label=kind.replace("_", " "))
-                if ax.get_legend_handles_labels()[0]:
-                    ax.legend(fontsize=7)
+                ax.legend(fontsize=7)
+                flag = " (settings NOT adequate)" if band in inadequate else ""
                 ax.set_xlabel("speed (km/h)")
                 ax.set_ylabel(STAT_LABELS.get(stat, stat))
-                ax.set_title(f"Pantograph {p}, {band}: {STAT_LABELS.get(stat, stat)} over "
+                ax.set_title(f"Pantograph {p}, {band}{flag}: {STAT_LABELS.get(stat, stat)} over "
                              f"{campaign['speeds'][f'{found[0]:g}']['stochastic']['samples_ok']} samples")
                 out.append((f"boxplot_p{p}_{band}_{stat}", fig))
                 fig, ax = _figure(7, 3.5)
                 ax.plot(found, variances, "o-")
                 ax.set_xlabel("speed (km/h)")
-                ax.set_ylabel(f"variance of the {STAT_LABELS.get(stat, stat).split(' (')[0]}")
-                ax.set_title(f"Pantograph {p}, {band}: variance against speed")
+                label = STAT_LABELS.get(stat, stat)
+                unit = label[label.rfind("(") + 1:-1] if label.endswith(")") else ""
+                ax.set_ylabel(f"variance of the {label.split(' (')[0]}" + (f" ({unit}²)" if unit else ""))
+                ax.set_title(f"Pantograph {p}, {band}{flag}: variance against speed")
                 out.append((f"variance_p{p}_{band}_{stat}", fig))
     return out
 
@@ -302,9 +327,15 @@ def identify_figures(folder):
         out.append((f"stabilisation_{wire}_{point}_{passage}", fig))
     curve = read_csv(os.path.join(folder, "zeta_curve.csv"))
     fig, ax = _figure(8, 4.5)
+    # One colour per point, its passages as lines of that colour, one legend entry per point.
+    by_point = {}
     for name in curve:
         if name != "f_Hz":
-            ax.plot(curve["f_Hz"], curve[name], lw=0.7, alpha=0.8)
+            by_point.setdefault(name.rsplit("_", 1)[0], []).append(name)
+    for i, (point, names) in enumerate(by_point.items()):
+        for j, name in enumerate(names):
+            ax.plot(curve["f_Hz"], curve[name], lw=0.7, alpha=0.8, color=f"C{i % 10}",
+                    label=f"{point} ({len(names)} passage{'s' if len(names) > 1 else ''})" if j == 0 else None)
     ax.scatter(modes["f_Hz"], modes["zeta"], s=10, color="k", zorder=3, label="identified modes")
     top = max(modes["f_Hz"].max() * 1.5, 5.0) if len(modes["f_Hz"]) else 20.0
     ax.set_xlim(0, top)

@@ -66,16 +66,21 @@ def _file_provenance(path, base):
 
 def _run_tables(summary):
     rows = []
+    inadequate = plots.inadequate_bands(summary)
     for k, p in enumerate(summary["pantographs"]):
         for band, s in p["stats"].items():
             if band == "en50367":
                 continue
-            rows.append([f"{k} ({p['model']})", band, _number(s["mean_N"]), _number(s["std_N"]), _number(s["max_N"]),
+            rows.append([f"{k} ({p['model']})", band + (" (NOT ADEQUATE)" if band in inadequate else ""), _number(s["mean_N"]), _number(s["std_N"]), _number(s["max_N"]),
                          _number(s["min_N"]), _number(s["stat_max_N"]), _number(s["stat_min_N"]),
                          _number(s["contact_loss_percent"], 3), _number(1e3 * s["height_range_m"], 3)])
     out = "<h2>Contact-force statistics</h2>" + _table(
         ["pantograph", "band", "Fm (N)", "σ (N)", "max (N)", "min (N)", "Fm+3σ (N)", "Fm−3σ (N)", "loss (%)",
          "height range (mm)"], rows, "statistics")
+    for band, reason in inadequate.items():
+        out += (f"<p class='warning' id='inadequate-{html.escape(band)}'><b>{html.escape(band)} statistics NOT "
+                f"ADEQUATE</b>: {html.escape(reason)}. They are computed, but the mesh and time step do not "
+                "resolve this band (docs/validation.md §3).</p>")
     checks = []
     for k, p in enumerate(summary["pantographs"]):
         e = p["stats"].get("en50367")

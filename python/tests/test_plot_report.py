@@ -1,4 +1,5 @@
 """Figures and the HTML report; the report is rendered by headless Chromium."""
+import json
 import os
 import re
 import shutil
@@ -105,3 +106,41 @@ def test_report_provenance_is_relative_and_settings_read_as_typed(run_result, tm
     assert str(tmp_path) not in text.split("<h2>Input file</h2>")[0]
     assert report._setting(719.3999999999997) == "719.4" and report._setting(5e-4) == "0.0005"
     assert report._setting(True) is True and report._setting(220) == 220
+
+
+def test_inadequate_band_is_flagged_in_the_report_and_figures(run_result, tmp_path):
+    # The short line (1 m, 1e-3 s) is adequate for no band: both are computed but flagged (issue
+    # #17 item 5); a band marked adequate is not.
+    folder = tmp_path / "run"
+    shutil.copytree(run_result["out"], folder)
+    summary = ancat._json(os.path.join(folder, "summary.json"))
+    assert summary["band_adequacy"]["200Hz"]["adequate"] is False
+    summary["band_adequacy"]["20Hz"] = {"adequate": True}
+    with open(folder / "summary.json", "w") as f:
+        json.dump(summary, f)
+    assert plot.inadequate_bands(summary) == {"200Hz": summary["band_adequacy"]["200Hz"]["reason"]}
+    text = open(report.report(str(folder)), encoding="utf-8").read()
+    assert "<td>200Hz (NOT ADEQUATE)</td>" in text and "id='inadequate-200Hz'" in text
+    assert "<td>20Hz</td>" in text and "inadequate-20Hz" not in text
+    figures = dict(plot.figures(str(folder)))
+    labels = [line.get_label() for line in figures["contact_force_p0"].axes[0].get_lines()]
+    assert "0–200 Hz (settings NOT adequate)" in labels and "0–20 Hz" in labels
+    assert "200Hz NOT ADEQUATE" in figures["statistics"].axes[0].get_title()
+
+
+def test_figures_have_units_legends_and_distinguishable_lines(campaign_result, identify_result):
+    figures = dict(plot.figures(campaign_result["out"]))
+    assert figures["variance_p0_20Hz_max_N"].axes[0].get_ylabel() == "variance of the maximum (N²)"
+    legend = [t.get_text() for t in figures["boxplot_p0_20Hz_max_N"].axes[0].get_legend().get_texts()]
+    assert "mean of the samples" in legend and any(t.startswith("median") for t in legend)
+    # The campaign records its settings and flags the bands they do not resolve (issue #17 item 5).
+    campaign = campaign_result["campaign"]
+    assert campaign["settings"]["time_step_s"] > 0
+    assert set(campaign["band_adequacy"]) == {"20Hz", "200Hz"} and not campaign["band_adequacy"]["200Hz"]["adequate"]
+    assert "NOT adequate" in figures["boxplot_p0_200Hz_max_N"].axes[0].get_title()
+    fits = dict(plot.figures(identify_result["out"]))["zeta_fits"].axes[0]
+    entries = [t.get_text() for t in fits.get_legend().get_texts()]
+    assert "identified modes" in entries and len(entries) == 5  # four points and the modes
+    colors = {tuple(line.get_color()) if not isinstance(line.get_color(), str) else line.get_color()
+              for line in fits.get_lines()}
+    assert len(colors) >= 4

@@ -6,6 +6,7 @@
 
 #include "ancat/campaign/sample_statistics.hpp"
 #include "ancat/core/version.hpp"
+#include "ancat/io/band_preset.hpp"
 
 namespace ancat::campaign {
 
@@ -55,6 +56,20 @@ nlohmann::json speed_entry(const std::vector<nlohmann::json>& runs, double speed
   return entry;
 }
 
+/// Per cut-off, whether the campaign's mesh and step are adequate for it (as summary.json's).
+nlohmann::json band_adequacy_of(const nlohmann::json& settings) {
+  nlohmann::json out = nlohmann::json::object();
+  if (!settings.contains("cutoffs_Hz") || !settings.contains("time_step_s")) return out;
+  for (const auto& cutoff : settings["cutoffs_Hz"]) {
+    const io::BandAdequacy a =
+        io::band_adequacy(cutoff.get<double>(), settings.value("element_length_m", 0.0),
+                          settings.value("contact_element_length_m", 0.0), settings["time_step_s"].get<double>());
+    out[fmt::format("{:g}Hz", cutoff.get<double>())] =
+        a.adequate ? nlohmann::json{{"adequate", true}} : nlohmann::json{{"adequate", false}, {"reason", a.reason}};
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json summarise_campaign(const std::vector<nlohmann::json>& runs, const SummaryHeader& header,
@@ -72,6 +87,8 @@ nlohmann::json summarise_campaign(const std::vector<nlohmann::json>& runs, const
           {"spline_weights",
            damping.spline_weights == damping::SplineWeights::inverse_variance ? "inverse_variance" : "stated"},
           {"speeds_kmh", header.speeds_kmh},
+          {"settings", identity.value("settings", nlohmann::json::object())},
+          {"band_adequacy", band_adequacy_of(identity.value("settings", nlohmann::json::object()))},
           {"speeds", by_speed},
           {"identity", identity}};
 }
