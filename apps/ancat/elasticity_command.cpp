@@ -13,6 +13,7 @@
 #include "ancat/io/json_output.hpp"
 #include "ancat/simulation/shaped_catenary.hpp"
 #include "ancat/statics/elasticity.hpp"
+#include "progress.hpp"
 #include "command.hpp"
 
 namespace ancat::app {
@@ -30,12 +31,17 @@ int run_elasticity_command(const ElasticityCommandOptions& options) {
   const io::ConfigDocument document = io::ConfigDocument::load(options.common.file, options.common.overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
   const std::filesystem::path out = results_folder(options.common, "catenary");
-  const io::ElasticityStudy study = io::elasticity_study(input, options.span, options.force_N, options.step_m);
+  fmt::print("ancat {} elasticity: {}, force {:.0f} N, load every {:g} m\n", version_string, input.spec.name,
+             options.force_N, options.step_m);
+  flush_output();
+  Progress progress("elasticity");
+  const io::ElasticityStudy study = io::elasticity_study(input, options.span, options.force_N, options.step_m,
+                                                         [&progress](double f) { progress.update(f); });
+  progress.finish();
   const statics::ElasticityResult& result = study.result;
   core::write_file_atomically(out / "elasticity.csv", io::elasticity_table(study));
   io::write_json(out / "elasticity.json", io::elasticity_summary(document, study));
-  fmt::print("ancat {} elasticity: {}, span {} ({:.1f}–{:.1f} m), force {:.0f} N\n", version_string,
-             input.spec.name, study.span, study.x0_m, study.x1_m, options.force_N);
+  fmt::print("span {} ({:.1f}–{:.1f} m), force {:.0f} N\n", study.span, study.x0_m, study.x1_m, options.force_N);
   fmt::print("  elasticity mean {:.4f}  max {:.4f}  min {:.4f} mm/N, uniformity {:.3f}\n",
              result.mean_mm_per_N, result.max_mm_per_N, result.min_mm_per_N, result.uniformity);
   fmt::print("results in {}/ (elasticity.csv, elasticity.json)\n", out.string());

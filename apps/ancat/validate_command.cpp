@@ -10,6 +10,7 @@
 #include "ancat/core/version.hpp"
 #include "ancat/io/json_output.hpp"
 #include "ancat/validation/en50318_validation.hpp"
+#include "progress.hpp"
 #include "command.hpp"
 
 namespace ancat::app {
@@ -38,8 +39,16 @@ int run_validate_command(const ValidateOptions& options) {
       options.out.empty() ? std::filesystem::path("results/validate") : std::filesystem::path(options.out);
   fmt::print("ancat {} validate: EN 50318:2002 reference case, 0-20 Hz, spans {}-{} (0-based)\n", version_string,
              validation::kFirstSpan, validation::kLastSpan);
-  const std::vector<validation::SpeedValidation> speeds =
-      validation::validate_en50318_2002(options.overrides, print_speed);
+  flush_output();
+  Progress progress("validate");
+  const std::vector<validation::SpeedValidation> speeds = validation::validate_en50318_2002(
+      options.overrides,
+      [&progress](const validation::SpeedValidation& v) {
+        progress.finish();  // the bar off the line before the table
+        print_speed(v);
+        flush_output();
+      },
+      [&progress](double fraction) { progress.update(fraction); });
   const bool pass = validation::all_pass(speeds);
   io::write_json(out / "validation.json", validation::validation_report(speeds, options.case_name, options.overrides));
   fmt::print("\n{} — results in {}/validation.json\n",

@@ -63,6 +63,9 @@ check elasticity 0 "$ANCAT" elasticity "$source_dir/examples/en50318-2002.toml" 
   --set layout.span_count=3 --span 1 --step 2.0
 expect_text elasticity "$work/el/elasticity.csv" "x_m,uplift_m,elasticity_mm_per_N"
 expect_text elasticity "$work/el/elasticity.json" "uniformity"
+# Progress for a log (issue #17 item 4): header first, then progress lines.
+head -n 1 "$work/out" | grep -q "^ancat .* elasticity: " || { echo "FAIL elasticity: the header is not the first line"; failures=$((failures + 1)); }
+expect_text elasticity "$work/out" " % after 0:0"
 
 check run 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/run" --speed 250 \
   --set layout.span_count=3 --set mesh.element_length_m=1.0 --set run.distance_m=3 --set run.output_csv=true \
@@ -261,6 +264,8 @@ expect_text validate-en50318 "$work/out" "250 km/h, standard deviation (N): abou
 # With overrides nothing is excused: a 3 m run fails for its own reasons, not the documented ones.
 check validate-overrides-not-excused 1 "$ANCAT" validate --set run.distance_m=3 --out "$work/val-short"
 expect_text validate-overrides-not-excused "$work/out" "with the --set overrides: not a documented deviation"
+head -n 1 "$work/out" | grep -q "^ancat .* validate: " || { echo "FAIL validate: the header is not the first line"; failures=$((failures + 1)); }
+expect_text validate-overrides-not-excused "$work/out" "validate:  10 % after "
 if grep -q "known deviations of this" "$work/out"; then
   echo "FAIL validate-overrides-not-excused: a run with overrides claims known deviations"; failures=$((failures + 1))
 fi

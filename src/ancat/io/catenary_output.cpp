@@ -81,7 +81,8 @@ void write_shape(const std::filesystem::path& out, const ConfigDocument& documen
   core::write_file_atomically(out / "geometry.csv", geometry_table(shaped));
 }
 
-ElasticityStudy elasticity_study(const CatenaryCase& input, int span, double force_N, double step_m) {
+ElasticityStudy elasticity_study(const CatenaryCase& input, int span, double force_N, double step_m,
+                                 const std::function<void(double)>& progress) {
   const std::size_t spans = input.spec.spans.size();
   ElasticityStudy study;
   study.span = span < 0 ? spans / 2 : static_cast<std::size_t>(span);
@@ -98,6 +99,7 @@ ElasticityStudy elasticity_study(const CatenaryCase& input, int span, double for
   statics::ElasticityOptions options;
   options.force_N = force_N;
   options.step_m = step_m;
+  options.progress = progress;
   study.x0_m = input.spec.support_x(study.span);
   study.x1_m = input.spec.support_x(study.span + 1);
   study.result = statics::elasticity_curve(shaped.system, shaped.catenary, shaped.shape.q, study.x0_m, study.x1_m,

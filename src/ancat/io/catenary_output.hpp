@@ -7,6 +7,7 @@
 ///   `ancat elasticity`  elasticity.csv (x_m,uplift_m,elasticity_mm_per_N) and elasticity.json.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,7 +42,8 @@ struct ElasticityStudy {
 
 /// The study of span `span` (< 0: the middle one) with `force_N` every `step_m`. Throws
 /// core::ConfigError naming --span, --force or --step, core::NumericalError if a solve fails.
-ElasticityStudy elasticity_study(const CatenaryCase& input, int span, double force_N, double step_m);
+ElasticityStudy elasticity_study(const CatenaryCase& input, int span, double force_N, double step_m,
+                                 const std::function<void(double)>& progress = {});
 /// elasticity.json content.
 nlohmann::json elasticity_summary(const ConfigDocument& document, const ElasticityStudy& study);
 /// elasticity.csv's text.

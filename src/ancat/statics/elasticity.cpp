@@ -28,6 +28,7 @@ ElasticityResult elasticity_curve(const assembly::System& system, const mesh::Ca
       return result;
     }
     q = solved.q;
+    if (options.progress) options.progress(static_cast<double>(i + 1) / count);
     const double uplift = wire.height(point, q) - wire.height(point, q0);
     result.points.push_back({x, uplift, 1e3 * uplift / options.force_N});
   }

@@ -4,6 +4,7 @@
 /// (EN 50318 / EN 50119 practice), from the shape-found state with lengths frozen; slack droppers
 /// included (each position is a nonlinear static solve, continued from the previous one).
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct ElasticityOptions {
   double force_N = 200.0;  ///< upward point force on the contact wire (N)
   double step_m = 0.5;     ///< spacing of the load positions (m)
   NewtonOptions newton;    ///< static solver settings
+  std::function<void(double)> progress;  ///< called with the fraction of positions done (may be empty)
 };
 
 /// Uplift at one load position.

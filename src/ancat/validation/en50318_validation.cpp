@@ -16,7 +16,8 @@ namespace ancat::validation {
 
 namespace {
 
-SpeedValidation validate_at(double speed, const std::vector<std::string>& overrides) {
+SpeedValidation validate_at(double speed, const std::vector<std::string>& overrides,
+                            const std::function<void(double)>& progress) {
   const io::ConfigDocument document = io::ConfigDocument::parse(en50318_2002_case(), "<built-in en50318-2002>", overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
   const double x0 = input.spec.support_x(kFirstSpan), x1 = input.spec.support_x(kLastSpan + 1);
@@ -27,7 +28,7 @@ SpeedValidation validate_at(double speed, const std::vector<std::string>& overri
     run.distance_m = std::min(input.spec.support_x(kLastSpan + 2), input.spec.length()) - run.pantographs[0].start_x_m;
   simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
   if (!shaped.shape.converged) throw core::NumericalError(shaped.shape.message);
-  const simulation::RunResult result = simulation::run_interaction(shaped, run);
+  const simulation::RunResult result = simulation::run_interaction(shaped, run, progress);
   if (!result.completed) throw core::NumericalError(result.message);
   std::vector<double> window;
   SpeedValidation v;
@@ -55,10 +56,15 @@ SpeedValidation validate_at(double speed, const std::vector<std::string>& overri
 }  // namespace
 
 std::vector<SpeedValidation> validate_en50318_2002(const std::vector<std::string>& overrides,
-                                                   const std::function<void(const SpeedValidation&)>& on_speed) {
+                                                   const std::function<void(const SpeedValidation&)>& on_speed,
+                                                   const std::function<void(double)>& progress) {
   std::vector<SpeedValidation> speeds;
-  for (double speed : {250.0, 300.0}) {
-    speeds.push_back(validate_at(speed, overrides));
+  const std::vector<double> list{250.0, 300.0};
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    std::function<void(double)> part;
+    if (progress)
+      part = [&progress, k, &list](double f) { progress((static_cast<double>(k) + f) / static_cast<double>(list.size())); };
+    speeds.push_back(validate_at(list[k], overrides, part));
     if (on_speed) on_speed(speeds.back());
   }
   return speeds;

@@ -47,8 +47,10 @@ struct SpeedValidation {
 /// Runs the case with `overrides` (`--set` of the built-in file) at 250 and 300 km/h; `on_speed`
 /// (may be empty) is called as each speed is done. Unless run.distance_m is set, each run ends
 /// when the pantograph has left the section by one span. Throws core::NumericalError if a run fails.
+/// `progress` (may be empty) gets the fraction of the whole validation done.
 std::vector<SpeedValidation> validate_en50318_2002(const std::vector<std::string>& overrides,
-                                                   const std::function<void(const SpeedValidation&)>& on_speed = {});
+                                                   const std::function<void(const SpeedValidation&)>& on_speed = {},
+                                                   const std::function<void(double)>& progress = {});
 
 /// validation.json of `speeds`.
 nlohmann::json validation_report(const std::vector<SpeedValidation>& speeds, const std::string& case_name,
