@@ -139,14 +139,17 @@ def shape(config, out=None, quiet=True):
     return {"out": _out(out) or None, "summary": found["summary"], **_tables(found["tables"])}
 
 
-def elasticity(config, span=None, force_N=None, step_m=None, out=None, quiet=True):
+def elasticity(config, span=None, force_N=None, step_m=None, out=None, quiet=True, progress=None):
     """Static elasticity of a span, in memory: {"summary", "curve" (x_m, uplift_m,
-    elasticity_mm_per_N), "out"}; the files only into `out` when given."""
+    elasticity_mm_per_N), "out"}; the files only into `out` when given. `progress(fraction)` after
+    each load position (`progress=True`: progress_bar())."""
     del quiet
     config = _as_config(config)
+    if progress is True:
+        progress = progress_bar("elasticity")
     found = _ancat.elasticity(config.path, config.set_strings(), -1 if span is None else int(span),
                               200.0 if force_N is None else float(force_N), 0.5 if step_m is None else float(step_m),
-                              _out(out))
+                              _out(out), progress)
     return {"out": _out(out) or None, "summary": found["summary"], "curve": _tables(found["tables"])["elasticity"]}
 
 

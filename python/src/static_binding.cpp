@@ -60,13 +60,18 @@ py::dict shape(const std::string& file, const std::vector<std::string>& override
 }
 
 py::dict elasticity(const std::string& file, const std::vector<std::string>& overrides, int span, double force_N,
-                    double step_m, const std::string& out) {
+                    double step_m, const std::string& out, const py::object& progress) {
   const io::ConfigDocument document = io::ConfigDocument::load(file, overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
   std::optional<io::ElasticityStudy> study;
   {
     py::gil_scoped_release release;
-    study.emplace(io::elasticity_study(input, span, force_N, step_m));
+    // progress(fraction) after each load position, with the GIL; Ctrl-C unwinds the sweep.
+    study.emplace(io::elasticity_study(input, span, force_N, step_m, [&progress](double fraction) {
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (!progress.is_none()) progress(fraction);
+    }));
   }
   return result(io::elasticity_summary(document, *study), "elasticity.json",
                 {{"elasticity.csv", io::elasticity_table(*study)}}, out);
@@ -94,8 +99,9 @@ void add_static_bindings(py::module_& m) {
   m.def("shape", &shape, py::arg("file"), py::arg("overrides"), py::arg("out") = std::string(),
         "Shape finding: {\"summary\": shape.json, \"tables\": droppers, geometry CSV texts}.");
   m.def("elasticity", &elasticity, py::arg("file"), py::arg("overrides"), py::arg("span"), py::arg("force_N"),
-        py::arg("step_m"), py::arg("out") = std::string(),
-        "Static elasticity of a span: {\"summary\": elasticity.json, \"tables\": {\"elasticity\": CSV text}}.");
+        py::arg("step_m"), py::arg("out") = std::string(), py::arg("progress") = py::none(),
+        "Static elasticity of a span: {\"summary\": elasticity.json, \"tables\": {\"elasticity\": CSV text}}; "
+        "`progress(fraction)` after each load position.");
   m.def("damping_tables", &damping_tables, py::arg("file"), py::arg("overrides"), py::arg("out") = std::string(),
         "`ancat damping`'s tables as CSV texts: profile, elements, ratio and (measured models) points.");
 }

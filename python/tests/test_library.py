@@ -28,6 +28,13 @@ def test_run_in_memory_reports_progress_and_leaves_no_files(short_line):
     assert isinstance(p["contact_force_20Hz_N"], np.ndarray) and p["stats"]["20Hz"]["max_N"] > 0
 
 
+def test_elasticity_reports_progress(short_line):
+    fractions = []
+    result = ancat.elasticity(short_line, step_m=10.0, progress=fractions.append)
+    assert len(fractions) == len(result["curve"]["x_m"]) >= 5
+    assert fractions == sorted(fractions) and fractions[-1] == 1.0
+
+
 def test_run_gives_the_command_lines_numbers(short_line, tmp_path):
     config = short_line.copy({"run.distance_m": 8.0})
     result = ancat.run(config)
