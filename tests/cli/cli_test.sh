@@ -159,6 +159,19 @@ mc_args=(--samples 2 --seed 3 --speeds 200,250 --set layout.span_count=3 --set m
 check mc-1-thread 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc1" --threads 1 "${mc_args[@]}"
 check mc-2-threads 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc2" --threads 2 "${mc_args[@]}"
 check mc-threads-identical 0 cmp "$work/mc1/campaign.json" "$work/mc2/campaign.json"
+# One campaign per folder (issue #15 item 3): while another process holds the folder's lock, a second
+# ancat mc on it stops with exit 2 and says so, touching nothing; once the holder is gone (here:
+# killed), --resume proceeds.
+mkdir -p "$work/mclock"
+flock -o "$work/mclock/campaign.lock" sleep 30 &
+holder=$!
+for _ in $(seq 50); do flock -n "$work/mclock/campaign.lock" true 2>/dev/null || break; sleep 0.1; done
+check mc-folder-locked 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mclock" "${mc_args[@]}"
+expect_text mc-folder-locked "$work/err" "is in use by another ancat mc: wait for it to finish, or give another --out"
+[ -e "$work/mclock/samples.jsonl" ] && { echo "FAIL mc-folder-locked: samples.jsonl written"; failures=$((failures + 1)); }
+kill -9 "$holder" 2>/dev/null; wait "$holder" 2>/dev/null
+check mc-lock-gone-with-holder 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mclock" --samples 0 \
+  "${mc_args[@]:2}"
 if command -v mpirun >/dev/null; then  # 2 MPI ranks give the same campaign as one process
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 check mc-2-ranks 0 mpirun -n 2 --oversubscribe \
     "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mcm" "${mc_args[@]}"

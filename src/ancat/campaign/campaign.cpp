@@ -4,12 +4,14 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
 
 #include "ancat/campaign/campaign_summary.hpp"
 #include "ancat/campaign/mpi/mpi_session.hpp"
+#include "ancat/core/folder_lock.hpp"
 #include "ancat/campaign/sample_store.hpp"
 #include "ancat/campaign/task_pool.hpp"
 #include "ancat/core/error.hpp"
@@ -152,6 +154,21 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   };
 
   std::filesystem::create_directories(options.out);
+  // One campaign per folder: rank 0 holds an advisory lock for the campaign's life (a killed
+  // campaign's lock goes with it, so --resume is never blocked); every rank learns the outcome.
+  std::optional<core::FolderLock> folder_lock;
+  if (rank == 0) folder_lock.emplace(options.out, "campaign.lock");
+  const bool locked = session ? session->all(rank != 0 || folder_lock->held()) : folder_lock->held();
+  if (!locked) {
+    const std::string who = rank == 0 && folder_lock->in_use() && !folder_lock->holder().empty()
+                                ? " (process " + folder_lock->holder() + ")"
+                                : "";
+    if (rank == 0 && !folder_lock->in_use())
+      throw core::ConfigError("--out", 0, "out", "cannot lock " + folder_lock->holder());
+    throw core::ConfigError("--out", 0, "out",
+                            options.out.string() + " is in use by another ancat mc" + who +
+                                ": wait for it to finish, or give another --out");
+  }
   const std::filesystem::path samples_path = options.out / "samples.jsonl";
   std::set<std::string> done;
   const bool existing = std::filesystem::exists(samples_path);

@@ -46,4 +46,14 @@ void Session::barrier() const {
 #endif
 }
 
+bool Session::all(bool mine) const {
+#ifdef ANCAT_HAVE_MPI
+  int in = mine ? 1 : 0, out = 0;
+  MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  return out == 1;
+#else
+  return mine;
+#endif
+}
+
 }  // namespace ancat::campaign::mpi

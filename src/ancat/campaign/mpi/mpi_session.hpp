@@ -29,6 +29,8 @@ class Session {
   int size() const { return size_; }
   /// Waits for every rank.
   void barrier() const;
+  /// True on every rank when `mine` is true on every rank (a collective: every rank calls it).
+  bool all(bool mine) const;
 
  private:
   int rank_ = 0;
