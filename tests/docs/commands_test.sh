@@ -71,7 +71,12 @@ def _short_load(path, overrides=None, *a, **k):
     return _load(path, overrides, *a, **k)
 def _short_campaign(config, samples, seed=1, speeds=None, **k):
     return _campaign(config, min(int(samples), 2), seed, (speeds or [])[:2] or None, **k)
-ancat.load_config, ancat.campaign = _short_load, _short_campaign
+_copy = ancat.Config.copy
+def _short_copy(self, overrides=None):
+    copied = _copy(self, overrides)
+    copied.overrides["run.distance_m"] = 3
+    return copied
+ancat.load_config, ancat.campaign, ancat.Config.copy = _short_load, _short_campaign, _short_copy
 EOF
 
 # blocks FILE LANG: the fenced blocks of language LANG, continuation lines joined, one command a line.
