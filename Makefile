@@ -3,6 +3,8 @@
 #   make run    build Release and run the main job: the Gardermoen line, two pantographs at 220 km/h (40 m)
 #   make test   build and run every test (Release), then the unit and verification tests under ASan+UBSan
 #   make install [PREFIX=~/.local]  build Release and install the ancat command into PREFIX/bin
+#   make fuzz [FUZZ_SECONDS=60] [HARNESS=name]  fuzz every reader (libFuzzer, clang) for FUZZ_SECONDS
+#               each; failing inputs go to tests/fuzz/regressions/, which make test replays
 #   make bench  build Release and run the micro benchmarks (one core)
 #   make bench-runs [MODE=quick] [OLD=path/to/old/ancat]  whole-run benchmarks of `ancat run` (wall time,
 #               real-time factor); with OLD, each case runs with both binaries, side by side
@@ -12,7 +14,7 @@ ANCAT := build/release/apps/ancat/ancat
 SKIP_ASAN ?= 0
 PREFIX ?= $(HOME)/.local
 
-.PHONY: run test bench bench-runs deps release asan test-release test-asan clean install
+.PHONY: run test bench bench-runs deps release asan test-release test-asan clean install fuzz
 
 deps:
 	@scripts/install-deps
@@ -47,6 +49,9 @@ endif
 
 bench: release
 	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 taskset -c 0 build/release/bench/ancat_bench --benchmark_counters_tabular=true
+
+fuzz:
+	@FUZZ_SECONDS=$(or $(FUZZ_SECONDS),60) HARNESS="$(HARNESS)" scripts/fuzz
 
 bench-runs: release
 	bench/run_cases.sh "$(MODE)" $(OLD)

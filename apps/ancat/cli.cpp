@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "ancat/core/error.hpp"
+#include "ancat/core/interrupt.hpp"
 #include "ancat/core/version.hpp"
 #include "command.hpp"
 
@@ -54,6 +55,9 @@ int run_cli(const std::vector<std::string>& args, bool rethrow) {
   } catch (const core::IoError& e) {
     std::cerr << "ancat: " << e.what() << "\n";
     return 2;
+  } catch (const core::Interrupted& e) {
+    std::cerr << "ancat: " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const core::NumericalError& e) {
     std::cerr << "ancat: numerical failure: " << e.what() << "\n";
     return 1;

@@ -1,10 +1,13 @@
 #include "command.hpp"
 
+#include <cmath>
 #include <sstream>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
 #include "ancat/core/error.hpp"
+#include "ancat/simulation/memory_estimate.hpp"
 
 namespace ancat::app {
 
@@ -42,6 +45,35 @@ double parse_speed_kmh(const std::string& text, const std::string& option) {
   if (!(kmh > 0.0 && kmh < 600.0))
     throw core::ConfigError(option, 0, "speed", "must be in (0, 600) km/h (got '" + text + "')");
   return kmh;
+}
+
+void add_memory_option(CLI::App& command, std::string& text) {
+  command
+      .add_option("--max-memory", text,
+                  "stop before starting when the model's estimated memory is above SIZE (16G, 500M; default 80 % "
+                  "of the machine's memory)")
+      ->type_name("SIZE");
+}
+
+double parse_memory_limit(const std::string& text) {
+  if (text.empty()) return simulation::default_memory_limit_bytes();
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  std::string unit = used > 0 ? text.substr(used) : "";
+  unit.erase(0, unit.find_first_not_of(' '));
+  static const std::vector<std::pair<std::string, double>> units{
+      {"", 1.0},     {"B", 1.0},   {"K", 1e3},  {"KB", 1e3},  {"M", 1e6},  {"MB", 1e6},
+      {"G", 1e9},    {"GB", 1e9},  {"T", 1e12}, {"TB", 1e12}, {"KiB", 1024.0}, {"MiB", 1048576.0},
+      {"GiB", 1073741824.0}, {"TiB", 1099511627776.0}};
+  for (const auto& [name, factor] : units)
+    if (used > 0 && unit == name && value > 0.0 && std::isfinite(value)) return value * factor;
+  throw core::ConfigError("--max-memory", 0, "max_memory",
+                          "'" + text + "' is not a size: a number > 0 with K, M, G or T (16G, 500M)");
 }
 
 std::vector<double> parse_speed_list(const std::string& text, double fallback) {

@@ -33,6 +33,13 @@ double parse_speed_kmh(const std::string& text, const std::string& option);
 /// alone when the list is empty. Throws core::ConfigError naming `--speeds`.
 std::vector<double> parse_speed_list(const std::string& text, double fallback);
 
+/// `--max-memory SIZE` on `command` (issue #15 item 4), stored as given in `text`.
+void add_memory_option(CLI::App& command, std::string& text);
+/// The limit of `--max-memory` in bytes: "16G", "500M", "2T", "1.5GB" (K, M, G, T: powers of 1000;
+/// KiB, MiB, GiB, TiB: of 1024) or a number of bytes; empty: 80 % of the machine's memory.
+/// Throws core::ConfigError naming --max-memory.
+double parse_memory_limit(const std::string& text);
+
 /// A registered subcommand: its parsed CLI object and the function that runs it (returns the exit
 /// code; throws core::ConfigError / IoError / NumericalError).
 struct Command {

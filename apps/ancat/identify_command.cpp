@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "ancat/core/atomic_file.hpp"
 #include "ancat/core/version.hpp"
 #include "ancat/identification/identification_study.hpp"
 #include "ancat/io/identify_config.hpp"
@@ -21,7 +22,7 @@ int run_identify_command(const CommonOptions& options) {
   const io::ConfigDocument document = io::ConfigDocument::load(options.file, options.overrides);
   const identification::IdentifySpec spec = io::read_identify_spec(document);
   const std::filesystem::path out = results_folder(options, "identify");
-  std::filesystem::create_directories(out);
+  core::create_folder(out);
   std::vector<std::string> columns;
   for (const identification::IdentifyChannel& c : spec.channels) columns.push_back(c.column);
   fmt::print("ancat {} identify: {} point(s), {} passage(s), method {}\n", version_string, spec.channels.size(),

@@ -12,8 +12,10 @@
 #include "ancat/campaign/campaign.hpp"
 #include "ancat/campaign/campaign_identity.hpp"
 #include "ancat/core/error.hpp"
+#include "ancat/core/interrupt.hpp"
 #include "ancat/core/version.hpp"
 #include "ancat/io/catenary_config.hpp"
+#include "ancat/simulation/memory_estimate.hpp"
 #include "command.hpp"
 
 namespace ancat::app {
@@ -27,6 +29,7 @@ struct McOptions {
   int threads = 1;
   std::string speeds;
   bool resume = false;
+  std::string max_memory;  // --max-memory, as given
 };
 
 void print_progress(const campaign::CampaignStarted& s, const std::string& name, const McOptions& options,
@@ -65,10 +68,18 @@ int run_mc_command(const McOptions& options) {
                               options.samples, options.seed, document.source_name(), {}};
   spec.speeds_kmh = parse_speed_list(options.speeds, spec.run.run.speed_kmh);
   spec.identity = campaign::campaign_identity(document, options.common.file, spec.run, input.spec, options.seed);
+  std::vector<simulation::RunSpec> batch;  // a batch per thread: one run per speed
+  for (double speed : spec.speeds_kmh) {
+    batch.push_back(spec.run.run);
+    batch.back().speed_kmh = speed;
+  }
+  simulation::check_memory(simulation::estimate_memory(input.spec, batch, options.threads),
+                           parse_memory_limit(options.max_memory), "--max-memory");
   const campaign::CampaignOptions where{results_folder(options.common, "mc"), options.threads, options.resume};
   const campaign::CampaignSink sink{
       [&](const campaign::CampaignStarted& s) { print_progress(s, input.spec.name, options, spec.speeds_kmh.size()); },
       print_run};
+  const core::InterruptScope interrupts;  // SIGINT/SIGTERM: finished runs stay on disk, --resume goes on
   const nlohmann::json summary = campaign::run_campaign(spec, where, sink);
   if (summary.is_null()) return 0;  // MPI ranks other than 0
   print_deviations(summary, spec.speeds_kmh);
@@ -92,6 +103,7 @@ Command add_mc_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--speeds", options->speeds, "comma-separated speeds (km/h); default run.speed_kmh");
   command->add_flag("--resume", options->resume, "continue DIR/samples.jsonl, skipping finished runs");
+  add_memory_option(*command, options->max_memory);
   return {command, [options] { return run_mc_command(*options); }};
 }
 

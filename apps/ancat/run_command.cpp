@@ -9,7 +9,9 @@
 #include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 
+#include "ancat/core/atomic_file.hpp"
 #include "ancat/core/error.hpp"
+#include "ancat/core/interrupt.hpp"
 #include "ancat/core/version.hpp"
 #include "ancat/io/catenary_config.hpp"
 #include "ancat/io/json_output.hpp"
@@ -18,6 +20,7 @@
 #include "ancat/io/series_output.hpp"
 #include "ancat/io/vtk_output.hpp"
 #include "ancat/simulation/batched_runs.hpp"
+#include "ancat/simulation/memory_estimate.hpp"
 #include "command.hpp"
 #include "progress.hpp"
 
@@ -29,6 +32,7 @@ struct RunCommandOptions {
   CommonOptions common;
   std::string speed;   // as given: 300, 300km/h, 83.3m/s
   std::string speeds;  // several, comma-separated: one batch
+  std::string max_memory;  // --max-memory, as given
 };
 
 /// The shape-found catenary, its line on the console (flushed: a log shows it at once).
@@ -45,7 +49,7 @@ simulation::ShapedCatenary shape_for_runs(const io::CatenaryCase& input) {
 void write_run(const std::filesystem::path& out, const io::ConfigDocument& document, const io::CatenaryCase& input,
                const io::RunCase& run_case, const simulation::ShapedCatenary& shaped,
                const simulation::RunResult& result, std::size_t vtk_snapshots, bool batched) {
-  std::filesystem::create_directories(out);
+  core::create_folder(out);
   const nlohmann::json summary = io::run_summary(document, input, run_case, shaped, result);
   fmt::print("{}", io::statistics_text(summary, run_case.analysis));
   const io::AnalysisSpec& analysis = run_case.analysis;
@@ -79,6 +83,8 @@ int run_speeds(const RunCommandOptions& options, const io::ConfigDocument& docum
     cases.back().run.damping = cases.front().run.damping;  // one model: one iteration matrix
     runs.push_back(cases.back().run);
   }
+  simulation::check_memory(simulation::estimate_memory(input.spec, runs), parse_memory_limit(options.max_memory),
+                           "--max-memory");
   const std::filesystem::path out = results_folder(options.common, "run");
   const simulation::RunSpec& first = runs.front();
   fmt::print("ancat {} run: {}, {} speeds ({} km/h) as one batch, {} pantograph(s), {:.1f} m, dt {:g} s, {}\n",
@@ -115,11 +121,18 @@ int run_speeds(const RunCommandOptions& options, const io::ConfigDocument& docum
   }
   fmt::print("batch of {} runs: wall {:.1f} s for {:.3f} s simulated in all (real-time factor {:.3f})\n",
              results.size(), wall, simulated, simulated / wall);
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (results[i].interrupted)
+      throw core::Interrupted(core::interrupt_signal(),
+                              fmt::format("{}; what was simulated is in {}/<speed>kmh/ (summary.json \"status\": "
+                                          "\"interrupted\")",
+                                          results[i].message, out.string()));
   if (!failure.empty()) throw core::NumericalError(failure);
   return 0;
 }
 
 int run_run_command(const RunCommandOptions& options) {
+  const core::InterruptScope interrupts;  // SIGINT/SIGTERM stop the run at the next step, results written
   const io::ConfigDocument document = io::ConfigDocument::load(options.common.file, options.common.overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
   if (!options.speeds.empty()) {
@@ -130,6 +143,8 @@ int run_run_command(const RunCommandOptions& options) {
   const double speed_kmh = options.speed.empty() ? 0.0 : parse_speed_kmh(options.speed, "--speed");
   const io::RunCase run_case = io::read_run_case(document, input.spec, speed_kmh);
   const simulation::RunSpec& run = run_case.run;
+  simulation::check_memory(simulation::estimate_memory(input.spec, {run}), parse_memory_limit(options.max_memory),
+                           "--max-memory");
   const std::filesystem::path out = results_folder(options.common, "run");
   fmt::print("ancat {} run: {}, {:.0f} km/h, {} pantograph(s), {:.1f} m, dt {:g} s, {}\n", version_string,
              input.spec.name, run.speed_kmh, run.pantographs.size(), run.distance_m, run.time_step_s,
@@ -146,6 +161,10 @@ int run_run_command(const RunCommandOptions& options) {
       simulation::run_interaction(shaped, run, [&progress](double f) { progress.update(f); }, observe);
   progress.finish();
   write_run(out, document, input, run_case, shaped, result, vtk.count(), false);
+  if (result.interrupted)
+    throw core::Interrupted(core::interrupt_signal(),
+                            fmt::format("{}; what was simulated is in {}/ (summary.json \"status\": \"interrupted\")",
+                                        result.message, out.string()));
   if (!result.completed) throw core::NumericalError(result.message);
   return 0;
 }
@@ -167,6 +186,7 @@ Command add_run_command(CLI::App& app) {
                    "several speeds, comma-separated (160,190,220): run as one batch sharing the iteration "
                    "matrix (linearised), results in OUT/<speed>kmh/")
       ->type_name("LIST");
+  add_memory_option(*command, options->max_memory);
   return {command, [options] { return run_run_command(*options); }};
 }
 

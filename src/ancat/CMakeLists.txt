@@ -1,6 +1,6 @@
 # Modules in dependency order (docs/adr/0002-module-order.md).
 find_package(OpenSSL 3 REQUIRED)  # SHA-256 of inputs (provenance, campaign identity)
-ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp core/sha256.cpp core/folder_lock.cpp DEPENDS Eigen3::Eigen OpenSSL::Crypto)
+ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp core/sha256.cpp core/folder_lock.cpp core/interrupt.cpp DEPENDS Eigen3::Eigen OpenSSL::Crypto)
 ancat_module(linalg
   SOURCES linalg/sparse_matrix.cpp linalg/linear_solver.cpp linalg/banded_solvers.cpp linalg/sparse_solvers.cpp
     linalg/skyline_cholesky.cpp linalg/skyline_lu.cpp linalg/windowed_vector.cpp linalg/envelope_block.cpp
@@ -28,7 +28,7 @@ ancat_module(identification
   SOURCES identification/subspace.cpp identification/stabilisation.cpp identification/rayleigh_fit.cpp
     identification/preprocess.cpp identification/identification_study.cpp
   DEPENDS ancat::postprocess ancat::damping Boost::headers fmt::fmt)
-ancat_module(model SOURCES model/wire_spec.cpp model/catenary_spec.cpp DEPENDS)
+ancat_module(model SOURCES model/wire_spec.cpp model/catenary_spec.cpp DEPENDS fmt::fmt)
 ancat_module(elements SOURCES elements/ancf_beam.cpp elements/axial_bar.cpp DEPENDS ancat::core)
 ancat_module(mesh SOURCES mesh/dof_map.cpp mesh/wire_mesh.cpp mesh/catenary_mesh.cpp
   DEPENDS ancat::core ancat::elements ancat::model)
@@ -48,7 +48,7 @@ ancat_module(simulation
     simulation/woodbury_coupling.cpp simulation/interaction_problem.cpp simulation/run_recorder.cpp
     simulation/event_stepper.cpp
     simulation/interaction_solve.cpp simulation/interaction_run.cpp simulation/shared_iteration_matrix.cpp
-    simulation/batched_runs.cpp
+    simulation/batched_runs.cpp simulation/memory_estimate.cpp
   DEPENDS ancat::assembly ancat::contact ancat::core ancat::damping ancat::dynamics ancat::linalg ancat::mesh
     ancat::model ancat::pantograph ancat::statics fmt::fmt)
 # MPI is optional (scripts/install-deps installs Open MPI); without it `ancat mc` runs on threads only.
@@ -77,6 +77,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 ancat_module(validation
   SOURCES validation/en50318_validation.cpp ${PROJECT_BINARY_DIR}/generated/ancat/validation/en50318_case.cpp
   DEPENDS ancat::core ancat::io ancat::postprocess ancat::simulation fmt::fmt nlohmann_json::nlohmann_json)
+
+if(ANCAT_FUZZ)  # the fuzz build has the harnesses only (tests/fuzz)
+  return()
+endif()
 
 ancat_test(ancat_core_test SOURCES core/sha256_test.cpp core/folder_lock_test.cpp DEPENDS ancat::core LABEL unit)
 ancat_test(ancat_linalg_test SOURCES linalg/linear_solver_test.cpp DEPENDS ancat::linalg LABEL unit)

@@ -236,6 +236,16 @@ check mc-resume-left-alone 0 cmp "$work/mc3/samples.jsonl" "$work/mc3-before.jso
 check mc-resume-more-samples 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc3" --resume \
   "${mc_args[@]:2}" --samples 3
 expect_text mc-resume-more-samples "$work/out" "2 run(s) to do (8 already in samples.jsonl)"
+# A damaged line inside the store (not the last, which an interruption may cut) is reported with
+# its line number, never silently dropped; so is a run stored twice (issue #15 item 2).
+mkdir -p "$work/mc7" "$work/mc8"
+{ head -n 3 "$work/mc1/samples.jsonl"; printf '{"speed_kmh":200.0,"kind":"stoch\n'; tail -n +4 "$work/mc1/samples.jsonl"; } \
+  >"$work/mc7/samples.jsonl"
+check mc-resume-damaged-line 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc7" --resume "${mc_args[@]}"
+expect_text mc-resume-damaged-line "$work/err" "samples.jsonl:4: samples.jsonl: damaged run line (not valid JSON)"
+{ cat "$work/mc1/samples.jsonl"; sed -n 3p "$work/mc1/samples.jsonl"; } >"$work/mc8/samples.jsonl"
+check mc-resume-repeated-run 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc8" --resume "${mc_args[@]}"
+expect_text mc-resume-repeated-run "$work/err" "samples.jsonl:10: samples.jsonl: the constant run 0 at 200 km/h is already on line 3"
 tail -n +2 "$work/mc1/samples.jsonl" >"$work/mc5.jsonl" && mkdir -p "$work/mc5" && mv "$work/mc5.jsonl" "$work/mc5/samples.jsonl"
 check mc-resume-no-record 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc5" --resume "${mc_args[@]}"
 expect_text mc-resume-no-record "$work/err" "has no campaign record on its first line"
@@ -370,6 +380,67 @@ rows = list(csv.DictReader(open(sys.argv[1])))
 a, b = float(rows[0]['alpha_per_s']), float(rows[0]['beta_s'])
 assert len({r['window_start_s'] for r in rows}) == 1  # one joint window
 assert abs(a / 0.2 - 1) < 0.10 and abs(b / 3e-4 - 1) < 0.10, (a, b)" "$work/cl/ida/rayleigh.csv"
+
+# Resources (issue #15 item 4): a model over --max-memory stops before it is built, with the
+# figures; a bad size, an --out that cannot be created and a full disk are exit 2 naming the path,
+# and a full disk leaves no half-written file.
+check run-max-memory 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/mem" --max-memory 10M
+expect_text run-max-memory "$work/err" "--max-memory: max_memory: the model needs about"
+[ -e "$work/mem" ] && { echo "FAIL run-max-memory: results folder created"; failures=$((failures + 1)); }
+check mc-max-memory 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mem" --threads 64 \
+  --max-memory 1G "${mc_args[@]:2}"
+expect_text mc-max-memory "$work/err" "use fewer --threads"
+check run-max-memory-bad 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --max-memory lots
+expect_text run-max-memory-bad "$work/err" "'lots' is not a size"
+touch "$work/a-file"
+check run-out-unwritable 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/a-file/sub" "${mc_args[@]:6}"
+expect_text run-out-unwritable "$work/err" "cannot create folder $work/a-file/sub"
+mkdir -p "$work/full"
+if mount -t tmpfs -o size=64k tmpfs "$work/full" 2>/dev/null; then
+  check run-disk-full 2 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/full/run" "${mc_args[@]:6}" \
+    --set run.distance_m=60
+  expect_text run-disk-full "$work/err" "$work/full/run/series.h5"
+  leftovers=$(find "$work/full" -name '*.tmp.*' | wc -l)
+  [ "$leftovers" -eq 0 ] || { echo "FAIL run-disk-full: $leftovers half-written file(s) left"; failures=$((failures + 1)); }
+  umount "$work/full"
+else
+  echo "skip run-disk-full: cannot mount a small tmpfs here (not root?)"
+fi
+
+# Interrupts (issue #15 item 2). SIGTERM stops ancat run at the next step: what was simulated is
+# written (summary.json "status": "interrupted", series.h5) and it exits 143.
+wait_for_text() {  # wait_for_text FILE TEXT: up to 60 s
+  for _ in $(seq 600); do grep -qF -- "$2" "$1" 2>/dev/null && return 0; sleep 0.1; done
+  return 1
+}
+"$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/int" "${mc_args[@]:6:2}" --set run.distance_m=110 \
+  >"$work/int.out" 2>"$work/int.err" &
+runner=$!
+wait_for_text "$work/int.out" "shape finding:" && sleep 1
+kill -TERM "$runner"; wait "$runner"; code=$?
+[ "$code" -eq 143 ] || { echo "FAIL run-sigterm: exit $code, expected 143"; cat "$work/int.out" "$work/int.err"; failures=$((failures + 1)); }
+expect_text run-sigterm "$work/int.err" "interrupted by SIGTERM at t = "
+check run-sigterm-written 0 /usr/bin/python3 -c "
+import json, sys, h5py
+s = json.load(open(sys.argv[1] + '/summary.json'))
+assert s['status'] == 'interrupted' and not s['completed'] and 0 < s['time_reached_s'] < 110 / (300 / 3.6), s['status']
+with h5py.File(sys.argv[1] + '/series.h5') as f:
+    assert abs(f['time_s'][-1] - s['time_reached_s']) < 1e-12
+print('interrupted at t = %.3f s, written' % s['time_reached_s'])" "$work/int"
+# SIGTERM during ancat mc: the finished runs are on disk, the ones in flight abandoned, exit 143;
+# --resume completes the campaign to the campaign.json of an uninterrupted one.
+int_args=(--samples 2 --seed 3 --speeds 200,250 "${mc_args[@]:6:2}" --set run.distance_m=40
+          --set run.formulation=linearised --set "damping.measurements=$source_dir/examples/damping-measurements-example.csv")
+check mc-uninterrupted 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mcu" "${int_args[@]}"
+"$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mci" "${int_args[@]}" >"$work/mci.out" 2>"$work/mci.err" &
+runner=$!
+wait_for_text "$work/mci.out" "[2/"
+kill -TERM "$runner"; wait "$runner"; code=$?
+[ "$code" -eq 143 ] || { echo "FAIL mc-sigterm: exit $code, expected 143"; cat "$work/mci.out" "$work/mci.err"; failures=$((failures + 1)); }
+expect_text mc-sigterm "$work/mci.err" "interrupted by SIGTERM: "
+[ -e "$work/mci/campaign.json" ] && { echo "FAIL mc-sigterm: campaign.json written"; failures=$((failures + 1)); }
+check mc-sigterm-resume 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mci" --resume "${int_args[@]}"
+check mc-sigterm-resume-identical 0 cmp "$work/mcu/campaign.json" "$work/mci/campaign.json"
 
 if [ "$failures" -ne 0 ]; then echo "$failures CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

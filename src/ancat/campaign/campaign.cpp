@@ -1,6 +1,7 @@
 #include "ancat/campaign/campaign.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -14,7 +15,9 @@
 #include "ancat/core/folder_lock.hpp"
 #include "ancat/campaign/sample_store.hpp"
 #include "ancat/campaign/task_pool.hpp"
+#include "ancat/core/atomic_file.hpp"
 #include "ancat/core/error.hpp"
+#include "ancat/core/interrupt.hpp"
 #include "ancat/io/json_output.hpp"
 #include "ancat/io/run_statistics.hpp"
 #include "ancat/simulation/batched_runs.hpp"
@@ -127,11 +130,13 @@ void run_group(const CampaignSpec& spec, const TaskGroup& group, const simulatio
     }
     simulation::BatchOptions options;
     options.finished = [&](std::size_t i, const simulation::RunResult& result) {
-      write(group.tasks[i], run_line(spec, group.tasks[i], runs[i], &result, ""));
       written[i] = 1;
+      if (result.interrupted) return;  // abandoned: not on disk, so --resume redoes it
+      write(group.tasks[i], run_line(spec, group.tasks[i], runs[i], &result, ""));
     };
     simulation::run_batched(shaped, runs, options);
   } catch (const std::exception& error) {
+    if (core::interrupt_requested()) return;  // the runs in flight are abandoned, redone by --resume
     for (std::size_t i = 0; i < group.tasks.size(); ++i)
       if (!written[i]) write(group.tasks[i], run_line(spec, group.tasks[i], spec.run.run, nullptr, error.what()));
   }
@@ -153,7 +158,7 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
     if (session) session->barrier();
   };
 
-  std::filesystem::create_directories(options.out);
+  core::create_folder(options.out);
   // One campaign per folder: rank 0 holds an advisory lock for the campaign's life (a killed
   // campaign's lock goes with it, so --resume is never blocked); every rank learns the outcome.
   std::optional<core::FolderLock> folder_lock;
@@ -179,11 +184,26 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
           "--out", 0, "out", samples_path.string() + " exists: pass --resume to continue it, or another --out");
     const nlohmann::json recorded = check_campaign_record(samples_path, spec.identity);
     // Keep the complete lines; a line cut by the interruption is dropped (its run is redone).
-    const std::vector<nlohmann::json> kept = read_runs(samples_path);
-    for (const nlohmann::json& s : kept)
-      done.insert(key_of(s["speed_kmh"].get<double>(), s["kind"], s["index"].get<int>()));
+    const std::vector<StoredRun> kept = read_runs(samples_path);
+    std::set<std::string> planned;
+    for (const Task& task : all_tasks(spec)) planned.insert(key_of(task.speed_kmh, task.kind, task.index));
+    std::map<std::string, int> line_of;
+    for (const StoredRun& stored : kept) {
+      const nlohmann::json& s = stored.run;
+      const std::string key = key_of(s["speed_kmh"].get<double>(), s["kind"], s["index"].get<int>());
+      const std::string what = fmt::format("the {} run {} at {:g} km/h", s["kind"].get<std::string>(),
+                                           s["index"].get<int>(), s["speed_kmh"].get<double>());
+      if (!planned.count(key))
+        throw core::ConfigError(samples_path.string(), stored.line, "samples.jsonl",
+                                what + " is not a run of this campaign: the store is damaged");
+      if (const auto [at, inserted] = line_of.try_emplace(key, stored.line); !inserted)
+        throw core::ConfigError(samples_path.string(), stored.line, "samples.jsonl",
+                                fmt::format("{} is already on line {}: the store is damaged (delete one)", what,
+                                            at->second));
+      done.insert(key);
+    }
     barrier();  // every rank has read the file before rank 0 rewrites it
-    if (rank == 0) write_store(samples_path, recorded, kept);
+    if (rank == 0) write_store(samples_path, recorded, run_lines(kept));
   } else if (rank == 0) {
     write_store(samples_path, spec.identity, {});
   }
@@ -221,14 +241,25 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
       sink.finished({rank, ranks, finished, mine, task.speed_kmh, task.kind, task.index,
                      line["status"].get<std::string>(), line["wall_time_s"].get<double>(), left});
   };
-  run_tasks(mine_groups.size(), options.threads,
-            [&](std::size_t i) { run_group(spec, mine_groups[i], shaped, references, write); });
+  run_tasks(mine_groups.size(), options.threads, [&](std::size_t i) {
+    if (!core::interrupt_requested()) run_group(spec, mine_groups[i], shaped, references, write);
+  });
 
   if (!write_failure.empty()) throw core::IoError(write_failure);
+  // A signal on any rank stops the campaign on all (mpirun passes SIGINT/SIGTERM to every rank).
+  const int signal = core::interrupt_signal();
+  const bool all_ran = session ? session->all(signal == 0) : signal == 0;
+  if (!all_ran)
+    throw core::Interrupted(signal != 0 ? signal : SIGTERM,
+                            fmt::format("interrupted by {}: {} run(s) of this process finished and are in {} (the "
+                                        "runs in flight were abandoned); ancat mc --resume with the same settings "
+                                        "completes the campaign",
+                                        core::signal_name(signal != 0 ? signal : SIGTERM), finished,
+                                        samples_path.string()));
   barrier();  // all runs of all ranks are in samples.jsonl
   if (rank != 0) return nullptr;
   const nlohmann::json summary = summarise_campaign(
-      read_runs(samples_path), {spec.input, spec.samples, spec.seed, spec.speeds_kmh}, spec.run.damping,
+      run_lines(read_runs(samples_path)), {spec.input, spec.samples, spec.seed, spec.speeds_kmh}, spec.run.damping,
       spec.identity);
   io::write_json(options.out / "campaign.json", summary);
   return summary;

@@ -12,6 +12,20 @@ namespace ancat::campaign {
 
 namespace {
 
+/// `token` escaped for a JSON pointer (RFC 6901: ~ as ~0, / as ~1).
+std::string pointer_token(const std::string& token) {
+  std::string out;
+  for (char c : token) {
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
+  }
+  return out;
+}
+
 nlohmann::json to_json(const Summary& m) {
   return {{"count", m.count},   {"mean", m.mean},
           {"variance", m.variance}, {"std", m.std},
@@ -45,7 +59,8 @@ nlohmann::json speed_entry(const std::vector<nlohmann::json>& runs, double speed
       for (const auto& [cutoff, stats] : pantographs[p]["stats"].items()) {
         if (cutoff == "en50367") continue;
         for (const auto& [name, value] : stats.items())
-          if (value.is_number()) values[fmt::format("{}/{}/{}", p, cutoff, name)].push_back(value.get<double>());
+          if (value.is_number())
+            values[fmt::format("{}/{}/{}", p, pointer_token(cutoff), pointer_token(name))].push_back(value.get<double>());
       }
   }
   nlohmann::json summaries = nlohmann::json::object();

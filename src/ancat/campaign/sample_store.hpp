@@ -13,9 +13,22 @@
 
 namespace ancat::campaign {
 
-/// The run lines of `path` that parse (a line cut by an interruption is skipped: its run is
-/// redone); the campaign record on the first line is not among them.
-std::vector<nlohmann::json> read_runs(const std::filesystem::path& path);
+/// A run line of samples.jsonl and where it is.
+struct StoredRun {
+  int line = 0;         ///< 1-based line number in the file
+  nlohmann::json run;   ///< the line (fields as the campaign writes them, checked)
+};
+
+/// The run lines of `path` (the campaign record on the first line is not among them), each
+/// checked for the fields and types the campaign writes (speed_kmh, kind, index, status, and the
+/// pantographs' statistics or the failure's message). A last line that does not parse is an append
+/// cut by an interruption: it is dropped and its run redone. Any other line that does not parse or
+/// lacks a field throws core::ConfigError "path:line: samples.jsonl: …": a damaged store is never
+/// silently shortened (issue #15 item 2).
+std::vector<StoredRun> read_runs(const std::filesystem::path& path);
+
+/// The runs without their line numbers.
+std::vector<nlohmann::json> run_lines(const std::vector<StoredRun>& runs);
 
 /// The campaign record on the first line of `path` (the identity it was begun with), checked
 /// against `identity`: throws core::ConfigError when the file has none (begun by an older ancat)

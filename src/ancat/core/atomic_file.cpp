@@ -9,12 +9,18 @@
 
 namespace ancat::core {
 
+void create_folder(const std::filesystem::path& folder) {
+  if (folder.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec || !std::filesystem::is_directory(folder, ec))
+    throw IoError("cannot create folder " + folder.string() + ": " +
+                  (ec ? ec.message() : std::string("a file of that name is in the way")));
+}
+
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
   std::error_code ec;
-  if (path.has_parent_path()) {
-    std::filesystem::create_directories(path.parent_path(), ec);
-    if (ec) throw IoError("cannot create folder " + path.parent_path().string() + ": " + ec.message());
-  }
+  if (path.has_parent_path()) create_folder(path.parent_path());
   std::filesystem::path temporary = path;
   temporary += ".tmp." + std::to_string(::getpid());
   {
@@ -22,7 +28,11 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     if (!out) throw IoError("cannot open " + temporary.string() + " for writing");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
-    if (!out) throw IoError("cannot write " + temporary.string());
+    out.close();  // a full disk shows here at the latest
+    if (!out) {
+      std::filesystem::remove(temporary, ec);  // no half-written file is left
+      throw IoError("cannot write " + path.string() + " (disk full?)");
+    }
   }
   std::filesystem::rename(temporary, path, ec);
   if (ec) {

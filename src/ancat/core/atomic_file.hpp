@@ -11,4 +11,8 @@ namespace ancat::core {
 /// and renamed over `path`. Creates missing parent folders. Throws IoError on failure.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
+/// Creates `folder` and its parents (nothing when it exists). Throws IoError "cannot create folder
+/// PATH: reason" (a file in the way, no permission, a full disk), never std::filesystem's error.
+void create_folder(const std::filesystem::path& folder);
+
 }  // namespace ancat::core

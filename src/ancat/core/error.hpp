@@ -39,14 +39,16 @@ class ConfigError : public std::runtime_error {
 /// Failure to read or write a file (not a configuration error).
 class IoError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// `message` on one line (control characters escaped).
+  explicit IoError(const std::string& message);
 };
 
 /// A numerical failure that the caller chose to treat as fatal (CLI exit code 1); the message says
 /// where (time, position or load step) and why.
 class NumericalError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// `message` on one line (control characters escaped).
+  explicit NumericalError(const std::string& message);
 };
 
 }  // namespace ancat::core

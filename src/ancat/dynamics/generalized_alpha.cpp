@@ -33,7 +33,10 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
   const double c_C = (1.0 - af) * gamma / (beta * h);
   const double c_K = 1.0 - af;
   if (factorized_h_ != h) {
-    if (!problem.factorize(state.t + h, state.q, c_K, c_C, c_M)) return report;
+    if (!problem.factorize(state.t + h, state.q, c_K, c_C, c_M)) {
+      report.factorized = false;
+      return report;
+    }
     factorized_h_ = h;
     report.refactorized = true;
   }
@@ -97,7 +100,8 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     }
     if (!finite) change = std::numeric_limits<double>::quiet_NaN();
     report.iterations = iteration;
-    if (!std::isfinite(change)) return report;
+    report.finite = std::isfinite(change);
+    if (!report.finite) return report;
     if (change <= options_.tolerance || problem.correction_exact(next.t, next.q)) {
       report.converged = true;
       break;

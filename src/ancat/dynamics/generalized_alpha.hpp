@@ -43,6 +43,8 @@ struct StepReport {
   bool converged = false;     ///< Newton converged
   int iterations = 0;         ///< Newton iterations
   bool refactorized = false;  ///< the iteration matrix was factorised for this step
+  bool finite = true;         ///< false when a Newton correction was NaN or infinite
+  bool factorized = true;     ///< false when the iteration matrix could not be factorised
 };
 
 /// One-step integrator of the family.

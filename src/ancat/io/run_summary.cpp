@@ -132,6 +132,8 @@ nlohmann::json run_summary(const ConfigDocument& document, const CatenaryCase& i
       {"input", document.source_name()},
       {"overrides", document.overrides()},
       {"completed", result.completed},
+      {"status", result.completed ? "completed" : result.interrupted ? "interrupted" : "failed"},
+      {"time_reached_s", simulated},
       {"message", result.message},
       {"settings", run_settings(run_case, input.spec)},
       {"dof", shaped.system.dof_count()},

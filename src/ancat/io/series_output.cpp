@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include <hdf5.h>
-#include <unistd.h>
 
 #include "ancat/core/atomic_file.hpp"
 #include "ancat/core/error.hpp"
@@ -97,28 +96,40 @@ std::vector<SeriesArray> run_series(const simulation::RunResult& result, double 
 void write_series_hdf5(const std::filesystem::path& path, const simulation::RunResult& result,
                        double uniform_step_s, const std::vector<double>& cutoffs_hz, int filter_order) {
   const std::vector<SeriesArray> arrays = run_series(result, uniform_step_s, cutoffs_hz, filter_order);
-  std::error_code ec;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-  std::filesystem::path temporary = path;
-  temporary += ".tmp." + std::to_string(::getpid());
+  // The file is built in memory (HDF5's core driver, no backing store) and written with
+  // write_file_atomically: a full disk or an unwritable folder is one IoError naming the path, and
+  // no half-written file is left — HDF5 writing to disk itself would leave its own state broken
+  // after a failed write (issue #15 item 4).
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us
+  std::vector<char> image;
   {
-    Handle file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-    if (file.get() < 0) throw core::IoError("cannot create " + temporary.string());
-    std::map<std::string, std::unique_ptr<Handle>> groups;  // created in file order
-    for (const SeriesArray& array : arrays) {
-      hid_t parent = file.get();
-      if (!array.group.empty()) {
-        auto& group = groups[array.group];
-        if (!group)
-          group = std::make_unique<Handle>(
-              H5Gcreate2(file.get(), array.group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-        parent = group->get();
+    Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    if (access.get() < 0 || H5Pset_fapl_core(access.get(), 1 << 20, 0) < 0)
+      throw core::IoError("cannot set up the HDF5 image of " + path.string());
+    Handle file(H5Fcreate(path.filename().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose);
+    if (file.get() < 0) throw core::IoError("cannot create the HDF5 image of " + path.string());
+    {
+      std::map<std::string, std::unique_ptr<Handle>> groups;  // created in file order
+      for (const SeriesArray& array : arrays) {
+        hid_t parent = file.get();
+        if (!array.group.empty()) {
+          auto& group = groups[array.group];
+          if (!group)
+            group = std::make_unique<Handle>(
+                H5Gcreate2(file.get(), array.group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+          parent = group->get();
+        }
+        write_array(parent, array, path);
       }
-      write_array(parent, array, path);
     }
+    if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) throw core::IoError("cannot finish the HDF5 image of " + path.string());
+    const ssize_t size = H5Fget_file_image(file.get(), nullptr, 0);
+    if (size <= 0) throw core::IoError("cannot read back the HDF5 image of " + path.string());
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(file.get(), image.data(), image.size()) != size)
+      throw core::IoError("cannot read back the HDF5 image of " + path.string());
   }
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) throw core::IoError("cannot rename into " + path.string());
+  core::write_file_atomically(path, std::string_view(image.data(), image.size()));
 }
 
 void write_series_csv(const std::filesystem::path& path, const simulation::RunResult& result) {

@@ -11,7 +11,7 @@ namespace ancat::io {
 VtkSeries::VtkSeries(std::filesystem::path folder, const assembly::System& system,
                      const mesh::CatenaryMesh& catenary, Eigen::VectorXd q_static, double scale)
     : folder_(std::move(folder) / "vtk"), system_(system), q_static_(std::move(q_static)), scale_(scale) {
-  std::filesystem::create_directories(folder_);
+  core::create_folder(folder_);
   const mesh::Mesh& m = system.mesh();
   std::vector<int> beam_wire(m.beams.size(), 2);  // stitch unless listed below
   for (Index b : catenary.contact_beams) beam_wire[static_cast<std::size_t>(b)] = 0;

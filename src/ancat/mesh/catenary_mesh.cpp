@@ -87,6 +87,26 @@ void add_wire(Mesh& mesh, const std::vector<Vec3>& points, int wire, const model
 
 }  // namespace
 
+MeshSize estimate_mesh_size(const model::CatenarySpec& spec) {
+  // Each wire: one piece per target length plus one per breakpoint (supports, droppers, stitch
+  // points) that cuts a piece short, and one node more than pieces.
+  double droppers = 0.0, stitch_nodes = 0.0;
+  for (const model::SpanSpec& span : spec.spans) droppers += static_cast<double>(span.dropper_positions_m.size());
+  for (const model::SupportSpec& support : spec.supports)
+    if (support.stitch_length_m > 0.0)
+      stitch_nodes += support.stitch_length_m / spec.mesh.element_length_m +
+                      static_cast<double>(support.stitch_dropper_offsets_m.size()) + 2.0;
+  const double supports = static_cast<double>(spec.supports.size());
+  const double length = spec.length();
+  const double contact = length / spec.mesh.contact_element_length_m + supports + droppers + 2.0 * supports + 1.0;
+  const double messenger = length / spec.mesh.element_length_m + supports + droppers + 2.0 * supports + 1.0;
+  MeshSize size;
+  size.nodes = std::ceil(contact + messenger + stitch_nodes);
+  size.elements = size.nodes + droppers + supports;
+  size.dofs = 6.0 * size.nodes;
+  return size;
+}
+
 std::vector<double> subdivide(const std::vector<double>& keys, double target) {
   std::vector<double> out;
   for (std::size_t k = 0; k + 1 < keys.size(); ++k) {

@@ -67,6 +67,17 @@ struct CatenaryMesh {
 /// Builds the mesh; the spec must have passed model::validate().
 CatenaryMesh discretize_catenary(const model::CatenarySpec& spec);
 
+/// Size of the mesh that discretize_catenary() builds, bounded from above from the spec alone
+/// (no allocation, so a mistyped element length costs nothing; issue #15 item 4).
+struct MeshSize {
+  double nodes = 0.0;     ///< nodes (all ANCF)
+  double elements = 0.0;  ///< beams, dropper cables and steady arms
+  double dofs = 0.0;      ///< 6 per node (before fixed DOFs are removed)
+};
+
+/// The upper bound of `spec`'s mesh size (the spec must have passed model::validate()).
+MeshSize estimate_mesh_size(const model::CatenarySpec& spec);
+
 /// Uniform subdivision of the sorted breakpoints `keys` into pieces no longer than `target` (m).
 std::vector<double> subdivide(const std::vector<double>& keys, double target);
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 namespace ancat::model {
 
 double CatenarySpec::support_x(std::size_t i) const {
@@ -120,6 +122,19 @@ std::vector<SpecProblem> validate(const CatenarySpec& spec) {
             "given without a stitch wire");
     }
   }
+  // A sanity bound on the mesh (issue #15 item 4): a tension section of 1.5 km at 0.1 m has
+  // 15 000 contact-wire elements; a limit far above any real line stops a mistyped element length
+  // before the mesh is built (the memory estimate of simulation/ then sizes what is left).
+  const double length = spec.length();
+  const auto mesh_bound = [&](double element, const std::string& key, const char* wire_name) {
+    const double elements = length / element;
+    check(elements <= max_wire_elements, key,
+          fmt::format("gives about {:.3g} {} elements over the section's {:g} m, more than {:g}: check the "
+                      "unit (m)",
+                      elements, wire_name, length, max_wire_elements));
+  };
+  mesh_bound(spec.mesh.contact_element_length_m, "mesh.contact_element_length_m", "contact-wire");
+  mesh_bound(spec.mesh.element_length_m, "mesh.element_length_m", "messenger-wire");
   return problems;
 }
 

@@ -89,6 +89,10 @@ struct CatenarySpec {
   double presag_at_dropper(std::size_t span, std::size_t dropper) const;
 };
 
+/// Most elements a wire of a tension section may have (issue #15 item 4): about 670 times the
+/// 15 000 of a 1.5 km section at 0.1 m; more is a mistyped element length, stopped by validate().
+inline constexpr double max_wire_elements = 1.0e7;
+
 /// Checks ranges and consistency (keys as in the TOML file, see io/catenary_config.hpp).
 std::vector<SpecProblem> validate(const CatenarySpec& spec);
 

@@ -20,6 +20,8 @@ bool EventStepper::attempt(const dynamics::State& state, double step, dynamics::
   const dynamics::StepReport report = integrator_.step(problem_, state, step, out);
   result.newton_iterations += report.iterations;
   result.factorizations += report.refactorized ? 1 : 0;
+  last_finite_ = report.finite;
+  last_factorized_ = report.factorized;
   return report.converged;
 }
 
@@ -30,9 +32,16 @@ bool EventStepper::changed_in(const dynamics::State& s, std::size_t p) const {
 
 bool EventStepper::advance(const dynamics::State& state, double h, dynamics::State& next, RunResult& result) {
   if (!attempt(state, h, next, result)) {
+    const bool finite = last_finite_ && next.q.allFinite();  // a NaN never converges: say so, not blame Newton
     result.message = fmt::format(
-        "time integration failed at t = {:.6f} s (x = {:.3f} m): Newton did not converge in {} iterations", state.t,
-        contact_.empty() ? 0.0 : problem_.contact_x(0, state.t), max_iterations_);
+        "time integration failed at t = {:.6f} s (x = {:.3f} m): {}; the run stopped at the last good state, t = "
+        "{:.6f} s",
+        state.t, contact_.empty() ? 0.0 : problem_.contact_x(0, state.t),
+        !last_factorized_ ? std::string("the iteration matrix could not be factorised (not positive definite, "
+                                        "singular or non-finite: check the stiffness, mass and damping data)")
+        : finite          ? fmt::format("Newton did not converge in {} iterations", max_iterations_)
+                          : std::string("the solution became non-finite (NaN or Inf)"),
+        state.t);
     return false;
   }
   // Contact events: land on the earliest change of contact state (Illinois on the step length).

@@ -36,6 +36,8 @@ class EventStepper {
   // |δ| < tolerance does not count as a new change in the next step.
   std::vector<char> contact_;
   dynamics::State trial_;
+  bool last_finite_ = true;      // whether the last attempt's Newton corrections were finite
+  bool last_factorized_ = true;  // whether the last attempt could factorise its iteration matrix
 };
 
 }  // namespace ancat::simulation

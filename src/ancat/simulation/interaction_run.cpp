@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <utility>
+
+#include <fmt/format.h>
 
 #include "ancat/contact/contact_wire.hpp"
 #include "ancat/core/error.hpp"
+#include "ancat/core/interrupt.hpp"
 #include "ancat/damping/rayleigh.hpp"
 #include "ancat/simulation/event_stepper.hpp"
 #include "ancat/simulation/interaction_problem.hpp"
@@ -27,6 +31,61 @@ VectorX preload(const assembly::System& system, const contact::ContactWire& wire
   const statics::StaticResult solved = statics::solve_static(system, q_shape, {}, load);
   if (!solved.converged) failure = "static lift of the pantographs failed: " + solved.message;
   return solved.q;
+}
+
+/// The guard against a blown-up solution (issue #15 item 5): a state is refused when a DOF is NaN
+/// or infinite, or moves from the initial state by more than `limit` (m; slopes alike). The
+/// pantographs' DOFs are checked at every step, the catenary's every `full_every` steps and at the
+/// end: a NaN reaches every DOF of the coupled solve in the step it appears (the solve of the
+/// envelope factor carries it through every row), so the pantographs show it at once, and a runaway
+/// grows over many steps.
+class RunawayGuard {
+ public:
+  RunawayGuard(const VectorX& q0, Index catenary_dofs, double limit) : q0_(q0), catenary_(catenary_dofs), limit_(limit) {}
+
+  /// Why `q` after step `step` is refused (empty: accepted); `final` forces the full check.
+  std::string check(const VectorX& q, long step, bool final) const {
+    const Index n = q.size();
+    if (std::string why = check_range(q, catenary_, n); !why.empty()) return why + " of the pantographs";
+    if (final || step % full_every == 0)
+      if (std::string why = check_range(q, 0, catenary_); !why.empty()) return why + " of the catenary";
+    return "";
+  }
+
+  /// The limit (m).
+  double limit() const { return limit_; }
+
+ private:
+  static constexpr long full_every = 16;
+
+  std::string check_range(const VectorX& q, Index begin, Index end) const {
+    double largest = 0.0;
+    Index where = begin;
+    for (Index i = begin; i < end; ++i) {
+      const double d = std::abs(q[i] - q0_[i]);
+      if (!(d <= largest)) {  // also true for a NaN
+        if (!std::isfinite(d)) return fmt::format("a non-finite value (NaN or Inf) in DOF {}", i);
+        largest = d;
+        where = i;
+      }
+    }
+    if (largest > limit_)
+      return fmt::format("a displacement of {:.3g} m (over the limit {:.3g} m: 10 x the system height) in DOF {}",
+                         largest, limit_, where);
+    return "";
+  }
+
+  const VectorX& q0_;
+  Index catenary_;
+  double limit_;
+};
+
+/// The runaway limit: 10 × the largest system height (m).
+double runaway_limit(const ShapedCatenary& shaped) {
+  double height = 0.0;
+  for (const mesh::SupportInMesh& s : shaped.catenary.supports)
+    height = std::max(height, s.messenger_height_m - s.contact_height_m);
+  return 10.0 * std::max(height, 0.1);
 }
 
 }  // namespace
@@ -81,10 +140,25 @@ RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
   result.static_contact_force_N = result.force_N.empty() ? 0.0 : result.force_N[0].front();
 
   EventStepper stepper(problem, integrator, spec.step.max_iterations, spec.contact_tolerance_m, state);
+  const RunawayGuard guard(q0, system.dof_count(), runaway_limit(shaped));
   dynamics::State next;
   double reported = 0.0;
   while (state.t < end_time - 1e-12) {
+    if (const int signal = core::interrupt_signal(); signal != 0) {
+      result.interrupted = true;
+      result.message = fmt::format("interrupted by {} at t = {:.6f} s (x = {:.3f} m)", core::signal_name(signal),
+                                   state.t, list.empty() ? 0.0 : problem.contact_x(0, state.t));
+      break;
+    }
     if (!stepper.advance(state, std::min(spec.time_step_s, end_time - state.t), next, result)) break;
+    const bool last = next.t >= end_time - 1e-12;
+    if (const std::string why = guard.check(next.q, result.steps + 1, last); !why.empty()) {
+      result.message = fmt::format(
+          "the solution blew up at t = {:.6f} s (x = {:.3f} m): {}; the run stopped at the last good state, t = "
+          "{:.6f} s (reduce run.time_step_s, or check the pantograph and damping data)",
+          next.t, list.empty() ? 0.0 : problem.contact_x(0, next.t), why, state.t);
+      break;
+    }
     std::swap(state, next);  // next is overwritten by the next step
     ++result.steps;
     recorder.record(state);

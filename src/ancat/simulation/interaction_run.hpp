@@ -57,6 +57,7 @@ struct ContactEvent {
 /// Time series and events of a run (every accepted step).
 struct RunResult {
   bool completed = false;                     ///< reached the distance
+  bool interrupted = false;                   ///< stopped by SIGINT/SIGTERM (core/interrupt.hpp) at t_s.back()
   std::string message;                        ///< failure: where (time, position) and why
   std::vector<double> t_s;                    ///< time of each step (s)
   std::vector<std::vector<double>> x_m;       ///< [pantograph][step] contact position (m)
