@@ -19,9 +19,16 @@ std::string short_hash(const nlohmann::json& value) {
   return value.is_string() ? value.get<std::string>().substr(0, 12) + "…" : "none";
 }
 
+/// `object[key]`, or null when `object` is no object or lacks it: the recorded identity comes from
+/// a file and may be anything (found by fuzzing, issue #15); the current one is always well formed.
+nlohmann::json field(const nlohmann::json& object, const std::string& key) {
+  return object.is_object() && object.contains(key) ? object[key] : nlohmann::json();
+}
+
 /// First key of two flat objects whose values differ, described with `label`.
-std::optional<std::string> first_differing_key(const nlohmann::json& recorded, const nlohmann::json& now,
+std::optional<std::string> first_differing_key(const nlohmann::json& recorded_value, const nlohmann::json& now,
                                                const std::string& label) {
+  const nlohmann::json recorded = recorded_value.is_object() ? recorded_value : nlohmann::json::object();
   std::set<std::string> keys;
   for (const auto& [key, value] : recorded.items()) keys.insert(key);
   for (const auto& [key, value] : now.items()) keys.insert(key);
@@ -90,29 +97,25 @@ nlohmann::json campaign_identity(const io::ConfigDocument& document, const std::
 }
 
 std::optional<std::string> campaign_difference(const nlohmann::json& recorded, const nlohmann::json& now) {
-  if (!recorded.is_object() || recorded.value("format", 0) != kIdentityFormat)
-    return "the campaign's record is of another format (" + shown(recorded.value("format", nlohmann::json())) +
-           ")";
-  if (recorded.value("seed", nlohmann::json()) != now["seed"])
-    return "the seed is " + shown(now["seed"]) + " here but " + shown(recorded.value("seed", nlohmann::json())) +
+  if (!recorded.is_object() || field(recorded, "format") != kIdentityFormat)
+    return "the campaign's record is of another format (" + shown(field(recorded, "format")) + ")";
+  if (field(recorded, "seed") != field(now, "seed"))
+    return "the seed is " + shown(field(now, "seed")) + " here but " + shown(field(recorded, "seed")) +
            " in the campaign";
-  if (auto d = first_differing_key(recorded.value("values", nlohmann::json::object()), now["values"], ""))
+  if (auto d = first_differing_key(field(recorded, "values"), field(now, "values"), "")) return d;
+  if (auto d = first_differing_key(field(recorded, "settings"), field(now, "settings"), "the resolved setting "))
     return d;
-  if (auto d = first_differing_key(recorded.value("settings", nlohmann::json::object()), now["settings"],
-                                   "the resolved setting "))
-    return d;
-  const nlohmann::json recorded_measurements = recorded.value("damping_measurements", nlohmann::json());
-  const nlohmann::json& now_measurements = now["damping_measurements"];
-  const auto hash_of = [](const nlohmann::json& m) { return m.is_object() ? m["sha256"] : nlohmann::json(); };
-  if (hash_of(recorded_measurements) != hash_of(now_measurements))
-    return "the damping measurements differ (SHA-256 " + short_hash(hash_of(now_measurements)) + " here, " +
-           short_hash(hash_of(recorded_measurements)) + " in the campaign)";
-  if (recorded.value("input_sha256", nlohmann::json()) != now["input_sha256"])
-    return "the input file differs from the campaign's (SHA-256 " + short_hash(now["input_sha256"]) +
-           " here, " + short_hash(recorded.value("input_sha256", nlohmann::json())) + " in the campaign)";
-  if (recorded.value("overrides", nlohmann::json()) != now["overrides"])
-    return "the --set overrides are " + now["overrides"].dump() + " here but " +
-           recorded.value("overrides", nlohmann::json()).dump() + " in the campaign";
+  const nlohmann::json recorded_hash = field(field(recorded, "damping_measurements"), "sha256");
+  const nlohmann::json now_hash = field(field(now, "damping_measurements"), "sha256");
+  if (recorded_hash != now_hash)
+    return "the damping measurements differ (SHA-256 " + short_hash(now_hash) + " here, " +
+           short_hash(recorded_hash) + " in the campaign)";
+  if (field(recorded, "input_sha256") != field(now, "input_sha256"))
+    return "the input file differs from the campaign's (SHA-256 " + short_hash(field(now, "input_sha256")) +
+           " here, " + short_hash(field(recorded, "input_sha256")) + " in the campaign)";
+  if (field(recorded, "overrides") != field(now, "overrides"))
+    return "the --set overrides are " + field(now, "overrides").dump() + " here but " +
+           field(recorded, "overrides").dump() + " in the campaign";
   return std::nullopt;
 }
 

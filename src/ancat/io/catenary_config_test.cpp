@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "ancat/core/error.hpp"
+#include "ancat/mesh/catenary_mesh.hpp"
 
 namespace ancat::io {
 namespace {
@@ -115,6 +116,33 @@ TEST(CatenaryConfig, TemplateParsesWithItsDefaults) {
   EXPECT_EQ(c.spec.spans.size(), 10u);
   EXPECT_EQ(c.spec.spans[3].dropper_positions_m.size(), 9u);
   EXPECT_DOUBLE_EQ(c.spec.contact.tension_N, 20000.0);
+}
+
+// The mesh size that sizes the memory check (issue #15 item 4) is an upper bound of the mesh
+// discretize_catenary builds, and a close one: within 10 % on the examples and a line with stitches.
+TEST(MeshSizeEstimate, BoundsTheMeshFromAboveWithinTenPercent) {
+  std::vector<model::CatenarySpec> specs{read_catenary_case(ConfigDocument::parse(kMinimal, "minimal.toml")).spec};
+  for (const char* example : {"/examples/en50318-2002.toml", "/examples/gardermoen-s25.toml"})
+    specs.push_back(read_catenary_case(ConfigDocument::load(std::string(ANCAT_SOURCE_DIR) + example)).spec);
+  for (const model::CatenarySpec& spec : specs) {
+    const mesh::MeshSize bound = mesh::estimate_mesh_size(spec);
+    const double nodes = static_cast<double>(mesh::discretize_catenary(spec).mesh.nodes.size());
+    EXPECT_GE(bound.nodes, nodes) << spec.name;
+    EXPECT_LE(bound.nodes, 1.10 * nodes) << spec.name;
+    EXPECT_EQ(bound.dofs, 6.0 * bound.nodes);
+  }
+}
+
+TEST(MeshSizeEstimate, AMistypedElementLengthIsAConfigurationError) {
+  // 1e-6 m instead of 0.1 m: 1.6e8 elements on 160 m, stopped by validate before any mesh exists.
+  try {
+    read_catenary_case(ConfigDocument::parse(kMinimal, "minimal.toml", {"mesh.contact_element_length_m=1e-6"}));
+    FAIL() << "accepted";
+  } catch (const core::ConfigError& error) {
+    EXPECT_EQ(error.key(), "mesh.contact_element_length_m");
+    EXPECT_NE(std::string(error.what()).find("contact-wire elements over the section"), std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace

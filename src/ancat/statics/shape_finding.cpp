@@ -211,18 +211,28 @@ ShapeResult find_shape(assembly::System& system, const ShapeProblem& problem, co
     const double norm = f.norm();
     double length = 1.0;
     VectorX q_trial, p_trial;
+    bool any_valid = false;
     for (int cut = 0; cut < 8; ++cut, length *= 0.5) {
       q_trial = result.q + length * step.head(n);
       p_trial = p + length * step.tail(m);
       bool valid = true;
       for (Index k = 0; k < m; ++k)
         if (problem.unknowns[static_cast<std::size_t>(k)].kind != DesignUnknown::Kind::spring_reference &&
-            p_trial(k) <= 0.0)
+            !(p_trial(k) > 0.0))
           valid = false;
       if (!valid) continue;
+      any_valid = true;
       apply(p_trial);
       augmented.residual(q_trial, f_trial, nullptr, nullptr, nullptr);
       if (std::isfinite(f_trial.norm()) && f_trial.norm() < norm) break;
+    }
+    if (!any_valid) {  // found by fuzzing (issue #15): an unstrained length of zero or less was applied
+      apply(p);
+      result.message = "shape finding failed at iteration " + std::to_string(iteration) +
+                       ": every step shortens a wire element or dropper to an unstrained length of zero or less "
+                       "(a design the wires cannot take: check the heights, system height, dropper positions and "
+                       "pre-sag)";
+      break;
     }
     result.q = q_trial;
     p = p_trial;
