@@ -42,7 +42,7 @@ for c in $(seq "$count"); do
     signal=KILL
     [ $((RANDOM % 5)) -eq 0 ] && signal=TERM
     sleep "$delay"
-    victim=$(pgrep -P "$child" -f "ancat mc" | head -1)
+    victim=$(pgrep -P "$child" | head -1)  # /usr/bin/time's child: ancat itself (taskset execs it)
     if [ -n "$victim" ] && kill -0 "$victim" 2>/dev/null; then
       kill -s "$signal" "$victim" 2>/dev/null && { [ "$signal" = KILL ] && kills=$((kills + 1)) || terms=$((terms + 1)); }
     else
