@@ -1,6 +1,8 @@
 #include "ancat/campaign/campaign_summary.hpp"
 
 #include <map>
+#include <string>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -12,19 +14,6 @@ namespace ancat::campaign {
 
 namespace {
 
-/// `token` escaped for a JSON pointer (RFC 6901: ~ as ~0, / as ~1).
-std::string pointer_token(const std::string& token) {
-  std::string out;
-  for (char c : token) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
-}
 
 nlohmann::json to_json(const Summary& m) {
   return {{"count", m.count},   {"mean", m.mean},
@@ -37,7 +26,9 @@ nlohmann::json to_json(const Summary& m) {
 
 nlohmann::json speed_entry(const std::vector<nlohmann::json>& runs, double speed) {
   nlohmann::json entry{{"constant", nullptr}, {"mean_spatial", nullptr}};
-  std::map<std::string, std::vector<double>> values;  // "p/cutoff/stat" → samples
+  // (pantograph, cutoff, statistic) → samples; names as stored, whatever they are (a JSON pointer
+  // built from them broke on names like "0" or "": found by fuzzing, issue #15).
+  std::map<std::tuple<std::string, std::string, std::string>, std::vector<double>> values;
   int ok = 0, failed = 0;
   nlohmann::json failures = nlohmann::json::array();
   for (const nlohmann::json& s : runs) {
@@ -59,13 +50,12 @@ nlohmann::json speed_entry(const std::vector<nlohmann::json>& runs, double speed
       for (const auto& [cutoff, stats] : pantographs[p]["stats"].items()) {
         if (cutoff == "en50367") continue;
         for (const auto& [name, value] : stats.items())
-          if (value.is_number())
-            values[fmt::format("{}/{}/{}", p, pointer_token(cutoff), pointer_token(name))].push_back(value.get<double>());
+          if (value.is_number()) values[{std::to_string(p), cutoff, name}].push_back(value.get<double>());
       }
   }
   nlohmann::json summaries = nlohmann::json::object();
   for (const auto& [path, list] : values)
-    summaries[nlohmann::json::json_pointer("/" + path)] = to_json(summarize(list));
+    summaries[std::get<0>(path)][std::get<1>(path)][std::get<2>(path)] = to_json(summarize(list));
   entry["stochastic"] = {
       {"samples_ok", ok}, {"samples_failed", failed}, {"failures", failures}, {"pantographs", summaries}};
   return entry;
