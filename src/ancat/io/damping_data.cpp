@@ -5,6 +5,8 @@
 #include <map>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "ancat/core/error.hpp"
 #include "ancat/io/csv_fields.hpp"
 
@@ -23,11 +25,19 @@ damping::Wire wire_named(const std::string& text, const std::string& source, int
   throw core::ConfigError(source, line, "wire", "must be contact, messenger or stitch, got '" + text + "'");
 }
 
-double non_negative(const std::string& text, const std::string& source, int line, const std::string& column) {
+/// A Rayleigh coefficient (or its σ) in [0, upper]: far beyond any catenary's (α ~ 0.01 1/s,
+/// β ~ 1e-4 s), the bound catches a unit mistake, and keeps σ² finite (a β of 1e205 s gave an
+/// infinite σ: found by fuzzing, issue #15).
+double coefficient(const std::string& text, const std::string& source, int line, const std::string& column,
+                   double upper, const char* unit) {
   const double value = csv_number(text, source, line, column);
-  if (value < 0.0) throw core::ConfigError(source, line, column, "must be >= 0");
+  if (!(value >= 0.0 && value <= upper))
+    throw core::ConfigError(source, line, column, fmt::format("must be in [0, {:g}] {}", upper, unit));
   return value;
 }
+
+constexpr double max_alpha_per_s = 1e3;  // ζ = α/(2ω) = 80 at 1 Hz
+constexpr double max_beta_s = 1.0;       // ζ = βω/2 = 3 at 1 Hz
 
 }  // namespace
 
@@ -96,14 +106,15 @@ damping::DampingMeasurements parse_damping_measurements(const std::string& text,
     damping::MeasurementPoint& point = result.points[found->second];
     if (moments) {
       point.alpha_stated =
-          damping::MeanDeviation{non_negative(fields[3], source, number_of_line, columns[3]),
-                                 non_negative(fields[4], source, number_of_line, columns[4])};
-      point.beta_stated = damping::MeanDeviation{non_negative(fields[5], source, number_of_line, columns[5]),
-                                                 non_negative(fields[6], source, number_of_line, columns[6])};
+          damping::MeanDeviation{coefficient(fields[3], source, number_of_line, columns[3], max_alpha_per_s, "1/s"),
+                                 coefficient(fields[4], source, number_of_line, columns[4], max_alpha_per_s, "1/s")};
+      point.beta_stated =
+          damping::MeanDeviation{coefficient(fields[5], source, number_of_line, columns[5], max_beta_s, "s"),
+                                 coefficient(fields[6], source, number_of_line, columns[6], max_beta_s, "s")};
     } else {
       csv_number(fields[3], source, number_of_line, "passage");
-      point.alpha.push_back(non_negative(fields[4], source, number_of_line, "alpha_per_s"));
-      point.beta.push_back(non_negative(fields[5], source, number_of_line, "beta_s"));
+      point.alpha.push_back(coefficient(fields[4], source, number_of_line, "alpha_per_s", max_alpha_per_s, "1/s"));
+      point.beta.push_back(coefficient(fields[5], source, number_of_line, "beta_s", max_beta_s, "s"));
     }
   }
   if (columns.empty() || result.points.empty())

@@ -7,7 +7,7 @@
 ///     with the mean and standard deviation of α and β (e.g. from a published table);
 /// either optionally followed by a `weight` column (spline weight w_i > 0, default 1; the same on
 /// every passage of a point). wire is contact, messenger or stitch, η ∈ [0, 1] from the support,
-/// α ≥ 0 (1/s), β ≥ 0 (s). Lines starting with '#' and blank lines are skipped.
+/// 0 ≤ α ≤ 1000 (1/s), 0 ≤ β ≤ 1 (s) (far beyond any catenary's: a bound on unit mistakes). Lines starting with '#' and blank lines are skipped.
 
 #include <filesystem>
 

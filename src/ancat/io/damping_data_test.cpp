@@ -44,14 +44,17 @@ TEST(DampingData, BadRowsNameFileLineAndColumn) {
   EXPECT_EQ(error_of(kHeader + "contact,SA,1.5,1,0.01,1e-4\n"), "m.csv:2: eta: must be in [0, 1]");
   EXPECT_EQ(error_of(kHeader + "contact,SA,0.0,1,abc,1e-4\n"),
             "m.csv:2: alpha_per_s: expected a number, got 'abc'");
-  EXPECT_EQ(error_of(kHeader + "contact,SA,0.0,1,0.01,-1e-4\n"), "m.csv:2: beta_s: must be >= 0");
+  EXPECT_EQ(error_of(kHeader + "contact,SA,0.0,1,0.01,-1e-4\n"), "m.csv:2: beta_s: must be in [0, 1] s");
+  // A β of 1e205 s (a fuzz finding, issue #15) gave an infinite σ; beyond 1 s is a unit mistake.
+  EXPECT_EQ(error_of(kHeader + "contact,SA,0.0,1,0.01,9.8e205\n"), "m.csv:2: beta_s: must be in [0, 1] s");
+  EXPECT_EQ(error_of(kHeader + "contact,SA,0.0,1,2e3,1e-4\n"), "m.csv:2: alpha_per_s: must be in [0, 1000] 1/s");
   EXPECT_EQ(error_of(kHeader + "contact,SA,0.0,1,0.01\n"), "m.csv:2: row: expected 6 fields, got 5");
   EXPECT_EQ(error_of(kHeader + "contact,D1,0.1,1,0.01,1e-4\ncontact,D1,0.2,2,0.01,1e-4\n"),
             "m.csv:3: eta: point D1 was at eta = 0.100000 before");
   EXPECT_EQ(error_of(kHeader), "m.csv:1: rows: no measurement rows");
   const std::string moments = "wire,point,eta,alpha_mean_per_s,alpha_std_per_s,beta_mean_s,beta_std_s\n";
   EXPECT_EQ(error_of(moments + "contact,SA,0.0,0.02,-0.01,1e-4,1e-5\n"),
-            "m.csv:2: alpha_std_per_s: must be >= 0");
+            "m.csv:2: alpha_std_per_s: must be in [0, 1000] 1/s");
   EXPECT_EQ(error_of(moments + "contact,SA,0.0,0.02,0.01,1e-4,1e-5\ncontact,SA,0.0,0.02,0.01,1e-4,1e-5\n"),
             "m.csv:3: point: point SA of the contact wire is given twice");
   EXPECT_EQ(error_of(moments + "contact,SA,0.0,0.02,0.01,1e-4\n"), "m.csv:2: row: expected 7 fields, got 6");
