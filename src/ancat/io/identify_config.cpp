@@ -112,7 +112,8 @@ std::vector<double> read_hdf5_dataset(hid_t file, const std::string& name, const
 
 identification::UpliftRecord read_hdf5_record(const std::filesystem::path& path, const std::string& time_column,
                               const std::vector<std::string>& columns) {
-  if (!std::filesystem::exists(path)) throw core::IoError("cannot read record '" + path.string() + "'");
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) throw core::IoError("cannot read record '" + path.string() + "'");
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw core::IoError("cannot open HDF5 record '" + path.string() + "'");
@@ -218,8 +219,9 @@ identification::IdentifySpec read_identify_spec(const ConfigDocument& document) 
     const std::string file = entry.string("file", "");
     if (file.empty()) entry.fail("file", "required (a CSV or HDF5 record)");
     passage.file = std::filesystem::path(file).is_relative() ? base / file : std::filesystem::path(file);
-    if (!std::filesystem::exists(passage.file))
-      entry.fail("file", "'" + passage.file.string() + "' not found");
+    std::error_code error;  // a name too long for the file system: not found (a fuzz finding, issue #15)
+    if (!std::filesystem::is_regular_file(passage.file, error))
+      entry.fail("file", "'" + passage.file.string() + "' not found (or not a regular file)");
     passage.name = entry.string("name", std::to_string(k + 1));
     passage.window_s = window_of(entry);
     spec.passages.push_back(passage);
