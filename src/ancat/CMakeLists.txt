@@ -1,6 +1,6 @@
 # Modules in dependency order (docs/adr/0002-module-order.md).
 find_package(OpenSSL 3 REQUIRED)  # SHA-256 of inputs (provenance, campaign identity)
-ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp core/sha256.cpp core/folder_lock.cpp core/interrupt.cpp DEPENDS Eigen3::Eigen OpenSSL::Crypto)
+ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp core/sha256.cpp core/folder_lock.cpp core/interrupt.cpp core/task_pool.cpp DEPENDS Eigen3::Eigen OpenSSL::Crypto)
 ancat_module(linalg
   SOURCES linalg/sparse_matrix.cpp linalg/linear_solver.cpp linalg/banded_solvers.cpp linalg/sparse_solvers.cpp
     linalg/skyline_cholesky.cpp linalg/skyline_lu.cpp linalg/windowed_vector.cpp linalg/envelope_block.cpp
@@ -66,7 +66,7 @@ ancat_module(io SOURCES io/toml_config.cpp io/wire_config.cpp io/wire_output.cpp
     HDF5::HDF5)
 find_package(Threads REQUIRED)
 ancat_module(campaign
-  SOURCES campaign/sample_statistics.cpp campaign/task_pool.cpp campaign/campaign_identity.cpp
+  SOURCES campaign/sample_statistics.cpp campaign/campaign_identity.cpp
     campaign/sample_store.cpp campaign/campaign_summary.cpp campaign/campaign.cpp
   DEPENDS ancat::campaign_mpi ancat::core ancat::damping ancat::io ancat::model ancat::simulation ancat::statics
     Threads::Threads)

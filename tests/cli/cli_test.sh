@@ -284,6 +284,7 @@ expect_text validate-en50318 "$work/out" "SOME QUANTITIES OUT OF RANGE"
 # The known deviations say so, with their cause and the page that documents them (issue #17 item 6).
 expect_text validate-en50318 "$work/out" "known deviations of this reconstructed case (docs/validation.md"
 expect_text validate-en50318 "$work/out" "250 km/h, standard deviation (N): about 0.5 N (2 %) under 26-31 N"
+expect_text validate-en50318 "$work/out" "ancat validate --spread\` shows how far each figure moves"
 # With overrides nothing is excused: a 3 m run fails for its own reasons, not the documented ones.
 check validate-overrides-not-excused 1 "$ANCAT" validate --set run.distance_m=3 --out "$work/val-short"
 expect_text validate-overrides-not-excused "$work/out" "with the --set overrides: not a documented deviation"
@@ -302,6 +303,35 @@ explained = sorted((speed, row['quantity']) for speed, entry in v['speeds'].item
                    if row.get('known_deviation'))
 assert explained == failing, explained
 print('validation: only the known deviations', failing)" "$work/val-full/validation.json"
+
+# The start-point spread (issue #16): coarse settings; the nominal figures and verdict are those of
+# the same validation without --spread, the spread's first value is the nominal one, nothing else
+# depends on the thread count.
+coarse=(--set mesh.element_length_m=1.0 --set mesh.contact_element_length_m=0.5 --set run.time_step_s=2e-3)
+check validate-coarse 1 "$ANCAT" validate "${coarse[@]}" --out "$work/val-coarse"
+check validate-spread 1 "$ANCAT" validate "${coarse[@]}" --spread=3 --threads 2 --out "$work/val-spread"
+expect_text validate-spread "$work/out" "250 km/h: start-point spread (3 start points 60.0-100.0 m; the verdict is the nominal run's"
+check validate-spread-one-thread 1 "$ANCAT" validate "${coarse[@]}" --spread=3 --out "$work/val-spread1"
+check validate-spread-json 0 /usr/bin/python3 -c "
+import json, sys
+plain, spread, one = (json.load(open(f)) for f in sys.argv[1:4])
+assert spread['pass'] == plain['pass']
+for speed, entry in spread['speeds'].items():
+    assert entry['spread_start_m'] == [60.0, 80.0, 100.0], entry['spread_start_m']
+    for row, nominal, single in zip(entry['rows'], plain['speeds'][speed]['rows'], one['speeds'][speed]['rows']):
+        assert row['value'] == nominal['value'] and row['pass'] == nominal['pass'], (speed, row['quantity'])
+        s = row['spread']
+        assert len(s['values']) == 3 and s['values'][0] == row['value'], s
+        assert s['min'] == min(s['values']) and s['max'] == max(s['values']), s
+        assert s == single['spread'], 'the spread depends on the thread count'
+    assert len({row['spread']['values'][1] for row in entry['rows']}) > 1
+    assert any(row['spread']['min'] < row['spread']['max'] for row in entry['rows']), 'no spread at all'
+print('spread: nominal unchanged, three start points, thread count irrelevant')" \
+  "$work/val-coarse/validation.json" "$work/val-spread/validation.json" "$work/val-spread1/validation.json"
+# An entry of an array of tables can be overridden; a spread that reaches the section is refused.
+check validate-spread-too-far 2 "$ANCAT" validate --set "run.pantograph[0].start_m=200" --spread --out "$work/vsf"
+expect_text validate-spread-too-far "$work/err" "--spread: spread: the last start point (250.0 m) must lie before the analysis section (240.0 m)"
+check validate-spread-count 2 "$ANCAT" validate --spread=1 --out "$work/vsc"
 
 bad_config() {  # bad_config NAME CODE EXPECTED_TEXT SED_EXPRESSION
   sed "$4" "$work/template.toml" >"$work/$1.toml"

@@ -11,6 +11,7 @@
 #include "ancat/simulation/interaction_problem.hpp"
 #include "ancat/simulation/linear_droppers.hpp"
 #include "ancat/simulation/interaction_run.hpp"
+#include "ancat/statics/newton_solver.hpp"
 
 namespace ancat {
 namespace {
@@ -86,6 +87,44 @@ TEST(Interaction, RunStartsInStaticContactAndIsDeterministic) {
   double sum = 0.0;
   for (double f : a.force_N[0]) sum += f;
   EXPECT_GT(sum / static_cast<double>(a.force_N[0].size()), 60.0);  // the pantograph keeps pushing
+}
+
+// The spring to ground unloaded where the head touches the unloaded wire (issue #16): at rest the
+// contact force F, the wire's lift w at the start point (an independent static solve of the catenary
+// under F) and the chain satisfy F·(1/k_s + Σ 1/k_i + 1/k_g) + w = U/k_g — the head's reference
+// touches the unloaded wire — and the frame sits (U − F)/k_g above its unloaded reference.
+TEST(Interaction, PreloadAtTheUnloadedWireBalancesTheFrameSpringAgainstTheWiresLift) {
+  simulation::ShapedCatenary shaped = short_line();
+  simulation::RunSpec run = short_run(120.0);
+  run.distance_m = 2.0;
+  const simulation::RunResult nominal = simulation::run_interaction(shaped, run);
+  run.pantographs[0].preload = simulation::StaticReference::unloaded_wire;
+  const simulation::RunResult unloaded = simulation::run_interaction(shaped, run);
+  ASSERT_TRUE(nominal.completed && unloaded.completed) << unloaded.message;
+  const pantograph::PantographSpec& p = run.pantographs[0].spec;
+  const double U = p.uplift_force(run.speed_kmh), F = unloaded.static_contact_force_N;
+  const double k_g = p.stiffness_N_per_m.back(), k_s = p.contact_stiffness_N_per_m, k_1 = p.stiffness_N_per_m[0];
+  EXPECT_NEAR(nominal.static_contact_force_N, U, 1e-6);
+  // The wire's static lift under F at the start point, solved here on its own.
+  const assembly::System& system = shaped.system;
+  const contact::ContactWire wire(system, shaped.catenary.contact_nodes, shaped.catenary.contact_beams);
+  const contact::WirePoint point = wire.locate(60.0);
+  VectorX load = VectorX::Zero(system.dof_count());
+  for (std::size_t i = 0; i < 4; ++i) load(point.z_dofs[i]) += F * point.shape[i];
+  const statics::StaticResult lifted = statics::solve_static(system, shaped.shape.q, {}, load);
+  ASSERT_TRUE(lifted.converged);
+  const double w = wire.height(point, lifted.q) - wire.height(point, shaped.shape.q);
+  EXPECT_GT(w, 0.01);  // the EN 50318 line lifts by centimetres: the two conventions really differ
+  EXPECT_NEAR(F * (1.0 / k_s + 1.0 / k_1 + 1.0 / k_g) + w, U / k_g, 1e-7 * U / k_g);
+  EXPECT_LT(F, U - 0.5);
+  // The frame carries U − F in its spring to ground; the head is F/k_s above the lifted wire's
+  // height plus the frame spring's compression.
+  EXPECT_NEAR(unloaded.pantograph_displacement_m[0][1].front(), (U - F) / k_g, 1e-9);
+  EXPECT_NEAR(unloaded.pantograph_displacement_m[0][0].front(), (U - F) / k_g - F / k_1, 1e-9);
+  // The run starts at rest: over the first steps the force changes as in the nominal run (the
+  // pantograph leaving the support), not by a jump of its own.
+  for (std::size_t i = 1; i < 5; ++i)
+    EXPECT_NEAR(unloaded.force_N[0][i] - F, nominal.force_N[0][i] - U, 0.1) << i;
 }
 
 TEST(Interaction, ContactLossesAreLocatedWithinTolerance) {

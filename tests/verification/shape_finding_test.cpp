@@ -1,6 +1,7 @@
 // Shape finding of the two example lines against the design conditions, equilibrium, the weight
 // balance, and the funicular (simply supported cable) sag of the messenger wire.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -76,6 +77,62 @@ TEST(ShapeFinding, MessengerSagIsTheFunicularOfItsLoads) {
   }
   const double expected = moment / input.spec.messenger.tension_N;
   EXPECT_NEAR(shaped.report.spans[span].messenger_midspan_sag_m, expected, 0.005 * expected);
+}
+
+// Between two attachment points (droppers, steady arms) the contact wire sags under its own weight
+// as a tensioned beam: EI·w'''' − T·w'' = −w with zero slope at both ends (the neighbouring
+// intervals pull alike) gives the mid-interval sag wL²/(8T)·(1 − (4ℓ/L)·tanh(L/4ℓ)), ℓ = √(EI/T) —
+// the taut string's wL²/(8T) less the bending boundary layers at the clamps (6 % at ℓ = 0.1 m,
+// L = 6.5 m): 3.3 mm in the EN 50318 case. With contact_wire_weight = "at_attachments" the wire runs
+// straight between them and the droppers carry the same forces within 1 % (issue #16).
+TEST(ShapeFinding, ContactWireSagsAsATensionedBeamBetweenAttachmentsUnlessItsWeightIsLumpedThere) {
+  const std::vector<std::string> short_line{"layout.span_count=3"};
+  std::vector<std::string> lumped = short_line;
+  lumped.push_back("contact_wire_weight=at_attachments");
+  const io::CatenaryCase along = load_example("en50318-2002.toml", short_line);
+  const io::CatenaryCase at = load_example("en50318-2002.toml", lumped);
+  const simulation::ShapedCatenary a = simulation::shape_catenary(along.spec, along.shape);
+  const simulation::ShapedCatenary b = simulation::shape_catenary(at.spec, at.shape);
+  ASSERT_TRUE(a.shape.converged && b.shape.converged);
+  // Largest sag below the chord between consecutive attachment points of span 1, with the chord length.
+  const auto sags = [](const simulation::ShapedCatenary& s) {
+    std::vector<Index> attached;
+    for (const mesh::DropperInMesh& d : s.catenary.droppers) attached.push_back(d.lower_node);
+    for (const mesh::SupportInMesh& support : s.catenary.supports) attached.push_back(support.registration_node);
+    std::vector<std::pair<double, double>> out;  // (spacing, sag)
+    std::size_t last = 0;
+    const auto& nodes = s.catenary.contact_nodes;
+    const auto z = [&](std::size_t i) { return s.shape.q(s.system.dofs().dof(nodes[i], 2)); };
+    const auto x = [&](std::size_t i) { return s.system.mesh().nodes[static_cast<std::size_t>(nodes[i])].position.x(); };
+    for (std::size_t i = 1; i < nodes.size(); ++i) {
+      if (std::find(attached.begin(), attached.end(), nodes[i]) == attached.end()) continue;
+      if (x(last) >= 60.0 - 1e-9 && x(i) <= 120.0 + 1e-9) {
+        double sag = 0.0;
+        for (std::size_t k = last + 1; k < i; ++k) {
+          const double chord = z(last) + (z(i) - z(last)) * (x(k) - x(last)) / (x(i) - x(last));
+          sag = std::max(sag, chord - z(k));
+        }
+        out.emplace_back(x(i) - x(last), sag);
+      }
+      last = i;
+    }
+    return out;
+  };
+  const double w = along.spec.contact.mass_per_length_kg_per_m * standard_gravity, T = along.spec.contact.tension_N;
+  const double ell = std::sqrt(along.spec.contact.bending_stiffness_Nm2 / T);
+  const auto sagging = sags(a), straight = sags(b);
+  ASSERT_EQ(sagging.size(), 10u);  // 9 droppers: 10 intervals
+  for (std::size_t k = 0; k < sagging.size(); ++k) {
+    const double L = sagging[k].first;
+    const double expected = w * L * L / (8.0 * T) * (1.0 - 4.0 * ell / L * std::tanh(L / (4.0 * ell)));
+    EXPECT_NEAR(sagging[k].second, expected, 0.01 * expected) << "interval " << k << ", " << sagging[k].first << " m";
+    EXPECT_LT(straight[k].second, 0.01 * expected) << "interval " << k;
+  }
+  ASSERT_EQ(a.report.droppers.size(), b.report.droppers.size());
+  for (std::size_t d = 0; d < a.report.droppers.size(); ++d)
+    EXPECT_NEAR(b.report.droppers[d].force_N, a.report.droppers[d].force_N, 0.01 * a.report.droppers[d].force_N)
+        << "dropper at " << a.report.droppers[d].x_m;
+  EXPECT_NEAR(b.report.contact_support_N, b.report.contact_weight_N, 0.005 * b.report.contact_weight_N);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 #include "ancat/campaign/mpi/mpi_session.hpp"
 #include "ancat/core/folder_lock.hpp"
 #include "ancat/campaign/sample_store.hpp"
-#include "ancat/campaign/task_pool.hpp"
+#include "ancat/core/task_pool.hpp"
 #include "ancat/core/atomic_file.hpp"
 #include "ancat/core/error.hpp"
 #include "ancat/core/interrupt.hpp"
@@ -241,7 +241,7 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
       sink.finished({rank, ranks, finished, mine, task.speed_kmh, task.kind, task.index,
                      line["status"].get<std::string>(), line["wall_time_s"].get<double>(), left});
   };
-  run_tasks(mine_groups.size(), options.threads, [&](std::size_t i) {
+  core::run_tasks(mine_groups.size(), options.threads, [&](std::size_t i) {
     if (!core::interrupt_requested()) run_group(spec, mine_groups[i], shaped, references, write);
   });
 

@@ -58,11 +58,15 @@ nlohmann::json resolved_run_settings(const io::RunCase& run_case, const model::C
                            {"static_force_N", p.spec.static_force_N},
                            {"aero_N", {p.spec.aero_a0_N, p.spec.aero_a1_N_per_kmh, p.spec.aero_a2_N_per_kmh2}},
                            {"contact_stiffness_N_per_m", p.spec.contact_stiffness_N_per_m}});
+  for (std::size_t k = 0; k < run.pantographs.size(); ++k)  // only when not the default: older campaigns resume
+    if (run.pantographs[k].preload != simulation::StaticReference::start_point)
+      pantographs[k]["preload"] = simulation::to_string(run.pantographs[k].preload);
   nlohmann::json settings = io::run_settings(run_case, catenary);
   settings["newton_tolerance_m"] = run.step.tolerance;
   settings["pantographs"] = pantographs;
   settings["smoothing_p"] = damping.smoothing_p ? nlohmann::json(*damping.smoothing_p) : nullptr;
   settings["symmetric_part"] = damping.symmetric_part;
+  if (!damping.pin_supports) settings["pin_supports"] = false;  // only when not the default: older campaigns resume
   settings["spline_weights"] =
       damping.spline_weights == damping::SplineWeights::inverse_variance ? "inverse_variance" : "stated";
   settings["distribution"] =

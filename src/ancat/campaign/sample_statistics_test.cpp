@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "ancat/campaign/task_pool.hpp"
+#include "ancat/core/task_pool.hpp"
 
 namespace ancat::campaign {
 namespace {
@@ -31,7 +31,7 @@ TEST(Summary, KnownValues) {
 TEST(TaskPool, RunsEveryTaskOnceOnAnyThreadCount) {
   for (int threads : {1, 2, 5}) {
     std::vector<std::atomic<int>> calls(37);
-    run_tasks(calls.size(), threads, [&](std::size_t i) { ++calls[i]; });
+    core::run_tasks(calls.size(), threads, [&](std::size_t i) { ++calls[i]; });
     for (const auto& c : calls) EXPECT_EQ(c.load(), 1) << threads;
   }
 }

@@ -39,7 +39,7 @@ WireProfile WireProfile::constant(double alpha, double beta) {
 
 WireProfile WireProfile::fitted(std::vector<double> eta, std::vector<double> alpha, std::vector<double> beta,
                                 std::optional<double> smoothing, std::vector<double> alpha_weights,
-                                std::vector<double> beta_weights) {
+                                std::vector<double> beta_weights, bool pin_supports) {
   if (eta.size() == 1) return constant(alpha[0], beta[0]);
   if (alpha_weights.empty()) alpha_weights.assign(eta.size(), 1.0);
   if (beta_weights.empty()) beta_weights.assign(eta.size(), 1.0);
@@ -58,10 +58,13 @@ WireProfile WireProfile::fitted(std::vector<double> eta, std::vector<double> alp
     x.push_back(1.0);
     a.push_back(a.front());
     b.push_back(b.front());
-    // Pinned at both supports, so that the profile is continuous from span to span.
     for (std::vector<double>* w : {&wa, &wb}) {
-      w->front() = 1e8;
-      w->push_back(1e8);
+      if (pin_supports) {  // pinned at both supports, so that the profile is continuous from span to span
+        w->front() = 1e8;
+        w->push_back(1e8);
+      } else {
+        w->push_back(w->front());
+      }
     }
   }
   WireProfile profile;
@@ -79,7 +82,8 @@ const WireProfile& DampingProfile::of(Wire wire) const {
   return wire == Wire::contact ? contact : wire == Wire::messenger ? messenger : stitch;
 }
 
-DampingProfile fit_profile(const std::vector<PointCoefficients>& points, std::optional<double> smoothing) {
+DampingProfile fit_profile(const std::vector<PointCoefficients>& points, std::optional<double> smoothing,
+                           bool pin_supports) {
   DampingProfile profile;
   for (Wire wire : {Wire::contact, Wire::messenger, Wire::stitch}) {
     std::vector<double> eta, alpha, beta, alpha_weights, beta_weights;
@@ -97,7 +101,8 @@ DampingProfile fit_profile(const std::vector<PointCoefficients>& points, std::op
     if (eta.empty()) continue;
     WireProfile fitted = wire == Wire::stitch
                              ? WireProfile::constant(mean_deviation(alpha).mean, mean_deviation(beta).mean)
-                             : WireProfile::fitted(eta, alpha, beta, smoothing, alpha_weights, beta_weights);
+                             : WireProfile::fitted(eta, alpha, beta, smoothing, alpha_weights, beta_weights,
+                                                   pin_supports);
     (wire == Wire::contact     ? profile.contact
      : wire == Wire::messenger ? profile.messenger
                                : profile.stitch) = std::move(fitted);

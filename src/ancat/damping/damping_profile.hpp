@@ -2,10 +2,13 @@
 /// \file
 /// Measured Rayleigh coefficients along a span and the smooth profiles α(η), β(η) built from them
 /// (seed Eq. 13, methods.md §5): one cubic smoothing spline per wire and coefficient over the
-/// normalised span position η ∈ [0, 1], with the value measured at the support (η = 0) holding at
-/// η = 1 too (the next support of a periodic span): both support sites get the weight 10⁸ against 1
-/// for the others, so the smoothed profile passes through the support's value at both ends and is
-/// continuous from span to span. The stitch wire takes the mean of its
+/// normalised span position η ∈ [0, 1], with the point measured at the support (η = 0) standing for
+/// η = 1 too (the next support of a periodic span). By default (`pin_supports`) both support sites
+/// get the weight 10⁸ against the stated ones of the others, so the smoothed profile passes through
+/// the support's value at both ends and is continuous from span to span; without pinning it is the
+/// plain smoothing spline of the seed's Eq. 13 over the points (the support point at η = 0 and 1 with
+/// its stated weight), which smooths the support value too and so may jump at the supports by the
+/// difference of its two ends. The stitch wire takes the mean of its
 /// measurement points, constant along it. Values are clipped at zero: damping cannot be negative.
 
 #include <optional>
@@ -65,10 +68,12 @@ class WireProfile {
   static WireProfile constant(double alpha, double beta);
   /// Splines through (η_i, α_i), (η_i, β_i) with smoothing p (default csaps' rule), the η = 0 value
   /// repeated at η = 1 when no point sits there; a single point gives a constant profile.
-  /// `alpha_weights`, `beta_weights`: w_i of each point (empty: all 1).
+  /// `alpha_weights`, `beta_weights`: w_i of each point (empty: all 1). `pin_supports`: the two
+  /// support sites (when the η = 0 value is repeated) weigh 10⁸, else their stated weight.
   static WireProfile fitted(std::vector<double> eta, std::vector<double> alpha, std::vector<double> beta,
                             std::optional<double> smoothing = std::nullopt,
-                            std::vector<double> alpha_weights = {}, std::vector<double> beta_weights = {});
+                            std::vector<double> alpha_weights = {}, std::vector<double> beta_weights = {},
+                            bool pin_supports = true);
   /// α, β at η (clipped to ≥ 0).
   assembly::NodeDamping at(double eta) const;
 
@@ -108,9 +113,10 @@ std::vector<std::pair<double, double>> spline_weights(const DampingMeasurements&
                                                       SplineWeights choice);
 
 /// Profile through the given per-point values (contact and messenger: splines; stitch: the mean);
-/// a wire without points keeps the EN 50318:2018 constants. Throws std::invalid_argument if a wire
-/// has two points at the same η.
-DampingProfile fit_profile(const std::vector<PointCoefficients>& points, std::optional<double> smoothing);
+/// a wire without points keeps the EN 50318:2018 constants; `pin_supports` as WireProfile::fitted.
+/// Throws std::invalid_argument if a wire has two points at the same η.
+DampingProfile fit_profile(const std::vector<PointCoefficients>& points, std::optional<double> smoothing,
+                           bool pin_supports = true);
 
 /// The per-point means of the measurements (the spatial model), with the chosen spline weights.
 std::vector<PointCoefficients> point_means(const DampingMeasurements& measurements,

@@ -36,7 +36,7 @@ std::shared_ptr<const DampingModel> make_model(const DampingSpec& spec, const mo
                               ? sample_point_coefficients(spec.measurements, spec.seed, spec.sample,
                                                           spec.distribution, spec.spline_weights)
                               : point_means(spec.measurements, spec.spline_weights),
-                          spec.smoothing_p);
+                          spec.smoothing_p, spec.pin_supports);
   } catch (const std::invalid_argument& error) {
     throw core::ConfigError(spec.measurements.source, 0, "measurements", error.what());
   }

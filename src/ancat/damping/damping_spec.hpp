@@ -37,6 +37,7 @@ struct DampingSpec {
   DampingMeasurements measurements;          ///< spatial, stochastic: the measured points
   std::optional<double> smoothing_p;         ///< spline smoothing (default: csaps' rule)
   bool symmetric_part = false;               ///< use (C + Cᵀ)/2
+  bool pin_supports = true;  ///< the profile passes through the support value at both ends (damping_profile.hpp)
   SplineWeights spline_weights = SplineWeights::stated;  ///< w_i of the spline fit
   CoefficientDistribution distribution = CoefficientDistribution::truncated_normal;  ///< stochastic
   std::uint64_t seed = 1;    ///< stochastic: campaign seed

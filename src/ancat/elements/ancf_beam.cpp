@@ -214,11 +214,13 @@ AncfBeam::Matrix AncfBeam::mass() const {
 }
 
 AncfBeam::Vector AncfBeam::gravity_force(const Vec3& gravity) const {
+  if (section_.weightless) return Vector::Zero();
   const double l = length_;
   return spread(section_.mass_per_length * l * Eigen::Vector4d(0.5, l / 12.0, 0.5, -l / 12.0), gravity);
 }
 
 AncfBeam::Vector AncfBeam::gravity_force_length_derivative(const Vec3& gravity) const {
+  if (section_.weightless) return Vector::Zero();
   const double l = length_;
   return spread(section_.mass_per_length * Eigen::Vector4d(0.5, l / 6.0, 0.5, -l / 6.0), gravity);
 }

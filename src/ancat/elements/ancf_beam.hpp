@@ -23,6 +23,9 @@ struct AncfBeamSection {
   double axial_stiffness = 0.0;    ///< EA (N)
   double bending_stiffness = 0.0;  ///< EI (N·m²)
   double mass_per_length = 0.0;    ///< ρA per unstrained length (kg/m)
+  /// No gravity load of its own (its weight is applied elsewhere, e.g. lumped at the attachment
+  /// points of a contact wire); its mass is unchanged.
+  bool weightless = false;
 };
 
 /// First and second x-derivatives of the four scalar Hermite shape functions at one point.

@@ -125,6 +125,7 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
   CatenarySpec& spec = result.spec;
   spec.name = catenary_root_parameters().string(root, "name");
   spec.gravity = catenary_root_parameters().boolean(root, "gravity");
+  spec.contact_weight_at_attachments = catenary_root_parameters().string(root, "contact_wire_weight") == "at_attachments";
 
   // Spans.
   const ConfigSection layout = root.section("layout");

@@ -67,6 +67,11 @@ const ParameterTable& catenary_root_parameters() {
       "", "",
       {parameter("name", T::string, "\"unnamed catenary\"", "", "free text"),
        parameter("gravity", T::boolean, "true", "", "apply standard gravity (9.80665 m/s²)"),
+       with_choices(parameter("contact_wire_weight", T::string, "\"along_wire\"", "",
+                              "diagnostic: \"at_attachments\" applies the contact wire's weight at the droppers and "
+                              "steady arms (lever rule), so it runs straight between them: the same dropper forces "
+                              "without its own sag between droppers (docs/validation.md §1); its mass is unchanged"),
+                    {"along_wire", "at_attachments"}),
        parameter("span", T::table_array, "", "", "per-span overrides, [[span]]"),
        parameter("support", T::table_array, "", "", "per-support overrides, [[support]]")});
   return table;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include "ancat/core/error.hpp"
@@ -174,6 +175,62 @@ TEST(DampingProfile, SupportValueHoldsAtBothEndsAndStitchIsTheMean) {
     if (p.wire == damping::Wire::stitch) stitch_alpha += 0.5 * damping::mean_deviation(p.alpha).mean;
   EXPECT_NEAR(profile.stitch.at(0.3).alpha, stitch_alpha, 1e-15);
   EXPECT_NEAR(profile.stitch.at(0.9).alpha, stitch_alpha, 1e-15);
+}
+
+// damping.pin_supports = false (issue #16 item 5): the plain smoothing spline of the seed's Eq. 13
+// through the per-point means, the support point standing for both ends with its own weight. Checked
+// against a dense solve of the same minimum in another form: over natural cubic splines with values g
+// at the sites, ∫ s''² = gᵀ·Q·R⁻¹·Qᵀ·g (Green & Silverman 1994, Thm 2.1), so
+// (p·W + (1 − p)·Q·R⁻¹·Qᵀ)·g = p·W·y; the library solves Reinsch's banded system for the second
+// derivatives instead.
+TEST(DampingProfile, UnpinnedProfileIsThePlainSmoothingSplineOfThePointMeans) {
+  const damping::DampingMeasurements m =
+      read_damping_measurements(std::string(ANCAT_SOURCE_DIR) + "/examples/damping-measurements-example.csv");
+  const double p = 0.9;
+  const damping::DampingProfile plain = damping::fit_profile(damping::point_means(m), p, false);
+  const damping::DampingProfile pinned = damping::fit_profile(damping::point_means(m), p, true);
+  for (damping::Wire wire : {damping::Wire::contact, damping::Wire::messenger}) {
+    std::vector<double> x, a, b;
+    for (const damping::MeasurementPoint& point : m.points)
+      if (point.wire == wire) {
+        x.push_back(point.eta);
+        a.push_back(damping::mean_deviation(point.alpha).mean);
+        b.push_back(damping::mean_deviation(point.beta).mean);
+      }
+    ASSERT_EQ(x.front(), 0.0);  // the support point, first in the file; sites increasing after it
+    x.push_back(1.0);
+    a.push_back(a.front());
+    b.push_back(b.front());
+    const auto n = static_cast<Eigen::Index>(x.size());
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n - 2), R = Eigen::MatrixXd::Zero(n - 2, n - 2);
+    for (Eigen::Index j = 1; j + 1 < n; ++j) {
+      const double h0 = x[static_cast<std::size_t>(j)] - x[static_cast<std::size_t>(j - 1)];
+      const double h1 = x[static_cast<std::size_t>(j + 1)] - x[static_cast<std::size_t>(j)];
+      Q(j - 1, j - 1) = 1.0 / h0;
+      Q(j, j - 1) = -1.0 / h0 - 1.0 / h1;
+      Q(j + 1, j - 1) = 1.0 / h1;
+      R(j - 1, j - 1) = (h0 + h1) / 3.0;
+      if (j + 1 < n - 1) R(j - 1, j) = R(j, j - 1) = h1 / 6.0;
+    }
+    const Eigen::MatrixXd roughness = Q * R.ldlt().solve(Q.transpose());
+    const Eigen::MatrixXd system = p * Eigen::MatrixXd::Identity(n, n) + (1.0 - p) * roughness;  // W = I
+    for (int coefficient = 0; coefficient < 2; ++coefficient) {
+      const std::vector<double>& y = coefficient == 0 ? a : b;
+      const Eigen::VectorXd g = system.ldlt().solve(p * Eigen::Map<const Eigen::VectorXd>(y.data(), n));
+      const double scale = Eigen::Map<const Eigen::VectorXd>(y.data(), n).cwiseAbs().maxCoeff();
+      double moved = 0.0;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const assembly::NodeDamping at = plain.of(wire).at(x[static_cast<std::size_t>(i)]);
+        EXPECT_NEAR(coefficient == 0 ? at.alpha : at.beta, g(i), 1e-10 * scale) << damping::to_string(wire) << " site " << i;
+        moved = std::max(moved, std::abs(g(i) - y[static_cast<std::size_t>(i)]));
+      }
+      EXPECT_GT(moved, 1e-3 * scale);  // really smoothed: the test would see an interpolant
+      // Pinned, the support value holds at both ends; plain, it is smoothed like the others.
+      const assembly::NodeDamping support = pinned.of(wire).at(0.0);
+      EXPECT_NEAR(coefficient == 0 ? support.alpha : support.beta, y.front(), 1e-6 * scale);
+      EXPECT_GT(std::abs(g(0) - y.front()), 1e-4 * scale) << "the plain spline moves the support value";
+    }
+  }
 }
 
 }  // namespace

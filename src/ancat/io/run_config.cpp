@@ -44,6 +44,7 @@ damping::DampingSpec read_damping_spec(const ConfigDocument& document) {
   spec.alpha_per_s = keys.number(damping, "alpha_per_s");
   spec.beta_s = keys.number(damping, "beta_s");
   spec.symmetric_part = keys.boolean(damping, "symmetric_part");
+  spec.pin_supports = keys.boolean(damping, "pin_supports");
   if (keys.string(damping, "spline_weights") == "inverse_variance")
     spec.spline_weights = damping::SplineWeights::inverse_variance;
   if (keys.string(damping, "distribution") == "lognormal")
@@ -120,6 +121,8 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
       if (!(start >= 0.0 && start < wire_end))
         entry.fail("start_m", "must lie on the contact wire [0, " + std::to_string(wire_end) + ") m");
       simulation::PantographPlacement placement{read_pantograph(entry), start};
+      if (pantograph_parameters().string(entry, "preload") == "unloaded_wire")
+        placement.preload = simulation::StaticReference::unloaded_wire;
       if (entry.contains("lower_at_m")) {
         placement.lower_at_m = entry.number("lower_at_m", 0.0);
         if (!(placement.lower_at_m > start && placement.lower_at_m < wire_end))

@@ -11,10 +11,11 @@
 ///   [[run.pantograph]]  model (preset "en50318-2002" | "dsa380"), start_m (first: the second
 ///             support; others required), and any of masses_kg, stiffness_N_per_m,
 ///             damping_Ns_per_m, static_force_N, aero_a0_N, aero_a1_N_per_kmh, aero_a2_N_per_kmh2,
-///             contact_stiffness_N_per_m to change the preset
+///             contact_stiffness_N_per_m to change the preset; preload ("start_point" |
+///             "unloaded_wire": where the spring to ground is unloaded)
 ///   [damping] model ("constant" | "spatial" | "stochastic"), alpha_per_s (0.0125), beta_s (1e-4);
 ///             spatial: measurements (CSV path), smoothing_p (csaps' rule), symmetric_part (false),
-///             spline_weights ("stated" | "inverse_variance"); stochastic: also seed (1), sample (0),
+///             pin_supports (true), spline_weights ("stated" | "inverse_variance"); stochastic: also seed (1), sample (0),
 ///             distribution ("truncated_normal" | "lognormal")
 ///   [analysis] spans ([first, last], 0-based; default all but the first and last span) or
 ///             range_m ([x0, x1], overrides spans), cutoffs_Hz ([20, 200]), filter_order (4)

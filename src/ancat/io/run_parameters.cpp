@@ -99,6 +99,11 @@ const ParameterTable& pantograph_parameters() {
           key("aero_a2_N_per_kmh2", T::number, "", "N/(km/h)²", "override: a2", {}, {}, {}, "", "0.0"),
           key("contact_stiffness_N_per_m", T::number, "", "N/m", "override: penalty contact stiffness k_s", {}, {}, {},
            "", "50000.0"),
+          key("preload", T::string, "\"start_point\"", "",
+           "where the spring to ground is unloaded: \"start_point\" (the static state at start_m: the contact force "
+           "at rest is the uplift force) or \"unloaded_wire\" (where the head touches the unloaded wire: the "
+           "spring also carries the wire's static lift, about 3 N less in EN 50318:2002; docs/validation.md)",
+           {}, {}, {"start_point", "unloaded_wire"}),
           key("lower_at_m", T::number, "", "m",
            "lower the pantograph here: its uplift force reverses over 0.2 s, the head drops and the catenary "
            "vibrates freely; default: never",
@@ -132,6 +137,10 @@ const ParameterTable& damping_parameters() {
            "spatial: \"stated\" (the weight column, else 1) or \"inverse_variance\" (1/sigma²)", {}, {},
            {"stated", "inverse_variance"}),
           key("symmetric_part", T::boolean, "false", "", "spatial: use (C + Cᵀ)/2 (symmetric solver) instead of C"),
+          key("pin_supports", T::boolean, "true", "",
+           "spatial, stochastic: the profile passes through the support point's value at both ends of the span "
+           "(weight 1e8: continuous from span to span); false: the plain smoothing spline of the seed's Eq. 13, the "
+           "support point with its stated weight at both ends"),
           key("seed", T::integer, "1", "", "stochastic: campaign seed (ancat mc --seed)", closed(0.0, "0"),
            open(9.007e15, "9.007e15"), {}, "must be an integer >= 0"),
           key("sample", T::integer, "0", "", "stochastic: sample index; replays sample k of an ancat mc campaign",

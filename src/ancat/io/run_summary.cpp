@@ -52,6 +52,9 @@ nlohmann::json pantograph_entry(const RunCase& run_case, const simulation::RunRe
           {"contact_events", events},
           {"start_m", run.pantographs[p].start_x_m},
           {"uplift_force_N", run.pantographs[p].spec.uplift_force(run.speed_kmh)},
+          {"preload", simulation::to_string(run.pantographs[p].preload)},
+          {"rest_contact_force_N", result.force_N[p].empty() ? nlohmann::json(nullptr)
+                                                              : nlohmann::json(result.force_N[p].front())},
           {"raw",
            {{"mean_N", raw.mean},
             {"std_N", raw.std},

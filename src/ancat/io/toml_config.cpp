@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -25,6 +26,16 @@ std::vector<std::string> split_key(std::string_view key) {
     start = dot + 1;
   }
   return parts;
+}
+
+/// `name[i]` as (name, i); nullopt for a plain key part.
+std::optional<std::pair<std::string, std::size_t>> array_entry(const std::string& part) {
+  const std::size_t open = part.find('[');
+  if (open == std::string::npos || open == 0 || part.back() != ']' || open + 2 >= part.size()) return std::nullopt;
+  const std::string digits = part.substr(open + 1, part.size() - open - 2);
+  if (digits.size() > 6 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return std::nullopt;
+  return std::make_pair(part.substr(0, open), static_cast<std::size_t>(std::stoul(digits)));
 }
 
 std::string trim(std::string_view text) {
@@ -283,6 +294,22 @@ void ConfigDocument::apply_override(const std::string& assignment) {
   }
   toml::table* table = &table_;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (const std::optional<std::pair<std::string, std::size_t>> entry = array_entry(parts[i])) {
+      // name[i]: the i-th table of an array of tables ([[name]]), as values() lists it
+      toml::node* child = table->get(entry->first);
+      toml::array* array = child ? child->as_array() : nullptr;
+      if (!array)
+        throw core::ConfigError("--set", 0, key, "'" + entry->first + "' is not an array of tables ([[...]])");
+      if (entry->second >= array->size())
+        throw core::ConfigError("--set", 0, key,
+                                fmt::format("'{}' has {} entr{}: no index {}", entry->first, array->size(),
+                                            array->size() == 1 ? "y" : "ies", entry->second));
+      table = (*array)[entry->second].as_table();
+      if (!table) throw core::ConfigError("--set", 0, key, "'" + parts[i] + "' is a value, not a table");
+      continue;
+    }
+    if (parts[i].find_first_of("[]") != std::string::npos)
+      throw core::ConfigError("--set", 0, key, "'" + parts[i] + "': expected name[index], index a whole number");
     toml::node* child = table->get(parts[i]);
     if (!child) {
       table->insert_or_assign(parts[i], toml::table{});

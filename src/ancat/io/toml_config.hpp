@@ -58,7 +58,8 @@ class ConfigSection {
 class ConfigDocument {
  public:
   /// Parses `file` and applies `overrides` ("a.b.c=value", value in TOML syntax, or a bare
-  /// string). Throws core::ConfigError on unreadable files, syntax errors and bad overrides.
+  /// string; "run.pantograph[1].start_m=…" enters the second [[run.pantograph]] entry, as values()
+  /// lists it). Throws core::ConfigError on unreadable files, syntax errors and bad overrides.
   static ConfigDocument load(const std::filesystem::path& file,
                              const std::vector<std::string>& overrides = {});
   /// Parses TOML text named `source_name` (for tests and built-in examples).

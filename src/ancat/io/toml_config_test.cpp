@@ -27,6 +27,25 @@ TEST(ConfigDocument, OverridesReplaceAndCreateKeys) {
   EXPECT_EQ(doc.string("solver.kind", ""), "banded_lu");
 }
 
+TEST(ConfigDocument, OverridesEnterAnEntryOfAnArrayOfTables) {
+  const std::string text = "[[run.pantograph]]\nstart_m = 60.0\n[[run.pantograph]]\nstart_m = 260.0\n";
+  const ConfigDocument doc = ConfigDocument::parse(text, "t.toml", {"run.pantograph[1].start_m=300", "run.pantograph[0].preload=unloaded_wire"});
+  const std::vector<ConfigSection> entries = doc.root().section("run").sections("pantograph");
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_DOUBLE_EQ(entries[0].number("start_m", 0.0), 60.0);
+  EXPECT_EQ(entries[0].string("preload", ""), "unloaded_wire");
+  EXPECT_DOUBLE_EQ(entries[1].number("start_m", 0.0), 300.0);
+  // An error on an overridden entry's key names --set and the key as values() lists it.
+  try {
+    entries[1].fail("start_m", "too far");
+    FAIL() << "expected ConfigError";
+  } catch (const core::ConfigError& error) {
+    EXPECT_STREQ(error.what(), "--set: run.pantograph[1].start_m: too far");
+  }
+  for (const char* bad : {"run.pantograph[2].start_m=1", "run[0].speed_kmh=1", "run.pantograph[x].start_m=1"})
+    EXPECT_THROW(ConfigDocument::parse(text, "t.toml", {bad}), core::ConfigError) << bad;
+}
+
 TEST(ConfigDocument, ErrorsNameFileLineAndKey) {
   const ConfigDocument doc = ConfigDocument::parse("[wire]\n\ntension_N = \"high\"\n", "line.toml");
   try {

@@ -85,6 +85,44 @@ void add_wire(Mesh& mesh, const std::vector<Vec3>& points, int wire, const model
   }
 }
 
+/// The contact wire's weight moved to its attachment points (model::CatenarySpec::
+/// contact_weight_at_attachments): each beam's weight ρA·L0·g goes to the attachment points on
+/// either side of its middle by the lever rule (the reactions of a straight wire between them), as
+/// ramped nodal loads like gravity, and the beam carries no gravity load of its own.
+void lump_contact_weight(CatenaryMesh& result) {
+  Mesh& mesh = result.mesh;
+  std::vector<std::size_t> attached;  // positions in contact_nodes, ascending
+  std::vector<bool> is_attached(result.contact_nodes.size(), false);
+  auto mark = [&](Index node) {
+    for (std::size_t i = 0; i < result.contact_nodes.size(); ++i)
+      if (result.contact_nodes[i] == node) is_attached[i] = true;
+  };
+  for (const DropperInMesh& d : result.droppers) mark(d.lower_node);
+  for (const SupportInMesh& s : result.supports) mark(s.registration_node);
+  for (std::size_t i = 0; i < is_attached.size(); ++i)
+    if (is_attached[i]) attached.push_back(i);
+  const auto x_of = [&](std::size_t i) {
+    return mesh.nodes[static_cast<std::size_t>(result.contact_nodes[i])].position.x();
+  };
+  std::vector<double> load(attached.size(), 0.0);
+  std::size_t a = 0;  // the attachment interval [attached[a], attached[a + 1]] holding beam k
+  for (std::size_t k = 0; k < result.contact_beams.size(); ++k) {
+    while (a + 2 < attached.size() && attached[a + 1] <= k) ++a;
+    Placed<elements::AncfBeam, 2>& beam = mesh.beams[static_cast<std::size_t>(result.contact_beams[k])];
+    const double weight = beam.element.section().mass_per_length * beam.element.unstrained_length() * standard_gravity;
+    const double middle = 0.5 * (x_of(k) + x_of(k + 1));
+    const double left = x_of(attached[a]), right = x_of(attached[a + 1]);
+    const double share = std::clamp((middle - left) / (right - left), 0.0, 1.0);
+    load[a] += weight * (1.0 - share);
+    load[a + 1] += weight * share;
+    elements::AncfBeamSection section = beam.element.section();
+    section.weightless = true;
+    beam.element = elements::AncfBeam(section, beam.element.unstrained_length());
+  }
+  for (std::size_t j = 0; j < attached.size(); ++j)
+    mesh.loads.push_back({{result.contact_nodes[attached[j]], Component::z}, -load[j], true});
+}
+
 }  // namespace
 
 MeshSize estimate_mesh_size(const model::CatenarySpec& spec) {
@@ -278,6 +316,8 @@ CatenaryMesh discretize_catenary(const model::CatenarySpec& spec) {
     mesh.fixed.push_back({support.messenger_node, Component::y});
     result.supports.push_back(support);
   }
+
+  if (spec.gravity && spec.contact_weight_at_attachments) lump_contact_weight(result);
 
   // Anchors at the first support, tensioning devices at the last.
   mesh.fixed.push_back({result.contact_nodes.front(), Component::x});

@@ -77,6 +77,11 @@ struct CatenarySpec {
   DropperProperties droppers;         ///< all droppers
   MeshSpec mesh;                      ///< discretisation
   bool gravity = true;                ///< apply standard gravity
+  /// Diagnostic (issue #16, docs/validation.md §1): the contact wire's weight applied at its
+  /// attachment points (droppers, steady arms) by the lever rule instead of along it, so the wire
+  /// runs straight between them — the same dropper forces and messenger, without the contact wire's
+  /// own sag between droppers (wL²/8T, 2–3.5 mm in EN 50318:2002); its mass is unchanged.
+  bool contact_weight_at_attachments = false;
 
   /// x of support i (m).
   double support_x(std::size_t i) const;

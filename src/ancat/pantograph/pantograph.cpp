@@ -44,6 +44,11 @@ Eigen::VectorXd PantographSpec::static_displacements(double force) const {
   return u;
 }
 
+Eigen::VectorXd PantographSpec::static_displacements(double contact_force, double uplift_force) const {
+  const Eigen::VectorXd chain = static_displacements(contact_force);
+  return chain.array() + (uplift_force - contact_force) / stiffness_N_per_m.back();
+}
+
 std::vector<std::string> validate(const PantographSpec& spec) {
   std::vector<std::string> problems;
   const std::size_t n = spec.masses_kg.size();

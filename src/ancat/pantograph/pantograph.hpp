@@ -36,6 +36,10 @@ struct PantographSpec {
   /// Displacements from the unloaded reference under static contact force F (N), head first
   /// (the lowest mass stays at 0, each spring above it carries F).
   Eigen::VectorXd static_displacements(double force) const;
+  /// Displacements from the unloaded reference in static equilibrium with the uplift U (N) on the
+  /// lowest mass and the contact force F (N) on the head: the spring to ground carries U − F (the
+  /// lowest mass at (U − F)/k_last), each spring above it F.
+  Eigen::VectorXd static_displacements(double contact_force, double uplift_force) const;
 };
 
 /// Problems with a spec (empty: valid), each "key: reason".

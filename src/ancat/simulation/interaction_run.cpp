@@ -20,17 +20,58 @@ namespace ancat::simulation {
 
 namespace {
 
-/// Static equilibrium of the catenary under the pantographs' uplift forces at their start points.
-VectorX preload(const assembly::System& system, const contact::ContactWire& wire,
-                const std::vector<PantographOnTrack>& list, const VectorX& q_shape, std::string& failure) {
+/// Static equilibrium of the catenary under the contact forces `force_N` (N) of the pantographs
+/// at their start points, Newton from `q_start`.
+VectorX static_lift(const assembly::System& system, const contact::ContactWire& wire,
+                    const std::vector<PantographOnTrack>& list, const std::vector<double>& force_N,
+                    const VectorX& q_start, std::string& failure) {
   VectorX load = VectorX::Zero(system.dof_count());
-  for (const PantographOnTrack& p : list) {
-    const contact::WirePoint point = wire.locate(p.start_x_m);
-    for (std::size_t i = 0; i < 4; ++i) load(point.z_dofs[i]) += p.uplift_force_N * point.shape[i];
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const contact::WirePoint point = wire.locate(list[k].start_x_m);
+    for (std::size_t i = 0; i < 4; ++i) load(point.z_dofs[i]) += force_N[k] * point.shape[i];
   }
-  const statics::StaticResult solved = statics::solve_static(system, q_shape, {}, load);
+  const statics::StaticResult solved = statics::solve_static(system, q_start, {}, load);
   if (!solved.converged) failure = "static lift of the pantographs failed: " + solved.message;
   return solved.q;
+}
+
+/// The static state of the catenary at t = 0 and each pantograph's contact force at rest (N):
+/// the uplift force where the spring to ground is unloaded at the start point; for
+/// StaticReference::unloaded_wire the force F solving F·(1 + k_g/k_s + k_g·Σ 1/k_i) + k_g·w(F) = U,
+/// w(F) the wire's static lift at the start point under the forces (secant iteration on w/F; its
+/// contraction is k_g·e ≈ 0.03, so a few iterations reach 1e-10 N).
+VectorX preload(const assembly::System& system, const contact::ContactWire& wire,
+                const std::vector<PantographOnTrack>& list, const std::vector<PantographPlacement>& placements,
+                const VectorX& q_shape, std::vector<double>& force_N, std::string& failure) {
+  force_N.clear();
+  for (const PantographOnTrack& p : list) force_N.push_back(p.uplift_force_N);
+  VectorX q = static_lift(system, wire, list, force_N, q_shape, failure);
+  bool any = false;
+  for (const PantographPlacement& p : placements) any = any || p.preload == StaticReference::unloaded_wire;
+  if (!any || !failure.empty()) return q;
+  std::vector<double> unloaded_z;
+  for (const PantographOnTrack& p : list) unloaded_z.push_back(wire.height(wire.locate(p.start_x_m), q_shape));
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    double change = 0.0;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      if (placements[k].preload != StaticReference::unloaded_wire) continue;
+      const pantograph::PantographSpec& spec = list[k].spec;
+      const double k_ground = spec.stiffness_N_per_m.back();
+      double chain = 1.0 / spec.contact_stiffness_N_per_m;
+      for (std::size_t j = 0; j + 1 < spec.stiffness_N_per_m.size(); ++j) chain += 1.0 / spec.stiffness_N_per_m[j];
+      const double lift = wire.height(wire.locate(list[k].start_x_m), q) - unloaded_z[k];
+      const double per_newton = force_N[k] != 0.0 ? lift / force_N[k] : 0.0;
+      const double updated = list[k].uplift_force_N / (1.0 + k_ground * (chain + per_newton));
+      change = std::max(change, std::abs(updated - force_N[k]));
+      force_N[k] = updated;
+    }
+    q = static_lift(system, wire, list, force_N, q, failure);
+    if (!failure.empty()) return q;
+    if (change <= 1e-10 * std::max(1.0, std::abs(list[0].uplift_force_N))) return q;
+  }
+  failure = "static lift of the pantographs: the contact force with the spring to ground unloaded at the unloaded "
+            "wire did not converge in 50 iterations";
+  return q;
 }
 
 /// The guard against a blown-up solution (issue #15 item 5): a state is refused when a DOF is NaN
@@ -90,6 +131,10 @@ double runaway_limit(const ShapedCatenary& shaped) {
 
 }  // namespace
 
+std::string to_string(StaticReference reference) {
+  return reference == StaticReference::unloaded_wire ? "unloaded_wire" : "start_point";
+}
+
 RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
                           const std::function<void(double)>& progress, const RunObserver& observe,
                           SharedIterationMatrix::Member* member) {
@@ -104,7 +149,8 @@ RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
     list.push_back({placement.spec, placement.start_x_m, placement.spec.uplift_force(spec.speed_kmh), 0.0,
                     placement.lower_at_m});
   std::string failure;
-  const VectorX q_static = preload(system, wire, list, shaped.shape.q, failure);
+  std::vector<double> rest_force_N;  // each pantograph's contact force at rest (N)
+  const VectorX q_static = preload(system, wire, list, spec.pantographs, shaped.shape.q, rest_force_N, failure);
   if (!failure.empty()) {
     result.message = failure;
     return result;
@@ -116,10 +162,11 @@ RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
   q0.resize(total);
   q0.head(system.dof_count()) = q_static;
   Index offset = system.dof_count();
-  for (PantographOnTrack& p : list) {
-    const Eigen::VectorXd u = p.spec.static_displacements(p.uplift_force_N);
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    PantographOnTrack& p = list[k];
+    const Eigen::VectorXd u = p.spec.static_displacements(rest_force_N[k], p.uplift_force_N);
     const double wire_z = wire.height(wire.locate(p.start_x_m), q_static);
-    p.reference_z_m = wire_z + p.uplift_force_N / p.spec.contact_stiffness_N_per_m - u(0);
+    p.reference_z_m = wire_z + rest_force_N[k] / p.spec.contact_stiffness_N_per_m - u(0);
     q0.segment(offset, p.spec.size()) = u;
     offset += p.spec.size();
   }

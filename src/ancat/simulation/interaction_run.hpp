@@ -18,10 +18,27 @@
 
 namespace ancat::simulation {
 
+/// Where a pantograph's spring to ground (the frame's, e.g. 50 N/m in EN 50318:2002) is unloaded,
+/// which sets the mean contact force through the force that spring carries (issue #16).
+enum class StaticReference {
+  /// at the static state at the start point: the contact force at rest there is the uplift force
+  /// (static + aerodynamic) exactly, and the spring carries the wire's height changes from there on
+  start_point,
+  /// where the head touches the unloaded wire at the start point: the spring carries the wire's
+  /// static lift there too, so the contact force at rest is U / (1 + k_g/k_s + k_g·(Σ 1/k_i + e)),
+  /// e the wire's static lift per newton at the start point (k_g·e ≈ 0.025, about 3 N of 120 N, in
+  /// EN 50318:2002) — the other convention found in the literature
+  unloaded_wire
+};
+
+/// "start_point" or "unloaded_wire".
+std::string to_string(StaticReference reference);
+
 /// A pantograph of the train and where it starts.
 struct PantographPlacement {
   pantograph::PantographSpec spec;  ///< model
   double start_x_m = 0.0;           ///< contact position at t = 0 (m)
+  StaticReference preload = StaticReference::start_point;  ///< where the spring to ground is unloaded
   /// Contact position (m) where the pantograph is lowered (its uplift force reverses over
   /// kLoweringTime_s, the head drops from the wire and the catenary vibrates freely); +∞: never.
   double lower_at_m = std::numeric_limits<double>::infinity();

@@ -1,10 +1,13 @@
 #include "ancat/validation/en50318_validation.hpp"
 
 #include <algorithm>
+#include <exception>
+#include <mutex>
 
 #include <fmt/format.h>
 
 #include "ancat/core/error.hpp"
+#include "ancat/core/task_pool.hpp"
 #include "ancat/core/version.hpp"
 #include "ancat/io/catenary_config.hpp"
 #include "ancat/io/run_config.hpp"
@@ -16,13 +19,43 @@ namespace ancat::validation {
 
 namespace {
 
+io::ConfigDocument case_document(const std::vector<std::string>& overrides) {
+  return io::ConfigDocument::parse(en50318_2002_case(), "<built-in en50318-2002>", overrides);
+}
+
+/// The spread's start offsets (m): j·L/count, j = 0 … count − 1, L the span of the nominal start
+/// (the leading pantograph's, `start`).
+std::vector<double> spread_offsets(const std::vector<std::string>& overrides, int count, double& start) {
+  std::vector<double> offsets{0.0};
+  start = 0.0;
+  if (count <= 1) return offsets;
+  const io::ConfigDocument document = case_document(overrides);
+  const io::CatenaryCase input = io::read_catenary_case(document);
+  const io::RunCase run_case = io::read_run_case(document, input.spec, 250.0);
+  start = run_case.run.pantographs[0].start_x_m;
+  for (const simulation::PantographPlacement& p : run_case.run.pantographs) start = std::max(start, p.start_x_m);
+  std::size_t span = 0;
+  while (span + 1 < input.spec.spans.size() && input.spec.support_x(span + 1) <= start) ++span;
+  const double length = input.spec.support_x(span + 1) - input.spec.support_x(span);
+  for (int j = 1; j < count; ++j) offsets.push_back(j * length / count);
+  if (start + offsets.back() >= input.spec.support_x(kFirstSpan) - 1e-9)
+    throw core::ConfigError("--spread", 0, "spread",
+                            fmt::format("the last start point ({:.1f} m) must lie before the analysis section ({:.1f} m)",
+                                        start + offsets.back(), input.spec.support_x(kFirstSpan)));
+  return offsets;
+}
+
 SpeedValidation validate_at(double speed, const std::vector<std::string>& overrides,
-                            const std::function<void(double)>& progress) {
-  const io::ConfigDocument document = io::ConfigDocument::parse(en50318_2002_case(), "<built-in en50318-2002>", overrides);
+                            const std::function<void(double)>& progress, double start_offset_m = 0.0) {
+  const io::ConfigDocument document = case_document(overrides);
   const io::CatenaryCase input = io::read_catenary_case(document);
   const double x0 = input.spec.support_x(kFirstSpan), x1 = input.spec.support_x(kLastSpan + 1);
   io::RunCase run_case = io::read_run_case(document, input.spec, speed);
   simulation::RunSpec& run = run_case.run;
+  for (simulation::PantographPlacement& p : run.pantographs) {  // the spread: the whole train starts further on
+    p.start_x_m += start_offset_m;
+    p.lower_at_m += start_offset_m;
+  }
   // Run until the pantograph has left the analysis section by one span (boundary effects).
   if (!document.contains("run.distance_m"))
     run.distance_m = std::min(input.spec.support_x(kLastSpan + 2), input.spec.length()) - run.pantographs[0].start_x_m;
@@ -44,7 +77,7 @@ SpeedValidation validate_at(double speed, const std::vector<std::string>& overri
   for (const postprocess::ReferenceRange& range : postprocess::en50318_2002_ranges(speed)) {
     const double value = v.statistics_20Hz.at(range.quantity).get<double>();
     v.rows.push_back({range.quantity, range.label, range.tag, range.low, range.high, value,
-                      value >= range.low - 1e-9 && value <= range.high + 1e-9});
+                      value >= range.low - 1e-9 && value <= range.high + 1e-9, {}});
   }
   v.wall_time_s = result.wall_time_s;
   v.dof = shaped.system.dof_count();
@@ -57,17 +90,58 @@ SpeedValidation validate_at(double speed, const std::vector<std::string>& overri
 
 std::vector<SpeedValidation> validate_en50318_2002(const std::vector<std::string>& overrides,
                                                    const std::function<void(const SpeedValidation&)>& on_speed,
-                                                   const std::function<void(double)>& progress) {
+                                                   const std::function<void(double)>& progress,
+                                                   const SpreadOptions& spread) {
   std::vector<SpeedValidation> speeds;
   const std::vector<double> list{250.0, 300.0};
+  double nominal_start = 0.0;  // leading pantograph (m)
+  const std::vector<double> offsets = spread_offsets(overrides, spread.count, nominal_start);  // before any run
+  const double runs = static_cast<double>(list.size() * offsets.size());
   for (std::size_t k = 0; k < list.size(); ++k) {
     std::function<void(double)> part;
-    if (progress)
-      part = [&progress, k, &list](double f) { progress((static_cast<double>(k) + f) / static_cast<double>(list.size())); };
+    if (progress) part = [&progress, k, runs](double f) { progress((static_cast<double>(k) + f) / runs); };
     speeds.push_back(validate_at(list[k], overrides, part));
     if (on_speed) on_speed(speeds.back());
   }
+  if (offsets.size() <= 1) return speeds;
+  // The spread runs, (speed, start) in index order on the threads; each is a pure function of its index.
+  const std::size_t per_speed = offsets.size() - 1;
+  std::vector<SpeedValidation> extra(list.size() * per_speed);
+  std::vector<std::exception_ptr> failures(extra.size());
+  std::vector<double> done(extra.size(), 0.0);
+  std::mutex report;
+  core::run_tasks(extra.size(), spread.threads, [&](std::size_t i) {
+    const std::function<void(double)> part = [&, i](double f) {
+      if (!progress) return;
+      const std::lock_guard<std::mutex> lock(report);
+      done[i] = f;
+      double sum = static_cast<double>(list.size());
+      for (double d : done) sum += d;
+      progress(sum / runs);
+    };
+    try {
+      extra[i] = validate_at(list[i / per_speed], overrides, part, offsets[1 + i % per_speed]);
+    } catch (...) {
+      failures[i] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    SpeedValidation& v = speeds[k];
+    for (double offset : offsets) v.spread_start_m.push_back(nominal_start + offset);
+    for (std::size_t r = 0; r < v.rows.size(); ++r) {
+      v.rows[r].spread.push_back(v.rows[r].value);
+      for (std::size_t j = 0; j < per_speed; ++j) v.rows[r].spread.push_back(extra[k * per_speed + j].rows[r].value);
+    }
+  }
   return speeds;
+}
+
+std::pair<double, double> spread_range(const QuantityCheck& row) {
+  if (row.spread.empty()) return {row.value, row.value};
+  const auto [low, high] = std::minmax_element(row.spread.begin(), row.spread.end());
+  return {*low, *high};
 }
 
 bool all_pass(const std::vector<SpeedValidation>& speeds) {
@@ -110,11 +184,16 @@ nlohmann::json validation_report(const std::vector<SpeedValidation>& speeds, con
                       {"value", row.value},
                       {"tag", row.tag},
                       {"pass", row.pass}});
+      if (!row.spread.empty()) {
+        const auto [low, high] = spread_range(row);
+        rows.back()["spread"] = {{"values", row.spread}, {"min", low}, {"max", high}};
+      }
       if (const std::string why = known_deviation(v.speed_kmh, row, overrides); !why.empty())
         rows.back()["known_deviation"] = why;
     }
     report["speeds"][fmt::format("{:.0f}", v.speed_kmh)] = {
         {"rows", rows}, {"statistics_20Hz", v.statistics_20Hz}, {"wall_time_s", v.wall_time_s}, {"dof", v.dof}};
+    if (!v.spread_start_m.empty()) report["speeds"][fmt::format("{:.0f}", v.speed_kmh)]["spread_start_m"] = v.spread_start_m;
   }
   report["pass"] = all_pass(speeds);
   return report;

@@ -31,6 +31,9 @@ struct QuantityCheck {
   double high = 0.0;     ///< upper end
   double value = 0.0;    ///< ancat's value
   bool pass = false;     ///< value within [low, high] (1e-9 slack)
+  /// The value at each start point of the spread (SpeedValidation::spread_start_m; the first is
+  /// the nominal run's); empty without a spread. Never enters `pass`.
+  std::vector<double> spread;
 };
 
 /// The result at one speed.
@@ -42,15 +45,32 @@ struct SpeedValidation {
   Index dof = 0;                    ///< catenary DOF
   std::string formulation;          ///< "nonlinear" or "linearised"
   double time_step_s = 0.0;         ///< nominal step (s)
+  std::vector<double> spread_start_m;  ///< start points of the spread (m), the nominal first; empty: none
 };
+
+/// The start-point spread (issue #16): besides the nominal run, the case is run with the train
+/// started j·L/count further on (j = 1 … count − 1, L the span the nominal start point lies in), so
+/// the run-up before the analysis section and the phase of the start within a span vary; each run
+/// ends where the nominal one does. The spread shows how far the figures move with the start point
+/// alone; the verdict stays the nominal run's.
+struct SpreadOptions {
+  int count = 0;    ///< start points including the nominal one (0 or 1: no spread)
+  int threads = 1;  ///< runs at once (the results do not depend on it)
+};
+
+/// Lowest and highest value of the spread of `row` (its value when there is no spread).
+std::pair<double, double> spread_range(const QuantityCheck& row);
 
 /// Runs the case with `overrides` (`--set` of the built-in file) at 250 and 300 km/h; `on_speed`
 /// (may be empty) is called as each speed is done. Unless run.distance_m is set, each run ends
 /// when the pantograph has left the section by one span. Throws core::NumericalError if a run fails.
 /// `progress` (may be empty) gets the fraction of the whole validation done.
+/// With `spread.count` > 1 the spread runs follow the nominal ones (on_speed has been called for
+/// every speed by then); `progress` is called from one thread at a time.
 std::vector<SpeedValidation> validate_en50318_2002(const std::vector<std::string>& overrides,
                                                    const std::function<void(const SpeedValidation&)>& on_speed = {},
-                                                   const std::function<void(double)>& progress = {});
+                                                   const std::function<void(double)>& progress = {},
+                                                   const SpreadOptions& spread = {});
 
 /// validation.json of `speeds`.
 nlohmann::json validation_report(const std::vector<SpeedValidation>& speeds, const std::string& case_name,

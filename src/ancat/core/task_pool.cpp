@@ -1,11 +1,11 @@
-#include "ancat/campaign/task_pool.hpp"
+#include "ancat/core/task_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <thread>
 #include <vector>
 
-namespace ancat::campaign {
+namespace ancat::core {
 
 void run_tasks(std::size_t count, int threads, const std::function<void(std::size_t)>& task) {
   std::atomic<std::size_t> next{0};
@@ -19,4 +19,4 @@ void run_tasks(std::size_t count, int threads, const std::function<void(std::siz
   for (std::thread& thread : pool) thread.join();
 }
 
-}  // namespace ancat::campaign
+}  // namespace ancat::core

@@ -7,10 +7,10 @@
 #include <cstddef>
 #include <functional>
 
-namespace ancat::campaign {
+namespace ancat::core {
 
 /// Calls task(i) for i in [0, count) on `threads` threads (≥ 1) and returns when all are done. A task
 /// must not throw (record failures in its result).
 void run_tasks(std::size_t count, int threads, const std::function<void(std::size_t)>& task);
 
-}  // namespace ancat::campaign
+}  // namespace ancat::core
