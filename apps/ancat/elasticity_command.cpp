@@ -44,6 +44,12 @@ int run_elasticity_command(const ElasticityCommandOptions& options) {
   fmt::print("span {} ({:.1f}–{:.1f} m), force {:.0f} N\n", study.span, study.x0_m, study.x1_m, options.force_N);
   fmt::print("  elasticity mean {:.4f}  max {:.4f}  min {:.4f} mm/N, uniformity {:.3f}\n",
              result.mean_mm_per_N, result.max_mm_per_N, result.min_mm_per_N, result.uniformity);
+  std::size_t slack = 0;
+  for (const statics::ElasticityPoint& p : result.points) slack += p.slack_dropper_x_m.empty() ? 0 : 1;
+  if (slack > 0)
+    fmt::print("  droppers slack under the force at {} of {} load positions (elasticity.json: slack_droppers); "
+               "there the tension-only droppers carry nothing\n",
+               slack, result.points.size());
   fmt::print("results in {}/ (elasticity.csv, elasticity.json)\n", out.string());
   return 0;
 }

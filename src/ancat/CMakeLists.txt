@@ -1,6 +1,6 @@
 # Modules in dependency order (docs/adr/0002-module-order.md).
 find_package(OpenSSL 3 REQUIRED)  # SHA-256 of inputs (provenance, campaign identity)
-ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp core/sha256.cpp core/folder_lock.cpp core/interrupt.cpp core/task_pool.cpp DEPENDS Eigen3::Eigen OpenSSL::Crypto)
+ancat_module(core SOURCES core/error.cpp core/atomic_file.cpp core/sha256.cpp core/folder_lock.cpp core/interrupt.cpp core/task_pool.cpp core/isolated_call.cpp DEPENDS Eigen3::Eigen OpenSSL::Crypto)
 ancat_module(linalg
   SOURCES linalg/sparse_matrix.cpp linalg/linear_solver.cpp linalg/banded_solvers.cpp linalg/sparse_solvers.cpp
     linalg/skyline_cholesky.cpp linalg/skyline_lu.cpp linalg/windowed_vector.cpp linalg/envelope_block.cpp
@@ -82,7 +82,7 @@ if(ANCAT_FUZZ)  # the fuzz build has the harnesses only (tests/fuzz)
   return()
 endif()
 
-ancat_test(ancat_core_test SOURCES core/sha256_test.cpp core/folder_lock_test.cpp DEPENDS ancat::core LABEL unit)
+ancat_test(ancat_core_test SOURCES core/sha256_test.cpp core/folder_lock_test.cpp core/isolated_call_test.cpp DEPENDS ancat::core LABEL unit)
 ancat_test(ancat_linalg_test SOURCES linalg/linear_solver_test.cpp DEPENDS ancat::linalg LABEL unit)
 ancat_test(ancat_elements_test
   SOURCES elements/ancf_beam_test.cpp elements/axial_bar_test.cpp elements/point_elements_test.cpp

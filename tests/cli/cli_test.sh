@@ -371,6 +371,14 @@ expect_text identify-missing-column "$work/err" "passage-1.csv:2: nope: no such 
 check identify-bad-method 2 "$ANCAT" identify "$source_dir/examples/identification/identify.toml" --out "$work/idb" \
   --set identify.method=fft
 expect_text identify-bad-method "$work/err" "identify.method: must be"
+# A damaged HDF5 record on which libhdf5 itself crashes (fuzz finding, issue #15): read in a child
+# process, it comes back as one line naming the file, exit 2.
+mkdir -p "$work/id-h5" && cp "$source_dir"/examples/identification/* "$work/id-h5/"
+cp "$source_dir/tests/fuzz/regressions/hdf5_record/hdf5-library-null-dereference" "$work/id-h5/passage-5.h5"
+check identify-damaged-h5 2 "$ANCAT" identify "$work/id-h5/identify.toml" --out "$work/id-h5/out"
+expect_text identify-damaged-h5 "$work/err" "cannot read HDF5 record"
+expect_text identify-damaged-h5 "$work/err" "the HDF5 library failed on it (killed by SIGSEGV): the file is damaged"
+[ "$(wc -l <"$work/err")" -eq 1 ] || { echo "FAIL identify-damaged-h5: error is not one line"; cat "$work/err"; failures=$((failures + 1)); }
 
 # Closed loop: a passage simulated with known Rayleigh damping (α = 0.2 1/s, β = 3e-4 s) on the
 # 3-span EN 50318 line, the pantograph lowered at 61 m so that the catenary then vibrates freely;

@@ -127,6 +127,30 @@ TEST(Interaction, PreloadAtTheUnloadedWireBalancesTheFrameSpringAgainstTheWiresL
     EXPECT_NEAR(unloaded.force_N[0][i] - F, nominal.force_N[0][i] - U, 0.1) << i;
 }
 
+// run.messenger_end = "fixed" (a diagnostic): the messenger's tensioning device stays where the
+// static state put it; with the constant-force device (default) it moves as the line lifts.
+TEST(Interaction, FixedMessengerEndHoldsTheDeviceWhereTheDefaultLetsItMove) {
+  simulation::ShapedCatenary shaped = short_line();
+  const Index end = shaped.system.dofs().dof(shaped.catenary.messenger_nodes.back(), 0);
+  const auto travel = [&](bool fixed) {
+    simulation::RunSpec run = short_run(120.0);
+    run.distance_m = 10.0;
+    run.fixed_messenger_end = fixed;
+    double first = 0.0, largest = 0.0;
+    bool started = false;
+    const simulation::RunResult result =
+        simulation::run_interaction(shaped, run, {}, [&](const dynamics::State& s, const simulation::RunResult&) {
+          if (!started) first = s.q(end);
+          started = true;
+          largest = std::max(largest, std::abs(s.q(end) - first));
+        });
+    EXPECT_TRUE(result.completed) << result.message;
+    return largest;
+  };
+  EXPECT_GT(travel(false), 1e-6);  // m: the device follows the line
+  EXPECT_EQ(travel(true), 0.0);
+}
+
 TEST(Interaction, ContactLossesAreLocatedWithinTolerance) {
   simulation::ShapedCatenary shaped = short_line();
   const simulation::RunResult r = simulation::run_interaction(shaped, short_run(25.0));

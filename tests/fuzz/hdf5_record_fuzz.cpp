@@ -14,6 +14,11 @@ constexpr std::size_t max_input_bytes = 256 * 1024;
 
 }  // namespace
 
+// A damaged header can make libhdf5 ask for an absurd block; in a release build malloc returns
+// NULL and the library fails on it (now in the reading child process: io::read_uplift_record), so
+// the sanitizers are told to do the same instead of reporting the request itself.
+extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1"; }
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace ancat;
   if (size > max_input_bytes) return 0;

@@ -171,3 +171,52 @@ TEST(Elasticity, SymmetricSpanGivesSymmetricCurveStiffestAtTheSupports) {
 
 }  // namespace
 }  // namespace ancat
+
+namespace ancat {
+namespace {
+
+// Under 200 N the curve is softer than under 50 N only where the force pushes tension-only droppers
+// together (issue #16 item 4): within about 7.5 m of a support, where the steady arm holds the
+// wire down and the droppers next to it go slack, 5–35 % softer; elsewhere the two agree to 0.1 %.
+// Droppers that also push (slack stiffness ratio ~1: a linear model) make 200 N and 50 N agree
+// everywhere, so the slack droppers are the whole difference.
+TEST(Elasticity, SlackDroppersAloneMakeThe200NCurveSofterNearTheSupports) {
+  const auto curve = [](const std::vector<std::string>& overrides, double force) {
+    const io::CatenaryCase input = load_example("en50318-2002.toml", overrides);
+    simulation::ShapedCatenary shaped = simulation::shape_catenary(input.spec, input.shape);
+    EXPECT_TRUE(shaped.shape.converged);
+    statics::ElasticityOptions options;
+    options.force_N = force;
+    options.step_m = 2.5;
+    return statics::elasticity_curve(shaped.system, shaped.catenary, shaped.shape.q, 60.0, 120.0, options);
+  };
+  const std::vector<std::string> tension_only{"layout.span_count=3"};
+  const std::vector<std::string> pushing{"layout.span_count=3", "droppers.slack_stiffness_ratio=0.999"};
+  const statics::ElasticityResult heavy = curve(tension_only, 200.0), light = curve(tension_only, 50.0);
+  const statics::ElasticityResult heavy_linear = curve(pushing, 200.0), light_linear = curve(pushing, 50.0);
+  ASSERT_TRUE(heavy.converged && light.converged && heavy_linear.converged && light_linear.converged);
+  ASSERT_EQ(heavy.points.size(), 25u);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < heavy.points.size(); ++i) {
+    const double x = heavy.points[i].x_m;
+    const double softer = heavy.points[i].elasticity_mm_per_N / light.points[i].elasticity_mm_per_N - 1.0;
+    largest = std::max(largest, softer);
+    EXPECT_TRUE(light.points[i].slack_dropper_x_m.empty()) << "x = " << x;
+    if (heavy.points[i].slack_dropper_x_m.empty()) {
+      EXPECT_LT(std::abs(softer), 1e-3) << "x = " << x << ": softer without a slack dropper";
+    } else {
+      EXPECT_TRUE(x < 60.0 + 7.5 + 1e-9 || x > 120.0 - 7.5 - 1e-9) << "x = " << x;
+      for (double d : heavy.points[i].slack_dropper_x_m) EXPECT_LT(std::abs(d - x), 10.0) << "x = " << x;
+    }
+    EXPECT_NEAR(heavy_linear.points[i].elasticity_mm_per_N, light_linear.points[i].elasticity_mm_per_N,
+                2e-3 * light_linear.points[i].elasticity_mm_per_N)
+        << "x = " << x;
+    EXPECT_NEAR(light_linear.points[i].elasticity_mm_per_N, light.points[i].elasticity_mm_per_N,
+                1e-3 * light.points[i].elasticity_mm_per_N)
+        << "x = " << x;
+  }
+  EXPECT_GT(largest, 0.2);  // the first dropper's position: about 34 % in EN 50318:2002
+}
+
+}  // namespace
+}  // namespace ancat

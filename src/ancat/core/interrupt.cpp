@@ -1,6 +1,7 @@
 #include "ancat/core/interrupt.hpp"
 
 #include <csignal>
+#include <cstring>
 
 namespace ancat::core {
 
@@ -25,6 +26,7 @@ int interrupt_signal() { return static_cast<int>(requested); }
 std::string signal_name(int signal) {
   if (signal == SIGINT) return "SIGINT";
   if (signal == SIGTERM) return "SIGTERM";
+  if (const char* abbreviation = sigabbrev_np(signal)) return std::string("SIG") + abbreviation;
   return "signal " + std::to_string(signal);
 }
 

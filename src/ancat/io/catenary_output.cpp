@@ -108,6 +108,18 @@ ElasticityStudy elasticity_study(const CatenaryCase& input, int span, double for
   return study;
 }
 
+namespace {
+
+/// The load positions with slack droppers: [{"x_m": load position, "dropper_x_m": [...]}, ...].
+nlohmann::json slack_positions(const statics::ElasticityResult& result) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const statics::ElasticityPoint& p : result.points)
+    if (!p.slack_dropper_x_m.empty()) out.push_back({{"x_m", p.x_m}, {"dropper_x_m", p.slack_dropper_x_m}});
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json elasticity_summary(const ConfigDocument& document, const ElasticityStudy& study) {
   const statics::ElasticityResult& result = study.result;
   return {{"ancat_version", version_string},
@@ -122,7 +134,8 @@ nlohmann::json elasticity_summary(const ConfigDocument& document, const Elastici
           {"mean_mm_per_N", result.mean_mm_per_N},
           {"max_mm_per_N", result.max_mm_per_N},
           {"min_mm_per_N", result.min_mm_per_N},
-          {"uniformity", result.uniformity}};
+          {"uniformity", result.uniformity},
+          {"slack_droppers", slack_positions(result)}};
 }
 
 std::string elasticity_table(const ElasticityStudy& study) {

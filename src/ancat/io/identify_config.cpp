@@ -2,7 +2,11 @@
 
 #include "ancat/io/identify_parameters.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -10,6 +14,7 @@
 #include <hdf5.h>
 
 #include "ancat/core/error.hpp"
+#include "ancat/core/isolated_call.hpp"
 #include "ancat/io/csv_fields.hpp"
 
 namespace ancat::io {
@@ -86,53 +91,146 @@ identification::UpliftRecord read_csv_record(const std::filesystem::path& path, 
   return record;
 }
 
-std::vector<double> read_hdf5_dataset(hid_t file, const std::string& name, const std::string& source) {
+/// The most samples a dataset of a file of `file_bytes` can honestly hold: 8-byte values, stored
+/// compressed at most 1024:1 (deflate's limit is about 1032:1), and never over 2^30. A damaged or
+/// crafted header that claims more is refused before anything is allocated (found by fuzzing,
+/// issue #15).
+std::uint64_t sample_limit(std::uintmax_t file_bytes) {
+  return std::min<std::uint64_t>(std::uint64_t{1} << 30, 128u * static_cast<std::uint64_t>(file_bytes) + 1024u);
+}
+
+std::vector<double> read_hdf5_dataset(hid_t file, const std::string& name, const std::string& source,
+                                      std::uintmax_t file_bytes) {
   if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
     throw core::ConfigError(source, 0, name, "no such dataset in the file");
   const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
   if (set < 0) throw core::ConfigError(source, 0, name, "cannot open the dataset");
   const hid_t space = H5Dget_space(set);
-  const int rank = H5Sget_simple_extent_ndims(space);
+  const int rank = space < 0 ? -1 : H5Sget_simple_extent_ndims(space);
   hsize_t size[2] = {0, 0};
-  H5Sget_simple_extent_dims(space, size, nullptr);
+  if (rank == 1 && H5Sget_simple_extent_dims(space, size, nullptr) < 0) size[0] = ~hsize_t{0};
   std::vector<double> values;
   herr_t status = -1;
-  if (rank == 1) {
+  const bool plausible = rank == 1 && size[0] <= sample_limit(file_bytes);
+  if (plausible) {
     values.resize(size[0]);
     status = H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
   }
-  H5Sclose(space);
+  if (space >= 0) H5Sclose(space);
   H5Dclose(set);
   if (rank != 1) throw core::ConfigError(source, 0, name, "must be a 1-D dataset");
+  if (!plausible)
+    throw core::ConfigError(source, 0, name,
+                            "claims " + std::to_string(size[0]) + " samples, more than a file of " +
+                                std::to_string(file_bytes) + " bytes can hold: the file is damaged");
   if (status < 0) throw core::ConfigError(source, 0, name, "cannot be read as double");
   for (double v : values)
     if (!std::isfinite(v)) throw core::ConfigError(source, 0, name, "holds a non-finite value");
   return values;
 }
 
-identification::UpliftRecord read_hdf5_record(const std::filesystem::path& path, const std::string& time_column,
-                              const std::vector<std::string>& columns) {
+/// The datasets `names` of an HDF5 file, read with libhdf5 in this process.
+std::vector<std::vector<double>> read_hdf5_datasets(const std::filesystem::path& path,
+                                                    const std::vector<std::string>& names) {
   std::error_code error;
-  if (!std::filesystem::exists(path, error)) throw core::IoError("cannot read record '" + path.string() + "'");
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw core::IoError("cannot open HDF5 record '" + path.string() + "'");
-  identification::UpliftRecord record;
+  const std::uintmax_t file_bytes = std::filesystem::file_size(path, error);
+  std::vector<std::vector<double>> out;
   try {
-    const std::vector<double> time = read_hdf5_dataset(file, time_column, path.string());
-    set_timing(record, time, path.string(), {}, time_column);
-    for (const std::string& c : columns) {
-      record.channels[c] = read_hdf5_dataset(file, c, path.string());
-      if (record.channels[c].size() != time.size())
-        throw core::ConfigError(path.string(), 0, c,
-                                "has " + std::to_string(record.channels[c].size()) + " samples, the time " +
-                                    std::to_string(time.size()));
-    }
+    for (const std::string& name : names) out.push_back(read_hdf5_dataset(file, name, path.string(), error ? 0 : file_bytes));
   } catch (...) {
     H5Fclose(file);
     throw;
   }
   H5Fclose(file);
+  return out;
+}
+
+// The datasets travel from the reading child process as: a tag byte ('D' data, 'C' ConfigError,
+// 'I' IoError), then for data each dataset's sample count (uint64) and its doubles; for an error
+// its fields separated by '\0'.
+std::string encode_datasets(const std::vector<std::vector<double>>& sets) {
+  std::string out(1, 'D');
+  for (const std::vector<double>& set : sets) {
+    const std::uint64_t n = set.size();
+    out.append(reinterpret_cast<const char*>(&n), sizeof n);
+    out.append(reinterpret_cast<const char*>(set.data()), n * sizeof(double));
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> decode_datasets(const std::string& bytes, std::size_t count, const std::string& source) {
+  std::vector<std::vector<double>> out;
+  std::size_t at = 1;
+  for (std::size_t k = 0; k < count; ++k) {
+    std::uint64_t n = 0;
+    if (bytes.size() < at + sizeof n) throw core::IoError("reading HDF5 record '" + source + "': short reply");
+    std::memcpy(&n, bytes.data() + at, sizeof n);
+    at += sizeof n;
+    if ((bytes.size() - at) / sizeof(double) < n) throw core::IoError("reading HDF5 record '" + source + "': short reply");
+    std::vector<double> set(n);
+    std::memcpy(set.data(), bytes.data() + at, n * sizeof(double));
+    at += n * sizeof(double);
+    out.push_back(std::move(set));
+  }
+  return out;
+}
+
+std::vector<std::string> split_fields(const std::string& text) {
+  std::vector<std::string> fields(1);
+  for (char c : text) {
+    if (c == '\0') fields.emplace_back();
+    else fields.back() += c;
+  }
+  return fields;
+}
+
+/// The datasets `names` of an HDF5 file, read in a child process (core::run_isolated): libhdf5
+/// 1.10 can dereference NULL on a damaged file (fuzz finding, issue #15), which then ends only the
+/// child and comes back as a one-line error naming the file.
+std::vector<std::vector<double>> read_hdf5_datasets_isolated(const std::filesystem::path& path,
+                                                             const std::vector<std::string>& names) {
+  const core::IsolatedResult result = core::run_isolated([&]() -> std::string {
+    try {
+      return encode_datasets(read_hdf5_datasets(path, names));
+    } catch (const core::ConfigError& e) {
+      return std::string("C") + e.file() + '\0' + std::to_string(e.line()) + '\0' + e.key() + '\0' + e.reason();
+    } catch (const core::IoError& e) {
+      return std::string("I") + e.what();
+    }
+  });
+  if (!result.failure.empty())
+    throw core::IoError("cannot read HDF5 record '" + path.string() + "': the HDF5 library failed on it (" +
+                        result.failure + "): the file is damaged");
+  if (!result.output) throw core::IoError("reading HDF5 record '" + path.string() + "': " + result.error);
+  const std::string& bytes = *result.output;
+  if (!bytes.empty() && bytes[0] == 'C') {
+    const std::vector<std::string> f = split_fields(bytes.substr(1));
+    if (f.size() == 4) throw core::ConfigError(f[0], std::atoi(f[1].c_str()), f[2], f[3]);
+  }
+  if (!bytes.empty() && bytes[0] == 'I') throw core::IoError(bytes.substr(1));
+  if (bytes.empty() || bytes[0] != 'D') throw core::IoError("reading HDF5 record '" + path.string() + "': bad reply");
+  return decode_datasets(bytes, names.size(), path.string());
+}
+
+identification::UpliftRecord read_hdf5_record(const std::filesystem::path& path, const std::string& time_column,
+                              const std::vector<std::string>& columns) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) throw core::IoError("cannot read record '" + path.string() + "'");
+  std::vector<std::string> names{time_column};
+  names.insert(names.end(), columns.begin(), columns.end());
+  std::vector<std::vector<double>> sets = read_hdf5_datasets_isolated(path, names);
+  identification::UpliftRecord record;
+  set_timing(record, sets[0], path.string(), {}, time_column);
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (sets[c + 1].size() != sets[0].size())
+      throw core::ConfigError(path.string(), 0, columns[c],
+                              "has " + std::to_string(sets[c + 1].size()) + " samples, the time " +
+                                  std::to_string(sets[0].size()));
+    record.channels[columns[c]] = std::move(sets[c + 1]);
+  }
   return record;
 }
 

@@ -100,6 +100,7 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
   run.formulation = keys.string(section, "formulation") == "nonlinear" ? simulation::Formulation::nonlinear
                                                                          : simulation::Formulation::linearised;
   run.planar = keys.boolean(section, "planar");
+  run.fixed_messenger_end = keys.string(section, "messenger_end") == "fixed";
   if (keys.string(section, "precision") == "mixed") {
     if (run.formulation != simulation::Formulation::linearised)
       section.fail("precision", "\"mixed\" needs run.formulation = \"linearised\"");

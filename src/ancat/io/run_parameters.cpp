@@ -66,6 +66,10 @@ const ParameterTable& run_parameters() {
           key("planar", T::boolean, "false", "",
            "hold lateral (y) DOFs at the lifted static state: the (x, z) reduction, exact without stagger, an "
            "approximation with it"),
+          key("messenger_end", T::string, "\"tensioner\"", "",
+           "diagnostic: \"fixed\" holds the messenger's tensioning device at its static position during the run "
+           "(a fixed termination instead of a constant-force one; docs/validation.md)",
+           {}, {}, {"tensioner", "fixed"}),
           key("uplift_points_m", T::numbers, "[]", "m",
            "contact-wire points whose uplift is recorded besides the steady arms"),
           key("output_csv", T::boolean, "false", "", "also write series.csv beside series.h5"),

@@ -103,6 +103,7 @@ nlohmann::json run_settings(const RunCase& run_case, const model::CatenarySpec& 
   if (!run_case.band.empty()) settings["band"] = run_case.band;  // the preset the lengths and step came from
   // Only when not the default, so that the settings of earlier runs and campaigns read the same.
   if (run.precision == simulation::Precision::mixed) settings["precision"] = "mixed";
+  if (run.fixed_messenger_end) settings["messenger_end"] = "fixed";
   return settings;
 }
 

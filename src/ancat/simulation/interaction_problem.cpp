@@ -11,9 +11,10 @@ std::vector<pantograph::PantographSpec> specs_of(const std::vector<PantographOnT
   return specs;
 }
 
-/// Fixed DOFs, and under `planar` the lateral ones (y and y' of every node).
-std::vector<char> held_dofs(const assembly::System& system, bool planar) {
+/// Fixed DOFs, `also_held`, and under `planar` the lateral ones (y and y' of every node).
+std::vector<char> held_dofs(const assembly::System& system, bool planar, const std::vector<Index>& also_held) {
   std::vector<char> held(system.fixed_mask().begin(), system.fixed_mask().end());
+  for (Index dof : also_held) held[static_cast<std::size_t>(dof)] = 1;
   if (planar)
     for (Index node = 0; node < system.dofs().node_count(); ++node)
       for (int component : {1, 4})
@@ -27,13 +28,13 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
                                        std::vector<PantographOnTrack> pantographs,
                                        linalg::SparseMatrix damping, double speed, Formulation formulation,
                                        const VectorX& q_static, bool planar, const VectorX& held_state,
-                                       Precision precision)
+                                       Precision precision, const std::vector<Index>& also_held)
     : system_(system),
       wire_(wire),
       pantographs_(std::move(pantographs)),
       speed_(speed),
       catenary_size_(system.dof_count()),
-      held_(held_dofs(system, planar)),
+      held_(held_dofs(system, planar, also_held)),
       catenary_(make_catenary_formulation(formulation, system, std::move(damping), q_static, held_,
                                           planar ? held_state : VectorX(), precision)),
       factor_precision_(precision == Precision::mixed ? linalg::FactorPrecision::single_precision

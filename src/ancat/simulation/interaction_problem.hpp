@@ -43,12 +43,13 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
  public:
   /// `damping` on the system's pattern; speed in m/s; `q_static` the linearisation point. With
   /// `planar`, the lateral DOFs (y and y' of every node) are held at their values in `held_state`
-  /// (default q_static) — the (x, z) reduction, exact for a line without stagger.
+  /// (default q_static) — the (x, z) reduction, exact for a line without stagger. `also_held`:
+  /// further catenary DOFs held at their initial value (e.g. a tensioning device made a fixed end).
   InteractionProblem(const assembly::System& system, const contact::ContactWire& wire,
                      std::vector<PantographOnTrack> pantographs, linalg::SparseMatrix damping, double speed,
                      Formulation formulation = Formulation::nonlinear, const VectorX& q_static = VectorX(),
                      bool planar = false, const VectorX& held_state = VectorX(),
-                     Precision precision = Precision::double_precision);
+                     Precision precision = Precision::double_precision, const std::vector<Index>& also_held = {});
 
   /// Solves with the iteration matrix shared by a batch of runs (shared_iteration_matrix.hpp)
   /// whenever the step is the one it was factorised for; the member outlives the problem. Only

@@ -174,8 +174,10 @@ RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
   linalg::SparseMatrix damping;
   ANCAT_ASSERT(spec.damping);
   spec.damping->assemble(system, shaped.shape.q, damping);
+  std::vector<Index> also_held;  // the messenger's device end, lengthwise
+  if (spec.fixed_messenger_end) also_held.push_back(system.dofs().dof(shaped.catenary.messenger_nodes.back(), 0));
   InteractionProblem problem(system, wire, list, std::move(damping), speed, spec.formulation, shaped.shape.q,
-                             spec.planar, q_static, spec.precision);
+                             spec.planar, q_static, spec.precision, also_held);
   problem.share_iteration_matrix(member);
   dynamics::GeneralizedAlpha integrator(spec.integrator, spec.step);
 

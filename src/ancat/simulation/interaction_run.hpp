@@ -59,6 +59,9 @@ struct RunSpec {
   Formulation formulation = Formulation::nonlinear;  ///< catenary model
   Precision precision = Precision::double_precision;  ///< storage of the fast path's matrices
   bool planar = false;                  ///< hold lateral DOFs at the lifted static state ((x, z) reduction)
+  /// Diagnostic (docs/validation.md §1): the messenger's tensioning device held at its static
+  /// position during the run — a fixed termination instead of a constant-force one.
+  bool fixed_messenger_end = false;
   std::vector<double> uplift_points_m;  ///< extra contact-wire points to record (m)
 };
 

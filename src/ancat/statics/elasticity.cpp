@@ -7,6 +7,23 @@
 
 namespace ancat::statics {
 
+namespace {
+
+/// x (m) of the droppers that are slack in state q.
+std::vector<double> slack_droppers(const assembly::System& system, const mesh::CatenaryMesh& catenary, const VectorX& q) {
+  std::vector<double> out;
+  for (const mesh::DropperInMesh& d : catenary.droppers) {
+    const auto& cable = system.mesh().cables[static_cast<std::size_t>(d.cable)];
+    elements::TensionOnlyCable::Vector e;
+    for (std::size_t n = 0; n < 2; ++n)
+      for (int c = 0; c < 3; ++c) e(static_cast<Index>(3 * n) + c) = q(system.dofs().dof(cable.nodes[n], c));
+    if (cable.element.is_slack(e)) out.push_back(d.x_m);
+  }
+  return out;
+}
+
+}  // namespace
+
 ElasticityResult elasticity_curve(const assembly::System& system, const mesh::CatenaryMesh& catenary,
                                   const VectorX& q0, double x_start, double x_end,
                                   const ElasticityOptions& options) {
@@ -30,7 +47,7 @@ ElasticityResult elasticity_curve(const assembly::System& system, const mesh::Ca
     q = solved.q;
     if (options.progress) options.progress(static_cast<double>(i + 1) / count);
     const double uplift = wire.height(point, q) - wire.height(point, q0);
-    result.points.push_back({x, uplift, 1e3 * uplift / options.force_N});
+    result.points.push_back({x, uplift, 1e3 * uplift / options.force_N, slack_droppers(system, catenary, q)});
   }
   double sum = 0.0;
   result.max_mm_per_N = -1e300;

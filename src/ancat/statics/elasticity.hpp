@@ -26,6 +26,10 @@ struct ElasticityPoint {
   double x_m = 0.0;                  ///< load position (m, global)
   double uplift_m = 0.0;             ///< contact-wire uplift under the load (m)
   double elasticity_mm_per_N = 0.0;  ///< uplift / force (mm/N)
+  /// Droppers slack (not longer than their unstrained length) under the force here, by their x (m):
+  /// a tension-only dropper that the force pushes together carries nothing, so the contact wire is
+  /// softer there than a linear model with droppers that also push (docs/validation.md §1).
+  std::vector<double> slack_dropper_x_m;
 };
 
 /// The elasticity curve of one span.

@@ -154,8 +154,10 @@ bool all_pass(const std::vector<SpeedValidation>& speeds) {
 const std::vector<KnownDeviation>& known_deviations() {
   static const std::vector<KnownDeviation> list{
       {250.0, "std_N",
-       "about 0.5 N (2 %) under 26-31 N: the reconstructed case has no pre-sag (a 30 mm pre-sag gives 26.5 N); no "
-       "other plausible change of an assumed input reaches the range, none was tuned (docs/validation.md §1)"},
+       "about 0.5 N (2 %) under 26-31 N, inside the case's start-point spread (25.1-26.6 N for start points "
+       "60-110 m, ancat validate --spread); set by the contact wire's own sag between droppers with no pre-sag (a "
+       "30 mm pre-sag gives 26.5 N); no plausible change of an assumed input reaches the range, none was tuned "
+       "(docs/validation.md §1)"},
       {250.0, "stat_min_N",
        "follows from the low sigma: Fm - 3 sigma about 2.7 N over 20-40 N (docs/validation.md §1)"},
   };
