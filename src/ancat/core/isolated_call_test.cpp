@@ -22,15 +22,22 @@ TEST(IsolatedCall, ReturnsTheOutputTheErrorOrHowTheChildDied) {
   EXPECT_EQ(thrown.error, "no such dataset");
   EXPECT_TRUE(thrown.failure.empty());
 
-  // A crash in the work (a library dereferencing NULL) ends the child only.
+  // A crash in the work (a library dereferencing NULL) ends the child only. Under AddressSanitizer
+  // its own handler may report the signal and exit instead: the child still ends, abnormally.
   const IsolatedResult crashed = run_isolated([]() -> std::string {
     std::raise(SIGSEGV);
     return "unreachable";
   });
   EXPECT_FALSE(crashed.output.has_value());
-  EXPECT_EQ(crashed.failure, "killed by SIGSEGV");
   const IsolatedResult aborted = run_isolated([]() -> std::string { std::abort(); });
+  EXPECT_FALSE(aborted.output.has_value());
+#if defined(__SANITIZE_ADDRESS__)
+  EXPECT_FALSE(crashed.failure.empty());
+  EXPECT_FALSE(aborted.failure.empty());
+#else
+  EXPECT_EQ(crashed.failure, "killed by SIGSEGV");
   EXPECT_EQ(aborted.failure, "killed by SIGABRT");
+#endif
 }
 
 }  // namespace

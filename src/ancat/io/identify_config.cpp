@@ -105,6 +105,16 @@ std::vector<double> read_hdf5_dataset(hid_t file, const std::string& name, const
     throw core::ConfigError(source, 0, name, "no such dataset in the file");
   const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
   if (set < 0) throw core::ConfigError(source, 0, name, "cannot open the dataset");
+  // Numbers of at most 8 bytes each (a damaged type of, say, 1 MB per value would make H5Dread
+  // calloc a conversion buffer of that size per sample: a hang found by fuzzing).
+  const hid_t type = H5Dget_type(set);
+  const H5T_class_t type_class = type < 0 ? H5T_NO_CLASS : H5Tget_class(type);
+  const std::size_t type_size = type < 0 ? 0 : H5Tget_size(type);
+  if (type >= 0) H5Tclose(type);
+  if (!((type_class == H5T_FLOAT || type_class == H5T_INTEGER) && type_size >= 1 && type_size <= 8)) {
+    H5Dclose(set);
+    throw core::ConfigError(source, 0, name, "must hold numbers (float or integer) of at most 8 bytes each");
+  }
   const hid_t space = H5Dget_space(set);
   const int rank = space < 0 ? -1 : H5Sget_simple_extent_ndims(space);
   hsize_t size[2] = {0, 0};
