@@ -50,7 +50,7 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
   v_base_.resize(n);
   next.q.resize(n);
   next.v.resize(n);
-  next.a = state.a;
+  next.a.resize(n);
   {
     const double* q0 = state.q.data();
     const double* v0 = state.v.data();
@@ -59,11 +59,13 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     double* vb = v_base_.data();
     double* q1 = next.q.data();
     double* v1 = next.v.data();
+    double* a1 = next.a.data();
     for (Index i = 0; i < n; ++i) {
       qb[i] = q0[i] + h * v0[i] + c_qa * a0[i];
       vb[i] = v0[i] + c_va * a0[i];
       q1[i] = qb[i] + c_q * a0[i];
       v1[i] = vb[i] + c_v * a0[i];
+      a1[i] = a0[i];
     }
   }
   const double inverse_c_q = 1.0 / (beta * h * h);
@@ -77,7 +79,8 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
       residual_ += previous_part_;
     }
     problem.constrain(residual_);
-    residual_ *= -1.0;
+    // The Newton correction is Δq = −A⁻¹·r: the solve takes r as it is and the update subtracts
+    // (the same values bit for bit as negating r first: every operation of a linear solve is odd).
     problem.solve(residual_, correction_);
     problem.constrain(correction_);
     // q₁ += Δq, then a₁ and v₁ from it, and max|Δq|: one pass.
@@ -91,7 +94,7 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
       double* a1 = next.a.data();
       double* v1 = next.v.data();
       for (Index i = 0; i < n; ++i) {
-        q1[i] += dq[i];
+        q1[i] -= dq[i];
         a1[i] = (q1[i] - qb[i]) * inverse_c_q;
         v1[i] = vb[i] + c_v * a1[i];
         change = std::max(change, std::abs(dq[i]));

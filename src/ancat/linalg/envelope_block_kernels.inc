@@ -38,29 +38,48 @@ inline void dot_lanes(const T* __restrict a, const double* __restrict x, Index n
 template <int V, class T>
 void solve_lanes(const EnvelopeFactorOf<T>& f, double* __restrict x, Index k) {
   Lanes dot[V];
-  for (Index i = 0; i < f.n; ++i) {  // L·y = b (row by row)
+  for (Index i = 0; i < f.n; ++i) {  // L·y = b (row by row; the last two terms last, as envelope_row_residual)
     const Index fi = f.first[i];
-    dot_lanes<V>(f.lower + f.start[i] + fi, x + fi * k, i - fi, k, dot);
+    const Index n = i - fi;
+    const T* __restrict row = f.lower + f.start[i] + fi;
     double* xi = x + i * k;
     for (int v = 0; v < V; ++v) {
-      const Lanes y = load(xi + 4 * v) - dot[v];
-      store(xi + 4 * v, f.inverse_diagonal ? y * f.inverse_diagonal[i] : y);
+      Lanes y = load(xi + 4 * v);
+      if (n == 1) y = y - static_cast<double>(row[0]) * load(x + fi * k + 4 * v);
+      store(xi + 4 * v, y);
     }
+    if (n >= 2) {
+      dot_lanes<V>(row, x + fi * k, n - 2, k, dot);
+      for (int v = 0; v < V; ++v)
+        store(xi + 4 * v, ((load(xi + 4 * v) - dot[v]) - static_cast<double>(row[n - 2]) * load(xi - 2 * k + 4 * v)) -
+                              static_cast<double>(row[n - 1]) * load(xi - k + 4 * v));
+    }
+    if (f.inverse_diagonal)
+      for (int v = 0; v < V; ++v) store(xi + 4 * v, load(xi + 4 * v) * f.inverse_diagonal[i]);
   }
-  for (Index i = f.n - 1; i >= 0; --i) {  // Lᵀ·x = y or U·x = y (column by column)
+  if (f.n == 0) return;
+  // Lᵀ·x = y or U·x = y (column by column); the update of row i − 1 stays in registers for the
+  // next column (the same operations in the same order, as in the single solves).
+  Lanes carried[V];
+  for (int v = 0; v < V; ++v) carried[v] = load(x + (f.n - 1) * k + 4 * v);
+  for (Index i = f.n - 1; i >= 0; --i) {
     const Index fi = f.first[i];
     const T* __restrict column = (f.upper ? f.upper : f.lower) + f.start[i];
     Lanes xi[V];
     for (int v = 0; v < V; ++v) {
-      const Lanes y = load(x + i * k + 4 * v);
-      xi[v] = f.inverse_diagonal ? y * f.inverse_diagonal[i] : y / static_cast<double>(column[i]);
+      xi[v] = f.inverse_diagonal ? carried[v] * f.inverse_diagonal[i] : carried[v] / static_cast<double>(column[i]);
       store(x + i * k + 4 * v, xi[v]);
     }
-    for (Index j = fi; j < i; ++j)
+    if (i == 0) break;
+    for (Index j = fi; j < i - 1; ++j)
       for (int v = 0; v < V; ++v) {
         double* xj = x + j * k + 4 * v;
         store(xj, load(xj) - static_cast<double>(column[j]) * xi[v]);
       }
+    for (int v = 0; v < V; ++v) {
+      const Lanes below = load(x + (i - 1) * k + 4 * v);
+      carried[v] = fi < i ? below - static_cast<double>(column[i - 1]) * xi[v] : below;
+    }
   }
 }
 

@@ -27,6 +27,18 @@ inline double envelope_dot(const A* a, const double* b, Index n) {
   return (s0 + s1) + (s2 + s3);
 }
 
+/// b − Σ_{k<n} a[k]·x[k] for one row of a forward substitution: the last two products (those of
+/// the unknowns solved just before this row) are subtracted after the rest of the sum
+/// (envelope_dot over the first n − 2), so the recurrence from row to row is a product and a
+/// difference instead of the whole reduction tree (issue #14: the substitution was bound by that
+/// latency). The block kernels (envelope_block_kernels.inc) sum in exactly this order.
+template <class A>
+inline double envelope_row_residual(const A* a, const double* x, double b, Index n) {
+  if (n < 2) return n == 1 ? b - static_cast<double>(a[0]) * x[0] : b;
+  return ((b - envelope_dot(a, x, n - 2)) - static_cast<double>(a[n - 2]) * x[n - 2]) -
+         static_cast<double>(a[n - 1]) * x[n - 1];
+}
+
 /// Rounds a double-precision factor to single-precision storage (mixed-precision solves).
 inline void round_to_single(const std::vector<double>& from, std::vector<float>& to) {
   to.resize(from.size());

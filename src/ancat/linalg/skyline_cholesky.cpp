@@ -86,19 +86,26 @@ void SkylineCholeskySolver::solve_in_place(double* x) const {
 
 template <class T>
 void SkylineCholeskySolver::solve_with(const T* l, double* x) const {
-  // L·y = b, row by row (dot products along the stored rows).
+  // L·y = b, row by row (dot products along the stored rows, the last two terms last).
   for (Index i = 0; i < n_; ++i) {
     const Index fi = first_[static_cast<std::size_t>(i)];
     const T* row_i = l + row_start_[static_cast<std::size_t>(i)];
-    x[i] = (x[i] - envelope_dot(row_i + fi, x + fi, i - fi)) * inverse_diagonal_[static_cast<std::size_t>(i)];
+    x[i] = detail::envelope_row_residual(row_i + fi, x + fi, x[i], i - fi) *
+           inverse_diagonal_[static_cast<std::size_t>(i)];
   }
-  // Lᵀ·x = y, column by column of Lᵀ (axpy along the same rows).
+  // Lᵀ·x = y, column by column of Lᵀ (axpy along the same rows). The update of x[i − 1] by row i
+  // stays in a register for the next row (same operations in the same order as through memory:
+  // it only takes the store and reload off the row-to-row recurrence).
+  if (n_ == 0) return;
+  double carried = x[n_ - 1];  // x[i] with the updates of every row after i
   for (Index i = n_ - 1; i >= 0; --i) {
     const Index fi = first_[static_cast<std::size_t>(i)];
     const T* row_i = l + row_start_[static_cast<std::size_t>(i)];
-    const double xi = x[i] * inverse_diagonal_[static_cast<std::size_t>(i)];
+    const double xi = carried * inverse_diagonal_[static_cast<std::size_t>(i)];
     x[i] = xi;
-    for (Index k = fi; k < i; ++k) x[k] -= static_cast<double>(row_i[k]) * xi;
+    if (i == 0) break;
+    for (Index k = fi; k < i - 1; ++k) x[k] -= static_cast<double>(row_i[k]) * xi;
+    carried = fi < i ? x[i - 1] - static_cast<double>(row_i[i - 1]) * xi : x[i - 1];
   }
 }
 

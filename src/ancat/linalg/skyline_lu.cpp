@@ -98,16 +98,22 @@ void SkylineLuSolver::solve_in_place(double* x) const {
 
 template <class T>
 void SkylineLuSolver::solve_with(const T* lower, const T* upper, double* x) const {
-  for (Index i = 0; i < n_; ++i) {  // L·y = b, unit diagonal
+  for (Index i = 0; i < n_; ++i) {  // L·y = b, unit diagonal (the last two terms last)
     const Index fi = first_[static_cast<std::size_t>(i)];
-    x[i] -= envelope_dot(lower + start_[static_cast<std::size_t>(i)] + fi, x + fi, i - fi);
+    x[i] = detail::envelope_row_residual(lower + start_[static_cast<std::size_t>(i)] + fi, x + fi, x[i], i - fi);
   }
-  for (Index i = n_ - 1; i >= 0; --i) {  // U·x = y, by columns
+  // U·x = y, by columns; the update of x[i − 1] by column i stays in a register for the next one
+  // (the same operations in the same order, without the store and reload on the recurrence).
+  if (n_ == 0) return;
+  double carried = x[n_ - 1];
+  for (Index i = n_ - 1; i >= 0; --i) {
     const Index fi = first_[static_cast<std::size_t>(i)];
     const T* col_i = upper + start_[static_cast<std::size_t>(i)];
-    const double xi = x[i] / static_cast<double>(col_i[i]);
+    const double xi = carried / static_cast<double>(col_i[i]);
     x[i] = xi;
-    for (Index k = fi; k < i; ++k) x[k] -= static_cast<double>(col_i[k]) * xi;
+    if (i == 0) break;
+    for (Index k = fi; k < i - 1; ++k) x[k] -= static_cast<double>(col_i[k]) * xi;
+    carried = fi < i ? x[i - 1] - static_cast<double>(col_i[i - 1]) * xi : x[i - 1];
   }
 }
 

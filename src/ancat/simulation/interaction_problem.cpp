@@ -115,19 +115,21 @@ bool InteractionProblem::step_residual(const dynamics::State& s0, const dynamics
                                        double alpha_f, VectorX& out) {
   if (!catenary_->piecewise_linear()) return false;
   // The smooth part at the blended state in one pass; the pieces (droppers, contact) at both ends.
-  blend_a_ = alpha_m * s0.a + (1.0 - alpha_m) * s1.a;
+  // With αm = 0 (HHT-α, Newmark) the blended acceleration is a₁ itself.
+  if (alpha_m != 0.0) blend_a_ = alpha_m * s0.a + (1.0 - alpha_m) * s1.a;
+  const VectorX& blend_a = alpha_m != 0.0 ? blend_a_ : s1.a;
   blend_v_ = alpha_f * s0.v + (1.0 - alpha_f) * s1.v;
-  out.setZero(size_);
-  catenary_->blended_smooth_residual(s0.q, s1.q, alpha_f, blend_a_, blend_v_, out);
-  blocks_.add_inertia(blend_a_, blend_v_, out);
+  out.resize(size_);
+  out.tail(size_ - catenary_size_).setZero();  // the catenary rows are set by the smooth residual
+  catenary_->blended_smooth_residual(s0.q, s1.q, alpha_f, blend_a, blend_v_, out);
+  blocks_.add_inertia(blend_a, blend_v_, out);
   if (alpha_f != 0.0) {  // the t₀ pieces first: the t₁ ones set the state the solve uses
     catenary_->add_pieces(s0.q, alpha_f, out, false);
     add_pantograph_and_contact_forces(s0.t, s0.q, alpha_f, out);
   }
   catenary_->add_pieces(s1.q, 1.0 - alpha_f, out, true);
   add_pantograph_and_contact_forces(s1.t, s1.q, 1.0 - alpha_f, out);
-  constrain(out);
-  return true;
+  return true;  // the integrator constrains the residual
 }
 
 bool InteractionProblem::correction_exact(double t, const VectorX& q) const {

@@ -57,8 +57,8 @@ void CatenaryIterationMatrix::solve(const VectorX& r, VectorX& dx) const {
   const auto m = static_cast<Index>(moving_.size());
   rhs_.resize(m);
   for (Index i = 0; i < m; ++i) rhs_(i) = r(moving_[static_cast<std::size_t>(i)]);
-  solver_->solve(rhs_, solution_);
-  for (Index i = 0; i < m; ++i) dx(moving_[static_cast<std::size_t>(i)]) = solution_(i);
+  solver_->solve_block(rhs_.data(), m, 1);  // in place: one column is the single solve's kernel
+  for (Index i = 0; i < m; ++i) dx(moving_[static_cast<std::size_t>(i)]) = rhs_(i);
 }
 
 void CatenaryIterationMatrix::solve_many(const std::vector<const VectorX*>& rhs, const std::vector<VectorX*>& dx,
