@@ -41,36 +41,38 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     report.refactorized = true;
   }
   bool previous_known = false;  // αm·M·a₀ + αf·(C·v₀ + f(q₀, t₀)), when the problem has no fused residual
-  // Predictor: a₁ = a₀ (constant acceleration), q₁ and v₁ from the Newmark formulas — one pass
-  // over the vectors, each entry computed as the vector expressions would (same operations, same order).
+  // Predictor: a₁ = a₀ (constant acceleration), q₁ and v₁ from the Newmark formulas. Only q₁ is
+  // written here; v₁ and a₁ are written when the problem cannot evaluate the first residual from q₁
+  // and the state at t₀ (predicted_step_residual), and the update computes them from the correction.
+  // Every entry is computed as the vector expressions would (same operations, same order).
   next.t = state.t + h;
   const Index n = state.q.size();
-  const double c_qa = h * h * (0.5 - beta), c_va = h * (1.0 - gamma), c_q = beta * h * h, c_v = gamma * h;
-  q_base_.resize(n);
-  v_base_.resize(n);
+  const Predictor predictor{h, h * h * (0.5 - beta), h * (1.0 - gamma), beta * h * h, gamma * h};
   next.q.resize(n);
   next.v.resize(n);
   next.a.resize(n);
+  const double* q0 = state.q.data();
+  const double* v0 = state.v.data();
+  const double* a0 = state.a.data();
   {
-    const double* q0 = state.q.data();
-    const double* v0 = state.v.data();
-    const double* a0 = state.a.data();
-    double* qb = q_base_.data();
-    double* vb = v_base_.data();
     double* q1 = next.q.data();
-    double* v1 = next.v.data();
-    double* a1 = next.a.data();
-    for (Index i = 0; i < n; ++i) {
-      qb[i] = q0[i] + h * v0[i] + c_qa * a0[i];
-      vb[i] = v0[i] + c_va * a0[i];
-      q1[i] = qb[i] + c_q * a0[i];
-      v1[i] = vb[i] + c_v * a0[i];
-      a1[i] = a0[i];
-    }
+    for (Index i = 0; i < n; ++i) q1[i] = predictor.q_base(q0[i], v0[i], a0[i]) + predictor.c_q * a0[i];
   }
   const double inverse_c_q = 1.0 / (beta * h * h);
   for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
-    if (!problem.step_residual(state, next, am, af, residual_)) {
+    bool evaluated = iteration == 1 && problem.predicted_step_residual(state, next.q, predictor, am, af, residual_);
+    if (!evaluated) {
+      if (iteration == 1) {  // the predictor's v₁ and a₁
+        double* v1 = next.v.data();
+        double* a1 = next.a.data();
+        for (Index i = 0; i < n; ++i) {
+          v1[i] = predictor.v_predicted(v0[i], a0[i]);
+          a1[i] = a0[i];
+        }
+      }
+      evaluated = problem.step_residual(state, next, am, af, residual_);
+    }
+    if (!evaluated) {
       if (!previous_known) {
         problem.residual_terms(state.t, state.q, state.a, state.v, am, af, af, previous_part_);
         previous_known = true;
@@ -83,20 +85,18 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     // (the same values bit for bit as negating r first: every operation of a linear solve is odd).
     problem.solve(residual_, correction_);
     problem.constrain(correction_);
-    // q₁ += Δq, then a₁ and v₁ from it, and max|Δq|: one pass.
+    // q₁ += Δq, then a₁ and v₁ from it (q_b, v_b recomputed from the state at t₀), and max|Δq|: one pass.
     double change = 0.0;
     bool finite = true;
     {
       const double* dq = correction_.data();
-      const double* qb = q_base_.data();
-      const double* vb = v_base_.data();
       double* q1 = next.q.data();
       double* a1 = next.a.data();
       double* v1 = next.v.data();
       for (Index i = 0; i < n; ++i) {
         q1[i] -= dq[i];
-        a1[i] = (q1[i] - qb[i]) * inverse_c_q;
-        v1[i] = vb[i] + c_v * a1[i];
+        a1[i] = (q1[i] - predictor.q_base(q0[i], v0[i], a0[i])) * inverse_c_q;
+        v1[i] = predictor.v_base(v0[i], a0[i]) + predictor.c_v * a1[i];
         change = std::max(change, std::abs(dq[i]));
         finite = finite && std::isfinite(dq[i]);
       }

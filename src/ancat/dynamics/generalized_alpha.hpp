@@ -64,7 +64,7 @@ class GeneralizedAlpha {
   AlphaParameters parameters_;
   StepOptions options_;
   double factorized_h_ = 0.0;
-  VectorX previous_part_, residual_, correction_, q_base_, v_base_;
+  VectorX previous_part_, residual_, correction_;
 };
 
 }  // namespace ancat::dynamics

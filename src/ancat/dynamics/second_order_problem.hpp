@@ -17,6 +17,24 @@ struct State {
   VectorX a;       ///< accelerations
 };
 
+/// The Newmark predictor of a step of length h from (q₀, v₀, a₀), with a₁ = a₀:
+///   q_b = q₀ + h·v₀ + c_qa·a₀,  v_b = v₀ + c_va·a₀,  q₁ = q_b + c_q·a₁,  v₁ = v_b + c_v·a₁,
+/// each entry evaluated in exactly this order (so that a problem computing them on the fly gets the
+/// integrator's values bit for bit).
+struct Predictor {
+  double h = 0.0;     ///< step (s)
+  double c_qa = 0.0;  ///< h²·(½ − β)
+  double c_va = 0.0;  ///< h·(1 − γ)
+  double c_q = 0.0;   ///< β·h²
+  double c_v = 0.0;   ///< γ·h
+  /// q_b of entry i.
+  double q_base(double q0, double v0, double a0) const { return q0 + h * v0 + c_qa * a0; }
+  /// v_b of entry i.
+  double v_base(double v0, double a0) const { return v0 + c_va * a0; }
+  /// v₁ of entry i at the predictor (a₁ = a₀).
+  double v_predicted(double v0, double a0) const { return v_base(v0, a0) + c_v * a0; }
+};
+
 /// A second-order system in time.
 class SecondOrderProblem {
  public:
@@ -53,8 +71,17 @@ class SecondOrderProblem {
   ///   out = M·(αm·a₀ + (1−αm)·a₁) + αf·(C·v₀ + f(q₀, t₀)) + (1−αf)·(C·v₁ + f(q₁, t₁)).
   /// Returns false if the problem does not provide it (the integrator then composes
   /// residual_terms, keeping the t₀ part between iterations).
+  /// The rows of constrained DOFs need not be zero: the integrator constrains the residual.
   virtual bool step_residual(const State& /*s0*/, const State& /*s1*/, double /*alpha_m*/, double /*alpha_f*/,
                              VectorX& /*out*/) {
+    return false;
+  }
+  /// Optional: step_residual with s1 the predictor of s0 (`predictor`, a₁ = a₀), of which only the
+  /// positions q1 are given — the problem evaluates v₁, a₁ and the blends on the fly, so that the
+  /// first iteration of a step neither writes nor reads those vectors. Returns false if the problem
+  /// does not provide it (the integrator then writes the predictor's v₁ and a₁ and calls step_residual).
+  virtual bool predicted_step_residual(const State& /*s0*/, const VectorX& /*q1*/, const Predictor& /*predictor*/,
+                                       double /*alpha_m*/, double /*alpha_f*/, VectorX& /*out*/) {
     return false;
   }
   /// True when the matrix and corrections used by the last solve() are the exact Jacobian of the

@@ -48,6 +48,10 @@ class NonlinearCatenary final : public CatenaryFormulation {
                                VectorX&) override {
     throw std::logic_error("NonlinearCatenary: no blended residual (not piecewise linear)");
   }
+  void predicted_smooth_residual(const dynamics::State&, const VectorX&, const dynamics::Predictor&, double, double,
+                                 VectorX&) override {
+    throw std::logic_error("NonlinearCatenary: no blended residual (not piecewise linear)");
+  }
   void add_pieces(const VectorX&, double, VectorX&, bool) override {}
   bool piecewise_linear() const override { return false; }
   bool pieces_unchanged(const VectorX&) const override { return false; }
@@ -124,6 +128,26 @@ class LinearisedCatenary final : public CatenaryFormulation {
     blend_q_ = w * q0.head(n) + (1.0 - w) * q1.head(n) - q_static_;
     fused_pass(fused_, a, v, blend_q_, out);
   }
+  void predicted_smooth_residual(const dynamics::State& s0, const VectorX& q1, const dynamics::Predictor& predictor,
+                                 double alpha_m, double alpha_f, VectorX& out) override {
+    const Index n = q_static_.size();
+    out.head(n) = static_residual_;
+    if (pass_) {  // a batch's shared pass reads vectors: the blends written out, as step_residual does
+      blend_q_ = alpha_f * s0.q.head(n) + (1.0 - alpha_f) * q1.head(n) - q_static_;
+      blend_v_.resize(n);
+      blend_a_.resize(alpha_m != 0.0 ? n : 0);
+      for (Index i = 0; i < n; ++i) {
+        const double a0 = s0.a(i);
+        blend_v_(i) = alpha_f * s0.v(i) + (1.0 - alpha_f) * predictor.v_predicted(s0.v(i), a0);
+        if (alpha_m != 0.0) blend_a_(i) = alpha_m * a0 + (1.0 - alpha_m) * a0;
+      }
+      fused_pass(fused_, alpha_m != 0.0 ? blend_a_ : s0.a, blend_v_, blend_q_, out);
+      return;
+    }
+    fused_.multiply_add_predicted({s0.q.data(), s0.v.data(), s0.a.data(), q1.data(), q_static_.data(), predictor,
+                                   alpha_m, alpha_f},
+                                  out);
+  }
   void add_pieces(const VectorX& q, double factor, VectorX& out, bool remember) override {
     droppers_.add_slack_corrections(q, factor, out, remember ? slack_ : scratch_);
   }
@@ -154,7 +178,7 @@ class LinearisedCatenary final : public CatenaryFormulation {
   VectorX static_residual_;         // R(q_s), with the held DOFs' share
   FusedMatrices fused_;             // M, C, K_lin for the residual pass
   std::vector<char> slack_, scratch_;
-  VectorX blend_q_;
+  VectorX blend_q_, blend_v_, blend_a_;
 };
 
 }  // namespace

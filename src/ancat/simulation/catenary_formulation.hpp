@@ -12,6 +12,7 @@
 
 #include "ancat/assembly/system.hpp"
 #include "ancat/core/types.hpp"
+#include "ancat/dynamics/second_order_problem.hpp"
 #include "ancat/linalg/sparse_matrix.hpp"
 #include "ancat/simulation/fused_matrices.hpp"
 
@@ -54,6 +55,12 @@ class CatenaryFormulation {
   /// when piecewise_linear(): f is then affine between piece changes).
   virtual void blended_smooth_residual(const VectorX& q0, const VectorX& q1, double w, const VectorX& a,
                                        const VectorX& v, VectorX& out) = 0;
+  /// blended_smooth_residual between s0 and its predictor (positions q1, a₁ = a₀; v₁ from
+  /// `predictor`) with weights αm, αf: the blends are evaluated inside the pass, entry by entry as
+  /// InteractionProblem::step_residual's vectors (bitwise the same residual). Piecewise linear only.
+  virtual void predicted_smooth_residual(const dynamics::State& s0, const VectorX& q1,
+                                         const dynamics::Predictor& predictor, double alpha_m, double alpha_f,
+                                         VectorX& out) = 0;
   /// out += factor·(the pieces' force corrections at q); remembers the pieces' state if `remember`.
   virtual void add_pieces(const VectorX& q, double factor, VectorX& out, bool remember) = 0;
   /// True when f is affine in q between changes of the pieces: the step residual may then be

@@ -56,6 +56,17 @@ FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::Spa
       }
     }
     outer_[static_cast<std::size_t>(col) + 1] = static_cast<int>(inner_.size());
+    if (outer[col + 1] > outer[col]) columns_.push_back(static_cast<int>(col));
+  }
+  for (std::size_t first = 0; first < columns_.size(); first += kBlockColumns) {
+    const std::size_t last = std::min(first + kBlockColumns, columns_.size());
+    int end = columns_[last - 1] + 1;
+    if (symmetric_)  // the lower triangle's entries also read the vectors at their rows
+      for (std::size_t n = first; n < last; ++n) {
+        const auto col = static_cast<std::size_t>(columns_[n]);
+        for (int idx = outer_[col]; idx < outer_[col + 1]; ++idx) end = std::max(end, inner_[static_cast<std::size_t>(idx)] + 1);
+      }
+    block_end_.push_back(end);
   }
 }
 
@@ -77,22 +88,29 @@ void FusedMatrices::multiply_add(const VectorX& a, const VectorX& v, const Vecto
 template <class T>
 void FusedMatrices::multiply_add_with(const T* val, const VectorX& a, const VectorX& v, const VectorX& d,
                                       VectorX& out) const {
-  const double* pa = a.data();
-  const double* pv = v.data();
-  const double* pd = has_stiffness_ ? d.data() : nullptr;
-  double* o = out.data();
+  multiply_add_columns(val, 0, columns_.size(), a.data(), v.data(), has_stiffness_ ? d.data() : nullptr, 0,
+                       out.data());
+}
+
+template <class T>
+void FusedMatrices::multiply_add_columns(const T* val, std::size_t first, std::size_t last, const double* pa,
+                                         const double* pv, const double* pd, Index offset, double* o) const {
+  // pa[i − offset] etc.: the vectors, or a buffer holding their entries from `offset` on.
   const double* dg = diagonal_.data();
   const int* row = inner_.data();
-  for (Index col = 0; col < size_; ++col) {
-    const double aj = pa[col], vj = pv[col], dj = pd ? pd[col] : 0.0;
+  for (std::size_t c = first; c < last; ++c) {
+    const int col = columns_[c];
+    const Index j = col - offset;
+    const double aj = pa[j], vj = pv[j], dj = pd ? pd[j] : 0.0;
     double sum = dg[3 * col] * aj + dg[3 * col + 1] * vj + dg[3 * col + 2] * dj;
     const int end = outer_[static_cast<std::size_t>(col) + 1];
     if (symmetric_) {
       for (int idx = outer_[static_cast<std::size_t>(col)]; idx < end; ++idx) {
         const int i = row[idx];
+        const Index k = i - offset;
         const Entry e = entry(val, idx);
         o[i] += e[0] * aj + e[1] * vj + e[2] * dj;
-        sum += e[0] * pa[i] + e[1] * pv[i] + (pd ? e[2] * pd[i] : 0.0);
+        sum += e[0] * pa[k] + e[1] * pv[k] + (pd ? e[2] * pd[k] : 0.0);
       }
     } else {
       for (int idx = outer_[static_cast<std::size_t>(col)]; idx < end; ++idx) {
@@ -101,6 +119,37 @@ void FusedMatrices::multiply_add_with(const T* val, const VectorX& a, const Vect
       }
     }
     o[col] += sum;
+  }
+}
+
+void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& out) const {
+  thread_local std::vector<double> buffer;  // a block's blends: a few kB, in L1
+  const double wf = 1.0 - b.alpha_f, wm = 1.0 - b.alpha_m;
+  for (std::size_t block = 0; block < block_end_.size(); ++block) {
+    const std::size_t first = block * kBlockColumns;
+    const std::size_t last = std::min(first + kBlockColumns, columns_.size());
+    const Index lo = columns_[first], width = block_end_[block] - lo;
+    buffer.resize(3 * static_cast<std::size_t>(width));
+    double* a = buffer.data();
+    double* v = a + width;
+    double* d = v + width;
+    // Each entry as the vector expressions of step_residual; plain loops, so that they vectorise.
+    const double* __restrict a0 = b.a0 + lo;
+    const double* __restrict v0 = b.v0 + lo;
+    const double* __restrict q0 = b.q0 + lo;
+    const double* __restrict q1 = b.q1 + lo;
+    const double* __restrict qs = b.q_static + lo;
+    const double af = b.alpha_f, am = b.alpha_m, c_va = b.predictor.c_va, c_v = b.predictor.c_v;
+    if (am != 0.0)
+      for (Index k = 0; k < width; ++k) a[k] = am * a0[k] + wm * a0[k];
+    else
+      std::copy(a0, a0 + width, a);
+    for (Index k = 0; k < width; ++k) v[k] = af * v0[k] + wf * ((v0[k] + c_va * a0[k]) + c_v * a0[k]);
+    for (Index k = 0; k < width; ++k) d[k] = af * q0[k] + wf * q1[k] - qs[k];
+    if (!mixed_values_.empty())
+      multiply_add_columns(mixed_values_.data(), first, last, a, v, has_stiffness_ ? d : nullptr, lo, out.data());
+    else
+      multiply_add_columns(values_.data(), first, last, a, v, has_stiffness_ ? d : nullptr, lo, out.data());
   }
 }
 
@@ -129,7 +178,7 @@ struct FusedPassKernel {
     }
     const double* dg = m.diagonal_.data();
     const int* row = m.inner_.data();
-    for (Index col = 0; col < m.size_; ++col) {
+    for (const int col : m.columns_) {
       double aj[K], vj[K], dj[K], sum[K];
       for (int r = 0; r < K; ++r) {
         aj[r] = pa[r][col];

@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "ancat/dynamics/second_order_problem.hpp"
 #include "ancat/linalg/sparse_matrix.hpp"
 
 namespace ancat::simulation {
@@ -25,6 +26,23 @@ class FusedMatrices {
                 const linalg::SparseMatrix* stiffness, bool allow_symmetric = true);
   /// out += M·a + C·v + K·d (d is ignored without K); the vectors may be longer than the matrices.
   void multiply_add(const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const;
+  /// The vectors of multiply_add given as the blends of a step from (q₀, v₀, a₀) to its predictor
+  /// (positions q₁, a₁ = a₀): a = αm·a₀ + (1 − αm)·a₁ (a₀ when αm = 0), v = αf·v₀ + (1 − αf)·v₁,
+  /// d = αf·q₀ + (1 − αf)·q₁ − q_s, each entry as those vector expressions evaluate it.
+  struct PredictedBlends {
+    const double* q0;                 ///< positions at t₀
+    const double* v0;                 ///< velocities at t₀
+    const double* a0;                 ///< accelerations at t₀
+    const double* q1;                 ///< predicted positions at t₁
+    const double* q_static;           ///< linearisation point q_s
+    dynamics::Predictor predictor;    ///< v₁ of the predictor
+    double alpha_m;                   ///< αm
+    double alpha_f;                   ///< αf
+  };
+  /// out += M·a + C·v + K·d with the blends evaluated in the pass, a block of columns at a time
+  /// into a small buffer (no blended vector is written or read): bitwise multiply_add of the
+  /// written-out blends.
+  void multiply_add_predicted(const PredictedBlends& blends, VectorX& out) const;
   /// The same for several vector sets in one pass over the matrices (batched runs): for each r,
   /// *out[r] += M·*a[r] + C·*v[r] + K·*d[r], bitwise what multiply_add gives for that set.
   void multiply_add_many(const std::vector<const VectorX*>& a, const std::vector<const VectorX*>& v,
@@ -53,6 +71,9 @@ class FusedMatrices {
   bool has_stiffness_ = false;
   Index size_ = 0;
   std::vector<double> diagonal_;  // (m, c, k) of each diagonal entry
+  std::vector<int> columns_;      // the columns with a stored entry (held DOFs' are empty: skipped)
+  std::vector<int> block_end_;    // per block of kBlockColumns of columns_: 1 + the last row it reads
+  static constexpr std::size_t kBlockColumns = 256;
   std::vector<int> outer_;        // column starts of the stored off-diagonal entries
   std::vector<int> inner_;        // their rows
   std::vector<double> values_;    // (m, c, k) of each stored off-diagonal entry
@@ -60,6 +81,9 @@ class FusedMatrices {
 
   template <class T>
   void multiply_add_with(const T* values, const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const;
+  template <class T>
+  void multiply_add_columns(const T* values, std::size_t first, std::size_t last, const double* a, const double* v,
+                            const double* d, Index offset, double* out) const;
 };
 
 /// Who evaluates a fused pass: the matrices themselves, or a batch that serves several runs' passes

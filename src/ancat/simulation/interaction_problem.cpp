@@ -123,13 +123,39 @@ bool InteractionProblem::step_residual(const dynamics::State& s0, const dynamics
   out.tail(size_ - catenary_size_).setZero();  // the catenary rows are set by the smooth residual
   catenary_->blended_smooth_residual(s0.q, s1.q, alpha_f, blend_a, blend_v_, out);
   blocks_.add_inertia(blend_a, blend_v_, out);
+  add_pieces_at_both_ends(s0, s1.t, s1.q, alpha_f, out);
+  return true;  // the integrator constrains the residual
+}
+
+bool InteractionProblem::predicted_step_residual(const dynamics::State& s0, const VectorX& q1,
+                                                 const dynamics::Predictor& predictor, double alpha_m,
+                                                 double alpha_f, VectorX& out) {
+  if (!catenary_->piecewise_linear()) return false;
+  // As step_residual with s1 the predictor (a₁ = a₀): the catenary's blends are evaluated inside its
+  // pass; the pantographs' few unknowns get theirs here, entry by entry as step_residual's vectors.
+  out.resize(size_);
+  out.tail(size_ - catenary_size_).setZero();
+  catenary_->predicted_smooth_residual(s0, q1, predictor, alpha_m, alpha_f, out);
+  blend_a_.resize(size_);
+  blend_v_.resize(size_);
+  for (Index i = catenary_size_; i < size_; ++i) {
+    const double a0 = s0.a(i);
+    blend_a_(i) = alpha_m != 0.0 ? alpha_m * a0 + (1.0 - alpha_m) * a0 : a0;
+    blend_v_(i) = alpha_f * s0.v(i) + (1.0 - alpha_f) * predictor.v_predicted(s0.v(i), a0);
+  }
+  blocks_.add_inertia(blend_a_, blend_v_, out);
+  add_pieces_at_both_ends(s0, s0.t + predictor.h, q1, alpha_f, out);
+  return true;  // the integrator constrains the residual
+}
+
+void InteractionProblem::add_pieces_at_both_ends(const dynamics::State& s0, double t1, const VectorX& q1,
+                                                 double alpha_f, VectorX& out) {
   if (alpha_f != 0.0) {  // the t₀ pieces first: the t₁ ones set the state the solve uses
     catenary_->add_pieces(s0.q, alpha_f, out, false);
     add_pantograph_and_contact_forces(s0.t, s0.q, alpha_f, out);
   }
-  catenary_->add_pieces(s1.q, 1.0 - alpha_f, out, true);
-  add_pantograph_and_contact_forces(s1.t, s1.q, 1.0 - alpha_f, out);
-  return true;  // the integrator constrains the residual
+  catenary_->add_pieces(q1, 1.0 - alpha_f, out, true);
+  add_pantograph_and_contact_forces(t1, q1, 1.0 - alpha_f, out);
 }
 
 bool InteractionProblem::correction_exact(double t, const VectorX& q) const {

@@ -71,6 +71,8 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   void constrain(VectorX& x) const override;
   bool step_residual(const dynamics::State& s0, const dynamics::State& s1, double alpha_m, double alpha_f,
                      VectorX& out) override;
+  bool predicted_step_residual(const dynamics::State& s0, const VectorX& q1, const dynamics::Predictor& predictor,
+                               double alpha_m, double alpha_f, VectorX& out) override;
   bool correction_exact(double t, const VectorX& q) const override;
 
   /// Track position of pantograph p at time t (m).
@@ -92,6 +94,7 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
 
  private:
   void add_pantograph_and_contact_forces(double t, const VectorX& q, double factor, VectorX& f);
+  void add_pieces_at_both_ends(const dynamics::State& s0, double t1, const VectorX& q1, double alpha_f, VectorX& out);
   void solve_blocks(const VectorX& r, VectorX& dx) const;
   void solve_blocks_many(const std::vector<const VectorX*>& r, const std::vector<VectorX*>& dx) const;
   void prefetch_columns(std::size_t p) const;  // A₀⁻¹·e_j of the wire DOFs pantograph p will reach
