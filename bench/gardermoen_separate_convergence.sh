@@ -2,7 +2,7 @@
 # Convergence at 0-200 Hz settings with the mesh and the time step varied SEPARATELY (issue #14
 # item 3), at a speed where the trailing pantograph loses contact: Gardermoen, 2 x DSA380 200 m
 # apart, 250 km/h, spans 6-8 (310-460 m), linearised, planar. Reference: contact wire 0.1 m,
-# other wires 0.25 m, dt 1e-4 s (the "200Hz" preset); dt halved and coarsened with the mesh kept,
+# other wires 0.25 m, dt 1e-4 s (the "200Hz" preset until this study moved it to 2e-4 s); dt halved and coarsened with the mesh kept,
 # the mesh halved and coarsened with dt kept. Reports every 20 Hz and 200 Hz statistic of both
 # pantographs (contact-loss percentage, count and longest loss included) as the change against the
 # halved run. Usage: [SPEED=km/h] bench/gardermoen_separate_convergence.sh [OUT_DIR]
@@ -55,4 +55,23 @@ for band in ("20Hz", "200Hz"):
                 label = key.replace("height_range_m", "height_range_mm").replace("longest_loss_s", "longest_loss_ms")
                 print(f"| {p} | {label} | " + " | ".join(cells) + " |")
 print("\nwall: " + ", ".join(f"{n} {r['wall_time_s']:.0f} s" for n, r in run.items()))
+# Contact losses over the whole run (the event list), also where they fall outside analysis.spans.
+import h5py
+print("\nwhole run, contact losses from the events: pantograph: count, longest (ms), loss % of the run, first separation")
+for name in run:
+    with h5py.File(f"{out}/{name}/series.h5", "r") as f:
+        ev = f["events"]
+        p_of, t_of, x_of, sep = (list(ev[k][:]) for k in ("pantograph", "t_s", "x_m", "separation"))
+    cells = []
+    for p in range(len(run[name]["pantographs"])):
+        mine = [(t, x, s) for q, t, x, s in zip(p_of, t_of, x_of, sep) if int(q) == p]
+        losses = [(mine[i][0], mine[i + 1][0] if i + 1 < len(mine) else run[name]["simulated_time_s"], mine[i][1])
+                  for i in range(len(mine)) if mine[i][2]]
+        if not losses:
+            cells.append(f"{p}: none")
+            continue
+        total = sum(b - a for a, b, _ in losses)
+        cells.append(f"{p}: {len(losses)}, {1e3 * max(b - a for a, b, _ in losses):.4f} ms, "
+                     f"{100 * total / run[name]['simulated_time_s']:.4f} %, t {losses[0][0]:.6f} s at x {losses[0][2]:.3f} m")
+    print(f"| {name} | " + " | ".join(cells) + " |")
 PY
