@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # The fast path against the nonlinear model on the seed case at 0-200 Hz settings (issue #14
 # item 4): Gardermoen, 2 x DSA380 200 m apart, run.band = "200Hz" (contact wire 0.1 m, others
-# 0.25 m) with dt 1e-4 s (the preset's step when docs/validation.md §3.2 was run; the preset is now
-# 2e-4 s), 3D with the example's stagger, constant Rayleigh damping, 220 and 280 km/h,
+# 0.25 m) with dt 1e-4 s (the preset's step, set explicitly: the figures of docs/validation.md §3.2), 3D with the example's stagger, constant Rayleigh damping, 220 and 280 km/h,
 # analysis over spans 6-9 (310-510 m, four spans) for both pantographs. Prints every 20 Hz and
 # 200 Hz statistic of both pantographs (contact-loss percentage, count and longest loss included),
 # nonlinear and linearised, and the linearised run's difference. Resumes: finished runs are kept.

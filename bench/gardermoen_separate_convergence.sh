@@ -2,7 +2,7 @@
 # Convergence at 0-200 Hz settings with the mesh and the time step varied SEPARATELY (issue #14
 # item 3), at a speed where the trailing pantograph loses contact: Gardermoen, 2 x DSA380 200 m
 # apart, 250 km/h, spans 6-8 (310-460 m), linearised, planar. Reference: contact wire 0.1 m,
-# other wires 0.25 m, dt 1e-4 s (the "200Hz" preset until this study moved it to 2e-4 s); dt halved and coarsened with the mesh kept,
+# other wires 0.25 m, dt 1e-4 s (the "200Hz" preset); dt halved and coarsened with the mesh kept,
 # the mesh halved and coarsened with dt kept. Reports every 20 Hz and 200 Hz statistic of both
 # pantographs (contact-loss percentage, count and longest loss included) as the change against the
 # halved run. Usage: [SPEED=km/h] bench/gardermoen_separate_convergence.sh [OUT_DIR]

@@ -11,13 +11,13 @@ std::optional<BandPreset> band_preset(const ConfigDocument& document) {
   if (!run.contains("band")) return std::nullopt;
   const std::string name = run_parameters().string(run, "band");
   if (name == "20Hz") return BandPreset{name, 0.25, 0.25, 5e-4};
-  return BandPreset{name, 0.25, 0.1, 2e-4};  // "200Hz" (the table allows no other)
+  return BandPreset{name, 0.25, 0.1, 1e-4};  // "200Hz" (the table allows no other)
 }
 
 BandAdequacy band_adequacy(double cutoff_hz, double element_length_m, double contact_element_length_m,
                            double time_step_s) {
   if (cutoff_hz > 200.0) return {false, "no convergence study above 200 Hz"};
-  const BandPreset need = cutoff_hz <= 20.0 ? BandPreset{"20Hz", 0.25, 0.25, 5e-4} : BandPreset{"200Hz", 0.25, 0.1, 2e-4};
+  const BandPreset need = cutoff_hz <= 20.0 ? BandPreset{"20Hz", 0.25, 0.25, 5e-4} : BandPreset{"200Hz", 0.25, 0.1, 1e-4};
   constexpr double slack = 1.0 + 1e-9;  // the preset's own values pass
   std::string reason;
   const auto too_coarse = [&](double value, double limit, const char* what, const char* unit) {

@@ -3,8 +3,7 @@
 /// Settings presets per frequency band (`run.band`, issue #14 item 3): the element lengths and the
 /// time step the convergence study of docs/validation.md found adequate for the contact-force
 /// statistics of that band (0–20 Hz: 0.25 m, 5e-4 s; 0–200 Hz: contact wire 0.1 m, the other wires
-/// 0.25 m, 2e-4 s — the time step from the study with the mesh and the step varied separately,
-/// docs/validation.md §3.1). Keys given explicitly (mesh.*, run.time_step_s) still override a preset.
+/// 0.25 m, 1e-4 s). Keys given explicitly (mesh.*, run.time_step_s) still override a preset.
 
 #include <optional>
 #include <string>

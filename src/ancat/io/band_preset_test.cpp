@@ -27,7 +27,7 @@ TEST(BandPreset, TwoHundredHertzRefinesTheContactWireAndTheStep) {
   const Read r = read_with({"run.band=\"200Hz\""});
   EXPECT_EQ(r.catenary.spec.mesh.contact_element_length_m, 0.1);
   EXPECT_EQ(r.catenary.spec.mesh.element_length_m, 0.25);
-  EXPECT_EQ(r.run.run.time_step_s, 2e-4);
+  EXPECT_EQ(r.run.run.time_step_s, 1e-4);
   EXPECT_EQ(run_settings(r.run, r.catenary.spec)["band"], "200Hz");
 }
 
@@ -40,12 +40,12 @@ TEST(BandPreset, TwentyHertzIsTheCoarseSetting) {
 TEST(BandPreset, ExplicitKeysOverrideThePreset) {
   // The template itself gives mesh.* and run.time_step_s: they win over the band.
   const ConfigDocument document =
-      ConfigDocument::parse("[run]\nband = \"200Hz\"\ntime_step_s = 1e-4\n[mesh]\ncontact_element_length_m = 0.2\n",
+      ConfigDocument::parse("[run]\nband = \"200Hz\"\ntime_step_s = 2e-4\n[mesh]\ncontact_element_length_m = 0.2\n",
                             "t.toml");
   ASSERT_TRUE(band_preset(document));
-  const Read r = read_with({"run.band=\"200Hz\"", "run.time_step_s=1e-4", "mesh.contact_element_length_m=0.2"});
+  const Read r = read_with({"run.band=\"200Hz\"", "run.time_step_s=2e-4", "mesh.contact_element_length_m=0.2"});
   EXPECT_EQ(r.catenary.spec.mesh.contact_element_length_m, 0.2);
-  EXPECT_EQ(r.run.run.time_step_s, 1e-4);
+  EXPECT_EQ(r.run.run.time_step_s, 2e-4);
 }
 
 TEST(BandPreset, NoBandNoPresetAndUnknownBandsAreNamed) {
@@ -62,13 +62,11 @@ TEST(BandPreset, NoBandNoPresetAndUnknownBandsAreNamed) {
 
 TEST(BandAdequacy, CoarseSettingsAreFlaggedAbove20Hz) {
   EXPECT_TRUE(band_adequacy(20.0, 0.25, 0.25, 5e-4).adequate);
-  EXPECT_TRUE(band_adequacy(200.0, 0.25, 0.1, 2e-4).adequate);
   EXPECT_TRUE(band_adequacy(200.0, 0.25, 0.1, 1e-4).adequate);
-  EXPECT_FALSE(band_adequacy(200.0, 0.25, 0.1, 2.5e-4).adequate);
   const BandAdequacy coarse = band_adequacy(200.0, 0.25, 0.25, 5e-4);
   EXPECT_FALSE(coarse.adequate);
   EXPECT_EQ(coarse.reason,
-            "contact-wire elements 0.25 m > 0.1 m, time step 0.0005 s > 0.0002 s (run.band = \"200Hz\" sets adequate "
+            "contact-wire elements 0.25 m > 0.1 m, time step 0.0005 s > 0.0001 s (run.band = \"200Hz\" sets adequate "
             "values)");
   EXPECT_FALSE(band_adequacy(20.0, 0.5, 0.25, 5e-4).adequate);
   EXPECT_FALSE(band_adequacy(400.0, 0.05, 0.05, 1e-5).adequate);

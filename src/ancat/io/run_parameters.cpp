@@ -38,7 +38,7 @@ const ParameterTable& run_parameters() {
            {}, {}, "", "360.0"),
           key("band", T::string, "", "",
               "settings preset for a frequency band of the statistics: \"20Hz\" (all elements 0.25 m, time step "
-              "5e-4 s) or \"200Hz\" (contact wire 0.1 m, the others 0.25 m, 2e-4 s), from the convergence study of "
+              "5e-4 s) or \"200Hz\" (contact wire 0.1 m, the others 0.25 m, 1e-4 s), from the convergence study of "
               "docs/validation.md; mesh.element_length_m, mesh.contact_element_length_m and run.time_step_s given "
               "explicitly override it; default: none (the keys' own defaults)",
               {}, {}, {"20Hz", "200Hz"}, "", "\"200Hz\""),
