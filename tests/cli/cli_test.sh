@@ -244,8 +244,11 @@ mkdir -p "$work/mc7" "$work/mc8"
 check mc-resume-damaged-line 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc7" --resume "${mc_args[@]}"
 expect_text mc-resume-damaged-line "$work/err" "samples.jsonl:4: samples.jsonl: damaged run line (not valid JSON)"
 { cat "$work/mc1/samples.jsonl"; sed -n 3p "$work/mc1/samples.jsonl"; } >"$work/mc8/samples.jsonl"
+# Which run line 3 holds depends on which member of a batch finished first: name it from the line.
+repeated=$(sed -n 3p "$work/mc1/samples.jsonl" | /usr/bin/python3 -c \
+  "import json, sys; r = json.load(sys.stdin); print(f\"the {r['kind']} run {r['index']} at {r['speed_kmh']:g} km/h\")")
 check mc-resume-repeated-run 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc8" --resume "${mc_args[@]}"
-expect_text mc-resume-repeated-run "$work/err" "samples.jsonl:10: samples.jsonl: the constant run 0 at 200 km/h is already on line 3"
+expect_text mc-resume-repeated-run "$work/err" "samples.jsonl:10: samples.jsonl: $repeated is already on line 3"
 tail -n +2 "$work/mc1/samples.jsonl" >"$work/mc5.jsonl" && mkdir -p "$work/mc5" && mv "$work/mc5.jsonl" "$work/mc5/samples.jsonl"
 check mc-resume-no-record 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc5" --resume "${mc_args[@]}"
 expect_text mc-resume-no-record "$work/err" "has no campaign record on its first line"
