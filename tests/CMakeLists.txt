@@ -30,6 +30,7 @@ if(ANCAT_BUILD_APPS)
 endif()
 
 ancat_test(ancat_dynamics_verification_test SOURCES dynamics/interaction_test.cpp dynamics/batched_runs_test.cpp
+  dynamics/fused_pass_test.cpp
   dynamics/precision_test.cpp dynamics/guard_test.cpp
   DEPENDS ancat::simulation ancat::io LABEL verification)
 target_compile_definitions(ancat_dynamics_verification_test PRIVATE ANCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,7 +12,8 @@ namespace {
 
 /// M, C (and K) with the held DOFs' rows and columns removed, packed for the residual pass.
 FusedMatrices pack_moving(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
-                          const linalg::SparseMatrix* stiffness, const std::vector<char>& held) {
+                          const linalg::SparseMatrix* stiffness, const std::vector<char>& held,
+                          bool allow_rayleigh_form = true) {
   const auto moving_only = [&held](const Index& row, const Index& col, const double&) {
     return !held[static_cast<std::size_t>(row)] && !held[static_cast<std::size_t>(col)];
   };
@@ -23,7 +24,7 @@ FusedMatrices pack_moving(const linalg::SparseMatrix& mass, const linalg::Sparse
     k = *stiffness;
     k.prune(moving_only);
   }
-  return FusedMatrices(m, c, stiffness ? &k : nullptr);
+  return FusedMatrices(m, c, stiffness ? &k : nullptr, true, allow_rayleigh_form);
 }
 
 /// The nonlinear ANCF catenary: f(q) from the system, K(q) assembled at each factorisation.
@@ -106,7 +107,8 @@ class LinearisedCatenary final : public CatenaryFormulation {
       if (any) static_residual_ += stiffness_ * shift;
     }
     slack_.assign(droppers_.size(), 0);
-    fused_ = pack_moving(mass_, damping_, &stiffness_, held);
+    // Mixed precision rounds the plain form's M and C; double precision takes the Rayleigh form.
+    fused_ = pack_moving(mass_, damping_, &stiffness_, held, precision != Precision::mixed);
     fused_.use_single_precision(precision == Precision::mixed);
   }
 

@@ -1,6 +1,7 @@
 #include "ancat/simulation/fused_matrices.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace ancat::simulation {
@@ -30,12 +31,15 @@ inline Entry entry(const FusedMatrices::MixedEntry* values, int idx) {
 }  // namespace
 
 FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
-                             const linalg::SparseMatrix* stiffness, bool allow_symmetric)
+                             const linalg::SparseMatrix* stiffness, bool allow_symmetric, bool allow_rayleigh_form)
     : has_stiffness_(stiffness != nullptr), size_(mass.cols()) {
   if (damping.nonZeros() != mass.nonZeros() || (stiffness && stiffness->nonZeros() != mass.nonZeros()))
     throw std::logic_error("FusedMatrices: the matrices must share one pattern");
-  symmetric_ = allow_symmetric && is_symmetric(mass) && is_symmetric(damping) &&
-               (!stiffness || is_symmetric(*stiffness));
+  const bool mass_and_stiffness_symmetric = is_symmetric(mass) && (!stiffness || is_symmetric(*stiffness));
+  symmetric_ = allow_symmetric && mass_and_stiffness_symmetric && is_symmetric(damping);
+  rayleigh_ = allow_symmetric && allow_rayleigh_form && stiffness && mass_and_stiffness_symmetric &&
+              fit_rayleigh_form(mass, damping, *stiffness);
+  lower_ = symmetric_ || rayleigh_;
   const int* outer = mass.outerIndexPtr();
   const int* inner = mass.innerIndexPtr();
   const double* m = mass.valuePtr();
@@ -50,9 +54,14 @@ FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::Spa
       if (row == col) {
         for (int i = 0; i < 3; ++i)
           diagonal_[3 * static_cast<std::size_t>(col) + static_cast<std::size_t>(i)] = entry[i];
-      } else if (!symmetric_ || row > col) {
+      } else if (!lower_ || row > col) {
         inner_.push_back(row);
-        values_.insert(values_.end(), entry, entry + 3);
+        if (rayleigh_) {
+          values_.push_back(entry[0]);
+          values_.push_back(entry[2]);
+        } else {
+          values_.insert(values_.end(), entry, entry + 3);
+        }
       }
     }
     outer_[static_cast<std::size_t>(col) + 1] = static_cast<int>(inner_.size());
@@ -61,7 +70,7 @@ FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::Spa
   for (std::size_t first = 0; first < columns_.size(); first += kBlockColumns) {
     const std::size_t last = std::min(first + kBlockColumns, columns_.size());
     int end = columns_[last - 1] + 1;
-    if (symmetric_)  // the lower triangle's entries also read the vectors at their rows
+    if (lower_)  // the lower triangle's entries also read the vectors at their rows
       for (std::size_t n = first; n < last; ++n) {
         const auto col = static_cast<std::size_t>(columns_[n]);
         for (int idx = outer_[col]; idx < outer_[col + 1]; ++idx) end = std::max(end, inner_[static_cast<std::size_t>(idx)] + 1);
@@ -70,7 +79,82 @@ FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::Spa
   }
 }
 
+bool FusedMatrices::fit_rayleigh_form(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
+                                      const linalg::SparseMatrix& stiffness) {
+  const Index n = mass.cols();
+  const int* outer = mass.outerIndexPtr();
+  const int* inner = mass.innerIndexPtr();
+  for (Index col = 0; col <= n; ++col)
+    if (stiffness.outerIndexPtr()[col] != outer[col] || damping.outerIndexPtr()[col] != outer[col]) return false;
+  for (Index k = 0; k < mass.nonZeros(); ++k)
+    if (stiffness.innerIndexPtr()[k] != inner[k] || damping.innerIndexPtr()[k] != inner[k]) return false;
+  const double* m = mass.valuePtr();
+  const double* c = damping.valuePtr();
+  const double* k = stiffness.valuePtr();
+  const auto count = static_cast<std::size_t>(mass.nonZeros());
+  // α, β: the medians of the least-squares fits of each column of C by the columns of M and K (scaled
+  // to unit size) — a few columns that do not fit (the droppers') move neither.
+  std::vector<double> alphas, betas;
+  for (Index col = 0; col < n; ++col) {
+    double sx = 0.0, sy = 0.0, sz = 0.0;
+    for (int idx = outer[col]; idx < outer[col + 1]; ++idx) {
+      sx = std::max(sx, std::abs(m[idx]));
+      sy = std::max(sy, std::abs(k[idx]));
+      sz = std::max(sz, std::abs(c[idx]));
+    }
+    if (sx == 0.0 || sy == 0.0 || sz == 0.0) continue;
+    double gxx = 0.0, gxy = 0.0, gyy = 0.0, bx = 0.0, by = 0.0;
+    for (int idx = outer[col]; idx < outer[col + 1]; ++idx) {
+      const double x = m[idx] / sx, y = k[idx] / sy, z = c[idx] / sz;
+      gxx += x * x;
+      gxy += x * y;
+      gyy += y * y;
+      bx += x * z;
+      by += y * z;
+    }
+    const double det = gxx * gyy - gxy * gxy;
+    if (!(det > 1e-9 * gxx * gyy)) continue;  // M and K (nearly) proportional here: α, β not separable
+    alphas.push_back((bx * gyy - by * gxy) / det * sz / sx);
+    betas.push_back((gxx * by - gxy * bx) / det * sz / sy);
+  }
+  if (alphas.empty()) return false;
+  const auto median = [](std::vector<double>& x) {
+    const auto mid = x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2);
+    std::nth_element(x.begin(), mid, x.end());
+    return *mid;
+  };
+  alpha_ = median(alphas);
+  beta_ = median(betas);
+  // E: the entries that α·M + β·K misses by more than 1e-12 of the largest |C| of their row.
+  std::vector<double> row_scale(static_cast<std::size_t>(n), 0.0);
+  for (std::size_t i = 0; i < count; ++i)
+    row_scale[static_cast<std::size_t>(inner[i])] = std::max(row_scale[static_cast<std::size_t>(inner[i])], std::abs(c[i]));
+  for (Index col = 0; col < n; ++col) {
+    for (int idx = outer[col]; idx < outer[col + 1]; ++idx) {
+      const auto r = static_cast<std::size_t>(inner[idx]);
+      const double miss = c[idx] - (alpha_ * m[idx] + beta_ * k[idx]);
+      if (std::abs(miss) > 1e-12 * row_scale[r]) {
+        extra_column_.push_back(static_cast<int>(col));
+        extra_row_.push_back(inner[idx]);
+        extra_values_.push_back(miss);
+      }
+    }
+  }
+  extra_column_.push_back(static_cast<int>(n));  // a sentinel: no column reaches it
+  // Worth it only when nearly every entry fits (spatial damping, say, keeps the plain pass).
+  if (extra_values_.size() * 20 > count) {
+    alpha_ = beta_ = 0.0;
+    std::vector<int>().swap(extra_column_);
+    std::vector<int>().swap(extra_row_);
+    std::vector<double>().swap(extra_values_);
+    return false;
+  }
+  return true;
+}
+
 void FusedMatrices::use_single_precision(bool single) {
+  if (single && rayleigh_)
+    throw std::logic_error("FusedMatrices: mixed precision needs the plain form (allow_rayleigh_form = false)");
   std::vector<MixedEntry>().swap(mixed_values_);
   if (!single) return;
   mixed_values_.resize(values_.size() / 3);
@@ -79,7 +163,12 @@ void FusedMatrices::use_single_precision(bool single) {
 }
 
 void FusedMatrices::multiply_add(const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const {
-  if (!mixed_values_.empty())
+  if (rayleigh_) {
+    thread_local std::vector<double> buffer;
+    buffer.resize(2 * static_cast<std::size_t>(size_));
+    rayleigh_vectors(a.data(), v.data(), d.data(), size_, buffer.data(), buffer.data() + size_);
+    multiply_add_rayleigh(0, columns_.size(), buffer.data(), buffer.data() + size_, v.data(), 0, out.data());
+  } else if (!mixed_values_.empty())
     multiply_add_with(mixed_values_.data(), a, v, d, out);
   else
     multiply_add_with(values_.data(), a, v, d, out);
@@ -104,7 +193,7 @@ void FusedMatrices::multiply_add_columns(const T* val, std::size_t first, std::s
     const double aj = pa[j], vj = pv[j], dj = pd ? pd[j] : 0.0;
     double sum = dg[3 * col] * aj + dg[3 * col + 1] * vj + dg[3 * col + 2] * dj;
     const int end = outer_[static_cast<std::size_t>(col) + 1];
-    if (symmetric_) {
+    if (lower_) {
       for (int idx = outer_[static_cast<std::size_t>(col)]; idx < end; ++idx) {
         const int i = row[idx];
         const Index k = i - offset;
@@ -122,6 +211,41 @@ void FusedMatrices::multiply_add_columns(const T* val, std::size_t first, std::s
   }
 }
 
+void FusedMatrices::rayleigh_vectors(const double* __restrict a, const double* __restrict v,
+                                     const double* __restrict d, Index count, double* __restrict u,
+                                     double* __restrict w) const {
+  const double alpha = alpha_, beta = beta_;
+  for (Index i = 0; i < count; ++i) u[i] = a[i] + alpha * v[i];
+  for (Index i = 0; i < count; ++i) w[i] = d[i] + beta * v[i];
+}
+
+void FusedMatrices::multiply_add_rayleigh(std::size_t first, std::size_t last, const double* pu, const double* pw,
+                                          const double* pv, Index offset, double* o) const {
+  // u = a + α·v, w = d + β·v; entry (i, j), i > j, adds m·u_j + k·w_j to row i and m·u_i + k·w_i to row j.
+  const double* dg = diagonal_.data();
+  const int* row = inner_.data();
+  const double* val = values_.data();
+  // E's entries by column, from the first column of this range on (a sentinel ends the list).
+  std::size_t e = static_cast<std::size_t>(
+      std::lower_bound(extra_column_.begin(), extra_column_.end() - 1, columns_[first]) - extra_column_.begin());
+  for (std::size_t c = first; c < last; ++c) {
+    const int col = columns_[c];
+    const Index j = col - offset;
+    const double uj = pu[j], wj = pw[j];
+    double sum = dg[3 * col] * uj + dg[3 * col + 2] * wj;
+    const int end = outer_[static_cast<std::size_t>(col) + 1];
+    for (int idx = outer_[static_cast<std::size_t>(col)]; idx < end; ++idx) {
+      const int i = row[idx];
+      const Index k = i - offset;
+      const double m = val[2 * idx], s = val[2 * idx + 1];
+      o[i] += m * uj + s * wj;
+      sum += m * pu[k] + s * pw[k];
+    }
+    for (; extra_column_[e] == col; ++e) o[extra_row_[e]] += extra_values_[e] * pv[j];
+    o[col] += sum;
+  }
+}
+
 void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& out) const {
   thread_local std::vector<double> buffer;  // a block's blends: a few kB, in L1
   const double wf = 1.0 - b.alpha_f, wm = 1.0 - b.alpha_m;
@@ -129,7 +253,7 @@ void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& ou
     const std::size_t first = block * kBlockColumns;
     const std::size_t last = std::min(first + kBlockColumns, columns_.size());
     const Index lo = columns_[first], width = block_end_[block] - lo;
-    buffer.resize(3 * static_cast<std::size_t>(width));
+    buffer.resize(5 * static_cast<std::size_t>(width));
     double* a = buffer.data();
     double* v = a + width;
     double* d = v + width;
@@ -146,7 +270,12 @@ void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& ou
       std::copy(a0, a0 + width, a);
     for (Index k = 0; k < width; ++k) v[k] = af * v0[k] + wf * ((v0[k] + c_va * a0[k]) + c_v * a0[k]);
     for (Index k = 0; k < width; ++k) d[k] = af * q0[k] + wf * q1[k] - qs[k];
-    if (!mixed_values_.empty())
+    if (rayleigh_) {
+      double* u = d + width;
+      double* w = u + width;
+      rayleigh_vectors(a, v, d, width, u, w);
+      multiply_add_rayleigh(first, last, u, w, v, lo, out.data());
+    } else if (!mixed_values_.empty())
       multiply_add_columns(mixed_values_.data(), first, last, a, v, has_stiffness_ ? d : nullptr, lo, out.data());
     else
       multiply_add_columns(values_.data(), first, last, a, v, has_stiffness_ ? d : nullptr, lo, out.data());
@@ -158,7 +287,9 @@ template <int K>
 struct FusedPassKernel {
   static void run(const FusedMatrices& m, const VectorX* const* a, const VectorX* const* v, const VectorX* const* d,
                   VectorX* const* out) {
-    if (!m.mixed_values_.empty())
+    if (m.rayleigh_)
+      run_rayleigh(m, a, v, d, out);
+    else if (!m.mixed_values_.empty())
       run_with(m, m.mixed_values_.data(), a, v, d, out);
     else
       run_with(m, m.values_.data(), a, v, d, out);
@@ -188,7 +319,7 @@ struct FusedPassKernel {
       }
       const int begin = m.outer_[static_cast<std::size_t>(col)];
       const int end = m.outer_[static_cast<std::size_t>(col) + 1];
-      if (m.symmetric_) {
+      if (m.lower_) {
         for (int idx = begin; idx < end; ++idx) {
           const int i = row[idx];
           const Entry e = entry(val, idx);
@@ -203,6 +334,51 @@ struct FusedPassKernel {
           for (int r = 0; r < K; ++r) o[r][row[idx]] += e[0] * aj[r] + e[1] * vj[r] + e[2] * dj[r];
         }
       }
+      for (int r = 0; r < K; ++r) o[r][col] += sum[r];
+    }
+  }
+  /// The Rayleigh form, each set as multiply_add_rayleigh sums it.
+  static void run_rayleigh(const FusedMatrices& m, const VectorX* const* a, const VectorX* const* v,
+                           const VectorX* const* d, VectorX* const* out) {
+    thread_local std::vector<double> buffer;
+    const auto n = static_cast<std::size_t>(m.size_);
+    buffer.resize(2 * K * n);
+    const double* pu[K];
+    const double* pw[K];
+    const double* pv[K];
+    double* o[K];
+    for (int r = 0; r < K; ++r) {
+      double* u = buffer.data() + 2 * static_cast<std::size_t>(r) * n;
+      m.rayleigh_vectors(a[r]->data(), v[r]->data(), d[r]->data(), m.size_, u, u + n);
+      pu[r] = u;
+      pw[r] = u + n;
+      pv[r] = v[r]->data();
+      o[r] = out[r]->data();
+    }
+    const double* dg = m.diagonal_.data();
+    const int* row = m.inner_.data();
+    const double* val = m.values_.data();
+    std::size_t e = 0;
+    for (const int col : m.columns_) {
+      double uj[K], wj[K], sum[K];
+      for (int r = 0; r < K; ++r) {
+        uj[r] = pu[r][col];
+        wj[r] = pw[r][col];
+        sum[r] = dg[3 * col] * uj[r] + dg[3 * col + 2] * wj[r];
+      }
+      const int begin = m.outer_[static_cast<std::size_t>(col)];
+      const int end = m.outer_[static_cast<std::size_t>(col) + 1];
+      for (int idx = begin; idx < end; ++idx) {
+        const int i = row[idx];
+        const double mm = val[2 * idx], s = val[2 * idx + 1];
+        for (int r = 0; r < K; ++r) {
+          o[r][i] += mm * uj[r] + s * wj[r];
+          sum[r] += mm * pu[r][i] + s * pw[r][i];
+        }
+      }
+      for (; m.extra_column_[e] < col; ++e) {}  // E of columns without stored entries (none in practice)
+      for (; m.extra_column_[e] == col; ++e)
+        for (int r = 0; r < K; ++r) o[r][m.extra_row_[e]] += m.extra_values_[e] * pv[r][col];
       for (int r = 0; r < K; ++r) o[r][col] += sum[r];
     }
   }

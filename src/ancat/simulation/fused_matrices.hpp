@@ -5,6 +5,12 @@
 /// matrices are symmetric only the lower triangle is stored and each entry updates two rows, so a
 /// step residual reads a quarter of the memory of three separate products (the pass is memory
 /// bound at 10⁵ DOFs).
+///
+/// Rayleigh form (with K): when C = α·M + β·K + E with E a few entries (constant Rayleigh damping;
+/// E: the droppers, whose damping comes from their full tangent while the linearised K holds their
+/// taut stiffness), the pass evaluates M·(a + α·v) + K·(d + β·v) + E·v: two values per stored entry
+/// instead of three, four products per entry instead of six (the pass is bound by its instructions,
+/// not its bytes: ADR 0006). C·v then differs from the assembled product by round-off only.
 
 #include <vector>
 
@@ -22,8 +28,9 @@ class FusedMatrices {
   FusedMatrices() = default;
   /// Packs the matrices; `stiffness` may be null. Symmetric storage is chosen when every matrix is
   /// symmetric to 1e-12 of its largest entry, unless `allow_symmetric` is false.
+  /// With `allow_rayleigh_form` and K, the Rayleigh form is used where the damping fits it (above).
   FusedMatrices(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
-                const linalg::SparseMatrix* stiffness, bool allow_symmetric = true);
+                const linalg::SparseMatrix* stiffness, bool allow_symmetric = true, bool allow_rayleigh_form = true);
   /// out += M·a + C·v + K·d (d is ignored without K); the vectors may be longer than the matrices.
   void multiply_add(const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const;
   /// The vectors of multiply_add given as the blends of a step from (q₀, v₀, a₀) to its predictor
@@ -58,16 +65,23 @@ class FusedMatrices {
   };
   /// Stores the off-diagonal M and C values rounded to float (mixed precision: the products and
   /// sums stay in double; the pass reads 20 instead of 28 bytes per stored entry), or back in double.
+  /// Not for the Rayleigh form (std::logic_error): build with allow_rayleigh_form = false.
   void use_single_precision(bool single);
+  /// True when the damping is applied in the Rayleigh form (above).
+  bool rayleigh_form() const { return rayleigh_; }
+  /// Off-diagonal entries of C that the Rayleigh form adds on their own (E above).
+  std::size_t rayleigh_extra_entries() const { return extra_values_.size(); }
   /// True when the off-diagonal M and C values are read in single precision.
   bool single_precision() const { return !mixed_values_.empty(); }
-  /// True when only the lower triangle is stored.
+  /// True when M, C and K are all symmetric (the iteration matrix is: a Cholesky factor serves).
   bool symmetric() const { return symmetric_; }
   /// True when both hold the same matrices (entry for entry).
   bool operator==(const FusedMatrices& other) const = default;
 
  private:
   bool symmetric_ = true;
+  bool lower_ = true;      // only the lower triangle is stored (symmetric_, or the Rayleigh form)
+  bool rayleigh_ = false;  // values_ hold (m, k) pairs; C = α·M + β·K + E
   bool has_stiffness_ = false;
   Index size_ = 0;
   std::vector<double> diagonal_;  // (m, c, k) of each diagonal entry
@@ -76,8 +90,17 @@ class FusedMatrices {
   static constexpr std::size_t kBlockColumns = 256;
   std::vector<int> outer_;        // column starts of the stored off-diagonal entries
   std::vector<int> inner_;        // their rows
-  std::vector<double> values_;    // (m, c, k) of each stored off-diagonal entry
+  std::vector<double> values_;    // (m, c, k) of each stored off-diagonal entry; (m, k) in the Rayleigh form
   std::vector<MixedEntry> mixed_values_;  // the same with M, C rounded, when single precision
+  double alpha_ = 0.0, beta_ = 0.0;              // Rayleigh form: C = α·M + β·K + E
+  std::vector<int> extra_column_, extra_row_;     // E by columns (both triangles, diagonal included);
+  std::vector<double> extra_values_;             // extra_column_ ends with the sentinel size_
+
+  bool fit_rayleigh_form(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
+                         const linalg::SparseMatrix& stiffness);
+  void rayleigh_vectors(const double* a, const double* v, const double* d, Index count, double* u, double* w) const;
+  void multiply_add_rayleigh(std::size_t first, std::size_t last, const double* u, const double* w, const double* v,
+                             Index offset, double* out) const;
 
   template <class T>
   void multiply_add_with(const T* values, const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const;

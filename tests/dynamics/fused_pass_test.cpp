@@ -1,0 +1,174 @@
+// The residual pass's Rayleigh form (issue #14 item 2, ADR 0006): with C = α·M + β·K + E (E a few
+// entries), FusedMatrices evaluates M·(a + α·v) + K·(d + β·v) + E·v from (m, k) pairs of the lower
+// triangle. Checked against the plain pass over all entries (M, C, K as given): equal to round-off;
+// the block-wise predicted pass and the batched pass bitwise the single one; a damping that is no
+// Rayleigh form (row-scaled, as the seed's element-wise damping) keeps the plain pass.
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "ancat/simulation/fused_matrices.hpp"
+
+namespace ancat {
+namespace {
+
+using linalg::SparseMatrix;
+
+/// Symmetric banded matrices on one pattern: a mass-like M (small, positive diagonal) and a
+/// stiffness-like K (large entries that cancel, as a beam's), n DOFs, half-bandwidth w.
+struct Matrices {
+  SparseMatrix mass, stiffness;
+};
+
+Matrices banded(Index n, Index w, unsigned seed) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Eigen::Triplet<double>> m, k;
+  for (Index j = 0; j < n; ++j)
+    for (Index i = j; i < std::min(n, j + w + 1); ++i) {
+      const double mv = i == j ? 1.0 + 0.1 * unit(random) : 0.05 * unit(random);
+      const double kv = i == j ? 4.0e6 : 1.6e6 * unit(random);
+      m.emplace_back(i, j, mv);
+      k.emplace_back(i, j, kv);
+      if (i != j) {
+        m.emplace_back(j, i, mv);
+        k.emplace_back(j, i, kv);
+      }
+    }
+  Matrices out;
+  out.mass.resize(n, n);
+  out.stiffness.resize(n, n);
+  out.mass.setFromTriplets(m.begin(), m.end());
+  out.stiffness.setFromTriplets(k.begin(), k.end());
+  out.mass.makeCompressed();
+  out.stiffness.makeCompressed();
+  return out;
+}
+
+VectorX random_vector(Index n, double scale, unsigned seed) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  VectorX x(n);
+  for (Index i = 0; i < n; ++i) x(i) = scale * unit(random);
+  return x;
+}
+
+/// M·a + C·v + K·d with Eigen's products, and the sum of the magnitudes of its terms (the scale of
+/// its round-off).
+void reference(const Matrices& mk, const SparseMatrix& damping, const VectorX& a, const VectorX& v, const VectorX& d,
+               VectorX& out, VectorX& magnitude) {
+  out = mk.mass * a + damping * v + mk.stiffness * d;
+  const SparseMatrix am = mk.mass.cwiseAbs(), ac = damping.cwiseAbs(), ak = mk.stiffness.cwiseAbs();
+  magnitude = am * a.cwiseAbs() + ac * v.cwiseAbs() + ak * d.cwiseAbs();
+}
+
+double worst_relative(const VectorX& x, const VectorX& reference, const VectorX& magnitude) {
+  double worst = 0.0;
+  for (Index i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x(i) - reference(i)) / magnitude(i));
+  return worst;
+}
+
+constexpr double kAlpha = 0.0125, kBeta = 1e-4;  // EN 50318:2018 Rayleigh values
+
+TEST(FusedPassRayleighForm, EqualsTheAssembledDampingToRoundOffWithTheMissingEntriesAddedOnTheirOwn) {
+  const Index n = 900;
+  const Matrices mk = banded(n, 6, 1);
+  SparseMatrix damping = kAlpha * mk.mass + kBeta * mk.stiffness;
+  // A few entries that are no Rayleigh combination (as the droppers' damping from their full tangent).
+  int changed = 0;
+  for (Index col = 0; col < n; col += 97)
+    for (SparseMatrix::InnerIterator it(damping, col); it; ++it) {
+      it.valueRef() += 3.0 * (it.row() == col ? 1.0 : 0.5);
+      ++changed;
+    }
+  const simulation::FusedMatrices fused(mk.mass, damping, &mk.stiffness);
+  ASSERT_TRUE(fused.rayleigh_form());
+  EXPECT_FALSE(fused.symmetric());  // the changed entries are not mirrored: C is not symmetric
+  EXPECT_EQ(fused.rayleigh_extra_entries(), static_cast<std::size_t>(changed));
+  const VectorX a = random_vector(n, 3.0, 2), v = random_vector(n, 0.2, 3), d = random_vector(n, 2e-3, 4);
+  VectorX expected, magnitude;
+  reference(mk, damping, a, v, d, expected, magnitude);
+  VectorX out = VectorX::Zero(n);
+  fused.multiply_add(a, v, d, out);
+  EXPECT_LT(worst_relative(out, expected, magnitude), 1e-14);
+  // The plain form of the same matrices (all entries): the same to round-off, but not bitwise.
+  const simulation::FusedMatrices plain(mk.mass, damping, &mk.stiffness, true, false);
+  ASSERT_FALSE(plain.rayleigh_form());
+  VectorX plain_out = VectorX::Zero(n);
+  plain.multiply_add(a, v, d, plain_out);
+  EXPECT_LT(worst_relative(plain_out, expected, magnitude), 1e-14);
+}
+
+TEST(FusedPassRayleighForm, PredictedAndBatchedPassesAreBitwiseTheSinglePass) {
+  const Index n = 1300;  // several blocks of 256 columns
+  const Matrices mk = banded(n, 9, 5);
+  const SparseMatrix damping = kAlpha * mk.mass + kBeta * mk.stiffness;
+  const simulation::FusedMatrices fused(mk.mass, damping, &mk.stiffness);
+  ASSERT_TRUE(fused.rayleigh_form());
+  // The blends of a step from (q0, v0, a0) to its predictor, written out as the integrator does.
+  const VectorX q0 = random_vector(n, 1e-2, 6), v0 = random_vector(n, 0.3, 7), a0 = random_vector(n, 5.0, 8),
+                q1 = random_vector(n, 1e-2, 9), qs = random_vector(n, 1e-2, 10);
+  const double h = 1e-4, beta = 0.275625, gamma = 0.55, af = 0.05, am = 0.0;
+  const dynamics::Predictor predictor{h, h * h * (0.5 - beta), h * (1.0 - gamma), beta * h * h, gamma * h};
+  VectorX a = a0, v(n), d(n);
+  for (Index i = 0; i < n; ++i) {
+    v(i) = af * v0(i) + (1.0 - af) * predictor.v_predicted(v0(i), a0(i));
+    d(i) = af * q0(i) + (1.0 - af) * q1(i) - qs(i);
+  }
+  VectorX single = VectorX::Zero(n);
+  fused.multiply_add(a, v, d, single);
+  VectorX predicted = VectorX::Zero(n);
+  fused.multiply_add_predicted({q0.data(), v0.data(), a0.data(), q1.data(), qs.data(), predictor, am, af}, predicted);
+  for (Index i = 0; i < n; ++i) ASSERT_EQ(predicted(i), single(i)) << "row " << i;
+  // A batch of three sets, the middle one the set above.
+  const VectorX a2 = random_vector(n, 2.0, 11), v2 = random_vector(n, 0.1, 12), d2 = random_vector(n, 1e-3, 13);
+  VectorX out0 = VectorX::Zero(n), out1 = VectorX::Zero(n), out2 = VectorX::Zero(n);
+  fused.multiply_add_many({&a2, &a, &a2}, {&v2, &v, &v2}, {&d2, &d, &d2}, {&out0, &out1, &out2});
+  VectorX alone = VectorX::Zero(n);
+  fused.multiply_add(a2, v2, d2, alone);
+  for (Index i = 0; i < n; ++i) {
+    ASSERT_EQ(out1(i), single(i)) << "row " << i;
+    ASSERT_EQ(out0(i), alone(i)) << "row " << i;
+    ASSERT_EQ(out2(i), alone(i)) << "row " << i;
+  }
+}
+
+TEST(FusedPassRayleighForm, RowScaledDampingKeepsThePlainPass) {
+  // The seed's element-wise damping scales each node's rows by its own α, β: no single α, β fits.
+  const Index n = 600;
+  const Matrices mk = banded(n, 6, 14);
+  VectorX alpha(n), beta(n);
+  for (Index i = 0; i < n; ++i) {
+    alpha(i) = kAlpha * (1.0 + 0.5 * std::sin(0.05 * static_cast<double>(i)));
+    beta(i) = kBeta * (1.0 + 0.3 * std::cos(0.03 * static_cast<double>(i)));
+  }
+  const SparseMatrix damping = alpha.asDiagonal() * mk.mass + beta.asDiagonal() * mk.stiffness;
+  const simulation::FusedMatrices fused(mk.mass, damping, &mk.stiffness);
+  EXPECT_FALSE(fused.rayleigh_form());
+  EXPECT_FALSE(fused.symmetric());
+  const VectorX a = random_vector(n, 3.0, 15), v = random_vector(n, 0.2, 16), d = random_vector(n, 2e-3, 17);
+  VectorX expected, magnitude;
+  reference(mk, damping, a, v, d, expected, magnitude);
+  VectorX out = VectorX::Zero(n);
+  fused.multiply_add(a, v, d, out);
+  EXPECT_LT(worst_relative(out, expected, magnitude), 1e-14);
+}
+
+TEST(FusedPassRayleighForm, MixedPrecisionNeedsThePlainForm) {
+  const Matrices mk = banded(200, 4, 18);
+  const SparseMatrix damping = kAlpha * mk.mass + kBeta * mk.stiffness;
+  simulation::FusedMatrices fused(mk.mass, damping, &mk.stiffness);
+  ASSERT_TRUE(fused.rayleigh_form());
+  EXPECT_THROW(fused.use_single_precision(true), std::logic_error);
+  simulation::FusedMatrices plain(mk.mass, damping, &mk.stiffness, true, false);
+  plain.use_single_precision(true);
+  EXPECT_TRUE(plain.single_precision());
+}
+
+}  // namespace
+}  // namespace ancat
