@@ -54,8 +54,9 @@ class GeneralizedAlpha {
   GeneralizedAlpha(AlphaParameters parameters, StepOptions options = {});
 
   /// Consistent initial acceleration a₀ = −M⁻¹(C·v₀ + f(q₀, t₀)) is the caller's business; this
-  /// advances `state` by h into `next` (state is unchanged). The factorisation is kept between
-  /// calls and redone when h changes.
+  /// advances `state` by h into `next` (state is unchanged; `state` and `next` must be distinct
+  /// objects: the update rereads the state at t₀). The factorisation is kept between calls and
+  /// redone when h changes.
   StepReport step(SecondOrderProblem& problem, const State& state, double h, State& next);
   /// The parameters.
   const AlphaParameters& parameters() const { return parameters_; }

@@ -33,6 +33,15 @@ struct Predictor {
   double v_base(double v0, double a0) const { return v0 + c_va * a0; }
   /// v₁ of entry i at the predictor (a₁ = a₀).
   double v_predicted(double v0, double a0) const { return v_base(v0, a0) + c_v * a0; }
+  /// The step residual's blended acceleration at the predictor: αm·a₀ + (1 − αm)·a₁ with a₁ = a₀
+  /// (a₀ itself when αm = 0), each entry as the vector expression evaluates it.
+  static double blended_a(double a0, double alpha_m) {
+    return alpha_m != 0.0 ? alpha_m * a0 + (1.0 - alpha_m) * a0 : a0;
+  }
+  /// The blended velocity at the predictor: αf·v₀ + (1 − αf)·v₁.
+  double blended_v(double v0, double a0, double alpha_f) const {
+    return alpha_f * v0 + (1.0 - alpha_f) * v_predicted(v0, a0);
+  }
 };
 
 /// A second-order system in time.

@@ -140,8 +140,8 @@ class LinearisedCatenary final : public CatenaryFormulation {
       blend_a_.resize(alpha_m != 0.0 ? n : 0);
       for (Index i = 0; i < n; ++i) {
         const double a0 = s0.a(i);
-        blend_v_(i) = alpha_f * s0.v(i) + (1.0 - alpha_f) * predictor.v_predicted(s0.v(i), a0);
-        if (alpha_m != 0.0) blend_a_(i) = alpha_m * a0 + (1.0 - alpha_m) * a0;
+        blend_v_(i) = predictor.blended_v(s0.v(i), a0, alpha_f);
+        if (alpha_m != 0.0) blend_a_(i) = dynamics::Predictor::blended_a(a0, alpha_m);
       }
       fused_pass(fused_, alpha_m != 0.0 ? blend_a_ : s0.a, blend_v_, blend_q_, out);
       return;

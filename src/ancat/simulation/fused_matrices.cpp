@@ -248,34 +248,41 @@ void FusedMatrices::multiply_add_rayleigh(std::size_t first, std::size_t last, c
 
 void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& out) const {
   thread_local std::vector<double> buffer;  // a block's blends: a few kB, in L1
-  const double wf = 1.0 - b.alpha_f, wm = 1.0 - b.alpha_m;
+  const double wf = 1.0 - b.alpha_f;
   for (std::size_t block = 0; block < block_end_.size(); ++block) {
     const std::size_t first = block * kBlockColumns;
     const std::size_t last = std::min(first + kBlockColumns, columns_.size());
     const Index lo = columns_[first], width = block_end_[block] - lo;
-    buffer.resize(5 * static_cast<std::size_t>(width));
-    double* a = buffer.data();
-    double* v = a + width;
-    double* d = v + width;
+    buffer.resize(3 * static_cast<std::size_t>(width));
+    double* __restrict a = buffer.data();
+    double* __restrict v = a + width;
+    double* __restrict d = v + width;
     // Each entry as the vector expressions of step_residual; plain loops, so that they vectorise.
     const double* __restrict a0 = b.a0 + lo;
     const double* __restrict v0 = b.v0 + lo;
     const double* __restrict q0 = b.q0 + lo;
     const double* __restrict q1 = b.q1 + lo;
     const double* __restrict qs = b.q_static + lo;
-    const double af = b.alpha_f, am = b.alpha_m, c_va = b.predictor.c_va, c_v = b.predictor.c_v;
+    const double af = b.alpha_f, am = b.alpha_m;
+    const dynamics::Predictor predictor = b.predictor;
+    if (rayleigh_) {  // u = a + α·v and w = d + β·v of the blends, in place of a and d (as rayleigh_vectors)
+      const double alpha = alpha_, beta = beta_;
+      for (Index k = 0; k < width; ++k) {
+        const double vk = predictor.blended_v(v0[k], a0[k], af);
+        v[k] = vk;
+        a[k] = dynamics::Predictor::blended_a(a0[k], am) + alpha * vk;
+        d[k] = (af * q0[k] + wf * q1[k] - qs[k]) + beta * vk;
+      }
+      multiply_add_rayleigh(first, last, a, d, v, lo, out.data());
+      continue;
+    }
     if (am != 0.0)
-      for (Index k = 0; k < width; ++k) a[k] = am * a0[k] + wm * a0[k];
+      for (Index k = 0; k < width; ++k) a[k] = dynamics::Predictor::blended_a(a0[k], am);
     else
       std::copy(a0, a0 + width, a);
-    for (Index k = 0; k < width; ++k) v[k] = af * v0[k] + wf * ((v0[k] + c_va * a0[k]) + c_v * a0[k]);
+    for (Index k = 0; k < width; ++k) v[k] = predictor.blended_v(v0[k], a0[k], af);
     for (Index k = 0; k < width; ++k) d[k] = af * q0[k] + wf * q1[k] - qs[k];
-    if (rayleigh_) {
-      double* u = d + width;
-      double* w = u + width;
-      rayleigh_vectors(a, v, d, width, u, w);
-      multiply_add_rayleigh(first, last, u, w, v, lo, out.data());
-    } else if (!mixed_values_.empty())
+    if (!mixed_values_.empty())
       multiply_add_columns(mixed_values_.data(), first, last, a, v, has_stiffness_ ? d : nullptr, lo, out.data());
     else
       multiply_add_columns(values_.data(), first, last, a, v, has_stiffness_ ? d : nullptr, lo, out.data());

@@ -140,8 +140,8 @@ bool InteractionProblem::predicted_step_residual(const dynamics::State& s0, cons
   blend_v_.resize(size_);
   for (Index i = catenary_size_; i < size_; ++i) {
     const double a0 = s0.a(i);
-    blend_a_(i) = alpha_m != 0.0 ? alpha_m * a0 + (1.0 - alpha_m) * a0 : a0;
-    blend_v_(i) = alpha_f * s0.v(i) + (1.0 - alpha_f) * predictor.v_predicted(s0.v(i), a0);
+    blend_a_(i) = dynamics::Predictor::blended_a(a0, alpha_m);
+    blend_v_(i) = predictor.blended_v(s0.v(i), a0, alpha_f);
   }
   blocks_.add_inertia(blend_a_, blend_v_, out);
   add_pieces_at_both_ends(s0, s0.t + predictor.h, q1, alpha_f, out);
