@@ -73,6 +73,20 @@ double worst_relative(const VectorX& x, const VectorX& reference, const VectorX&
   return worst;
 }
 
+/// The pass of `fused` on random vectors (seeds from `seed` on) against reference(): the largest
+/// error relative to the magnitude of its terms.
+double pass_error(const simulation::FusedMatrices& fused, const Matrices& mk, const SparseMatrix& damping,
+                  unsigned seed) {
+  const Index n = mk.mass.cols();
+  const VectorX a = random_vector(n, 3.0, seed), v = random_vector(n, 0.2, seed + 1),
+                d = random_vector(n, 2e-3, seed + 2);
+  VectorX expected, magnitude;
+  reference(mk, damping, a, v, d, expected, magnitude);
+  VectorX out = VectorX::Zero(n);
+  fused.multiply_add(a, v, d, out);
+  return worst_relative(out, expected, magnitude);
+}
+
 constexpr double kAlpha = 0.0125, kBeta = 1e-4;  // EN 50318:2018 Rayleigh values
 
 TEST(FusedPassRayleighForm, EqualsTheAssembledDampingToRoundOffWithTheMissingEntriesAddedOnTheirOwn) {
@@ -90,18 +104,11 @@ TEST(FusedPassRayleighForm, EqualsTheAssembledDampingToRoundOffWithTheMissingEnt
   ASSERT_TRUE(fused.rayleigh_form());
   EXPECT_FALSE(fused.symmetric());  // the changed entries are not mirrored: C is not symmetric
   EXPECT_EQ(fused.rayleigh_extra_entries(), static_cast<std::size_t>(changed));
-  const VectorX a = random_vector(n, 3.0, 2), v = random_vector(n, 0.2, 3), d = random_vector(n, 2e-3, 4);
-  VectorX expected, magnitude;
-  reference(mk, damping, a, v, d, expected, magnitude);
-  VectorX out = VectorX::Zero(n);
-  fused.multiply_add(a, v, d, out);
-  EXPECT_LT(worst_relative(out, expected, magnitude), 1e-14);
-  // The plain form of the same matrices (all entries): the same to round-off, but not bitwise.
+  EXPECT_LT(pass_error(fused, mk, damping, 2), 1e-14);
+  // The plain form of the same matrices (all entries): the same to round-off.
   const simulation::FusedMatrices plain(mk.mass, damping, &mk.stiffness, true, false);
   ASSERT_FALSE(plain.rayleigh_form());
-  VectorX plain_out = VectorX::Zero(n);
-  plain.multiply_add(a, v, d, plain_out);
-  EXPECT_LT(worst_relative(plain_out, expected, magnitude), 1e-14);
+  EXPECT_LT(pass_error(plain, mk, damping, 2), 1e-14);
 }
 
 TEST(FusedPassRayleighForm, PredictedAndBatchedPassesAreBitwiseTheSinglePass) {
@@ -151,12 +158,7 @@ TEST(FusedPassRayleighForm, RowScaledDampingKeepsThePlainPass) {
   const simulation::FusedMatrices fused(mk.mass, damping, &mk.stiffness);
   EXPECT_FALSE(fused.rayleigh_form());
   EXPECT_FALSE(fused.symmetric());
-  const VectorX a = random_vector(n, 3.0, 15), v = random_vector(n, 0.2, 16), d = random_vector(n, 2e-3, 17);
-  VectorX expected, magnitude;
-  reference(mk, damping, a, v, d, expected, magnitude);
-  VectorX out = VectorX::Zero(n);
-  fused.multiply_add(a, v, d, out);
-  EXPECT_LT(worst_relative(out, expected, magnitude), 1e-14);
+  EXPECT_LT(pass_error(fused, mk, damping, 15), 1e-14);
 }
 
 TEST(FusedPassRayleighForm, MixedPrecisionNeedsThePlainForm) {
