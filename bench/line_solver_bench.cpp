@@ -71,8 +71,11 @@ void BM_LineStepResidualPass(benchmark::State& state) {
   const VectorX a = VectorX::LinSpaced(n, -1.0, 1.0), v = VectorX::LinSpaced(n, 2.0, 0.5),
                 d = VectorX::LinSpaced(n, 0.1, -0.3);
   VectorX out = VectorX::Zero(n);
-  // 1: all entries; 2: lower triangle, the Rayleigh form (C = αM + βK here); 3: lower, plain (M, C, K).
-  const simulation::FusedMatrices fused(mass, damping, &stiffness, state.range(0) >= 2, state.range(0) == 2);
+  // 1: all entries, column panels; 2: lower triangle, the Rayleigh form (C = αM + βK here); 3: lower,
+  // plain (M, C, K); 4: all entries, by columns (the kernel before the column panels).
+  const bool lower = state.range(0) == 2 || state.range(0) == 3;
+  simulation::FusedMatrices fused(mass, damping, &stiffness, lower, state.range(0) == 2);
+  if (state.range(0) == 4) fused.use_panels(false);
   for (auto _ : state) {
     if (state.range(0) == 0) {
       out.noalias() = mass * a;
@@ -87,9 +90,10 @@ void BM_LineStepResidualPass(benchmark::State& state) {
   state.SetLabel(state.range(0) == 0        ? "three products"
                  : fused.rayleigh_form() ? "fused, lower, Rayleigh form"
                  : fused.symmetric()     ? "fused, lower"
-                                         : "fused, all");
+                 : fused.panels()        ? "fused, all, column panels"
+                                         : "fused, all, by columns");
 }
-BENCHMARK(BM_LineStepResidualPass)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LineStepResidualPass)->Arg(0)->Arg(4)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 linalg::MatrixSymmetry symmetry_of(linalg::SolverKind kind) {
   return (kind == linalg::SolverKind::banded_cholesky || kind == linalg::SolverKind::skyline_cholesky ||

@@ -3,6 +3,9 @@
 // triangle. Checked against the plain pass over all entries (M, C, K as given): equal to round-off;
 // the block-wise predicted pass and the batched pass bitwise the single one; a damping that is no
 // Rayleigh form (row-scaled, as the seed's element-wise damping) keeps the plain pass.
+// The column panels of the all-entries pass (node blocks of a planar ANCF line with held lateral
+// DOFs and dropper couplings): equal to Eigen's products to round-off, batched and predicted
+// passes bitwise the single one.
 
 #include <algorithm>
 #include <cmath>
@@ -89,6 +92,56 @@ double pass_error(const simulation::FusedMatrices& fused, const Matrices& mk, co
 
 constexpr double kAlpha = 0.0125, kBeta = 1e-4;  // EN 50318:2018 Rayleigh values
 
+/// A planar ANCF line's pattern: `nodes` nodes of six DOFs with the lateral two (1, 4) held (no
+/// entries), neighbouring nodes coupled densely, and every seventh node's positions (0, 2) coupled
+/// to a node half the line away (a dropper). M, K symmetric as in `banded`.
+Matrices node_blocks(Index nodes, unsigned seed) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Eigen::Triplet<double>> m, k;
+  const auto couple = [&](Index i, Index j) {
+    const double mv = i == j ? 1.0 + 0.1 * unit(random) : 0.05 * unit(random);
+    const double kv = i == j ? 4.0e6 : 1.6e6 * unit(random);
+    m.emplace_back(i, j, mv);
+    k.emplace_back(i, j, kv);
+    if (i != j) {
+      m.emplace_back(j, i, mv);
+      k.emplace_back(j, i, kv);
+    }
+  };
+  const int active[4] = {0, 2, 3, 5};
+  for (Index node = 0; node < nodes; ++node) {
+    for (int x = 0; x < 4; ++x)
+      for (int y = x; y < 4; ++y) couple(6 * node + active[x], 6 * node + active[y]);
+    if (node + 1 < nodes)
+      for (int x = 0; x < 4; ++x)
+        for (int y = 0; y < 4; ++y) couple(6 * node + active[x], 6 * (node + 1) + active[y]);
+    if (node % 7 == 3 && node + nodes / 2 < nodes)
+      for (const int x : {0, 2})
+        for (const int y : {0, 2}) couple(6 * node + x, 6 * (node + nodes / 2) + y);
+  }
+  const Index n = 6 * nodes;
+  Matrices out;
+  out.mass.resize(n, n);
+  out.stiffness.resize(n, n);
+  out.mass.setFromTriplets(m.begin(), m.end());
+  out.stiffness.setFromTriplets(k.begin(), k.end());
+  out.mass.makeCompressed();
+  out.stiffness.makeCompressed();
+  return out;
+}
+
+/// Element-wise damping as the seed's spatial model gives it: each row scaled by its own α, β.
+SparseMatrix row_scaled_damping(const Matrices& mk) {
+  const Index n = mk.mass.cols();
+  VectorX alpha(n), beta(n);
+  for (Index i = 0; i < n; ++i) {
+    alpha(i) = kAlpha * (1.0 + 0.5 * std::sin(0.05 * static_cast<double>(i)));
+    beta(i) = kBeta * (1.0 + 0.3 * std::cos(0.03 * static_cast<double>(i)));
+  }
+  return alpha.asDiagonal() * mk.mass + beta.asDiagonal() * mk.stiffness;
+}
+
 TEST(FusedPassRayleighForm, EqualsTheAssembledDampingToRoundOffWithTheMissingEntriesAddedOnTheirOwn) {
   const Index n = 900;
   const Matrices mk = banded(n, 6, 1);
@@ -170,6 +223,80 @@ TEST(FusedPassRayleighForm, MixedPrecisionNeedsThePlainForm) {
   simulation::FusedMatrices plain(mk.mass, damping, &mk.stiffness, true, false);
   plain.use_single_precision(true);
   EXPECT_TRUE(plain.single_precision());
+}
+
+TEST(FusedPassColumnPanels, EqualTheAssembledProductsToRoundOff) {
+  const Matrices mk = node_blocks(400, 21);
+  const SparseMatrix damping = row_scaled_damping(mk);
+  simulation::FusedMatrices fused(mk.mass, damping, &mk.stiffness);
+  ASSERT_FALSE(fused.rayleigh_form());
+  ASSERT_FALSE(fused.symmetric());
+  ASSERT_TRUE(fused.panels());
+  EXPECT_LT(pass_error(fused, mk, damping, 22), 1e-14);
+  fused.use_panels(false);  // the pass by columns: the same to round-off
+  ASSERT_FALSE(fused.panels());
+  EXPECT_LT(pass_error(fused, mk, damping, 22), 1e-14);
+  // Without K (the nonlinear formulation's M·a + C·v): d is not read.
+  const simulation::FusedMatrices no_stiffness(mk.mass, damping, nullptr);
+  ASSERT_TRUE(no_stiffness.panels());
+  const Index n = mk.mass.cols();
+  const VectorX a = random_vector(n, 3.0, 23), v = random_vector(n, 0.2, 24);
+  VectorX out = VectorX::Zero(n), unused;
+  no_stiffness.multiply_add(a, v, unused, out);
+  const VectorX expected = mk.mass * a + damping * v;
+  const VectorX magnitude = mk.mass.cwiseAbs() * a.cwiseAbs() + damping.cwiseAbs() * v.cwiseAbs();
+  EXPECT_LT(worst_relative(out, expected, magnitude), 1e-14);
+  // Mixed precision rounds the pass by columns' values: no panels.
+  simulation::FusedMatrices mixed(mk.mass, damping, &mk.stiffness, true, false);
+  mixed.use_single_precision(true);
+  EXPECT_FALSE(mixed.panels());
+}
+
+TEST(FusedPassColumnPanels, PredictedAndBatchedPassesAreBitwiseTheSinglePass) {
+  const Matrices mk = node_blocks(500, 31);  // 2000 moving columns: several blocks
+  const SparseMatrix damping = row_scaled_damping(mk);
+  const simulation::FusedMatrices fused(mk.mass, damping, &mk.stiffness);
+  ASSERT_TRUE(fused.panels());
+  const Index n = mk.mass.cols();
+  const VectorX q0 = random_vector(n, 1e-2, 32), v0 = random_vector(n, 0.3, 33), a0 = random_vector(n, 5.0, 34),
+                q1 = random_vector(n, 1e-2, 35), qs = random_vector(n, 1e-2, 36);
+  const double h = 1e-4, beta = 0.275625, gamma = 0.55, af = 0.05, am = 0.1;
+  const dynamics::Predictor predictor{h, h * h * (0.5 - beta), h * (1.0 - gamma), beta * h * h, gamma * h};
+  VectorX a(n), v(n), d(n);
+  for (Index i = 0; i < n; ++i) {
+    a(i) = dynamics::Predictor::blended_a(a0(i), am);
+    v(i) = predictor.blended_v(v0(i), a0(i), af);
+    d(i) = af * q0(i) + (1.0 - af) * q1(i) - qs(i);
+  }
+  VectorX single = VectorX::Zero(n);
+  fused.multiply_add(a, v, d, single);
+  VectorX predicted = VectorX::Zero(n);
+  fused.multiply_add_predicted({q0.data(), v0.data(), a0.data(), q1.data(), qs.data(), predictor, am, af}, predicted);
+  for (Index i = 0; i < n; ++i) ASSERT_EQ(predicted(i), single(i)) << "row " << i;
+  // A batch of six sets (kernels of four and two), the set above third and sixth.
+  std::vector<VectorX> as, vs, ds;
+  for (unsigned r = 0; r < 6; ++r) {
+    const bool same = r == 2 || r == 5;
+    as.push_back(same ? a : random_vector(n, 2.0, 40 + 3 * r));
+    vs.push_back(same ? v : random_vector(n, 0.1, 41 + 3 * r));
+    ds.push_back(same ? d : random_vector(n, 1e-3, 42 + 3 * r));
+  }
+  std::vector<VectorX> outs(6, VectorX::Zero(n));
+  std::vector<const VectorX*> pa, pv, pd;
+  std::vector<VectorX*> po;
+  for (std::size_t r = 0; r < 6; ++r) {
+    pa.push_back(&as[r]);
+    pv.push_back(&vs[r]);
+    pd.push_back(&ds[r]);
+    po.push_back(&outs[r]);
+  }
+  fused.multiply_add_many(pa, pv, pd, po);
+  for (std::size_t r = 0; r < 6; ++r) {
+    VectorX alone = VectorX::Zero(n);
+    fused.multiply_add(as[r], vs[r], ds[r], alone);
+    for (Index i = 0; i < n; ++i) ASSERT_EQ(outs[r](i), alone(i)) << "set " << r << ", row " << i;
+  }
+  for (Index i = 0; i < n; ++i) ASSERT_EQ(outs[2](i), single(i)) << "row " << i;
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <iterator>
 #include <stdexcept>
 
 namespace ancat::simulation {
@@ -28,6 +30,45 @@ inline Entry entry(const FusedMatrices::MixedEntry* values, int idx) {
   const FusedMatrices::MixedEntry& e = values[idx];
   return {{static_cast<double>(e.m), static_cast<double>(e.c), e.k}};
 }
+
+/// Two doubles, one lane pair of a panel (GCC/Clang vector extension: SSE2 on x86-64).
+using Lanes = double __attribute__((vector_size(16)));
+inline Lanes load_lanes(const double* p) {
+  Lanes lanes;
+  std::memcpy(&lanes, p, sizeof lanes);
+  return lanes;
+}
+
+/// The rows of one panel for K vector sets: o[r][row] += the two lanes' sum of
+/// Σ_pairs ((m·a + c·v) + k·d), the pairs added lane-wise in order. Every set is evaluated by the
+/// same expression, so a set's result does not depend on K (batched runs are bitwise the runs alone).
+template <int Pairs, bool Stiffness, int K>
+inline void panel_rows(const double* __restrict e, const int* rows, int count, const Lanes (*pa)[2],
+                       const Lanes (*pv)[2], const Lanes (*pd)[2], double* const* o) {
+  constexpr int pair_stride = Stiffness ? 6 : 4;
+  Lanes a[K][2], v[K][2], d[K][2];  // local copies: no store to o can touch them (kept in registers)
+  for (int r = 0; r < K; ++r)
+    for (int p = 0; p < 2; ++p) {
+      a[r][p] = pa[r][p];
+      v[r][p] = pv[r][p];
+      d[r][p] = pd[r][p];
+    }
+  for (int row = 0; row < count; ++row, e += Pairs * pair_stride) {
+    const auto i = static_cast<std::size_t>(rows[row]);
+    for (int r = 0; r < K; ++r) {
+      Lanes acc = load_lanes(e) * a[r][0] + load_lanes(e + 2) * v[r][0];
+      if constexpr (Stiffness) acc = acc + load_lanes(e + 4) * d[r][0];
+      if constexpr (Pairs == 2) {
+        const double* f = e + pair_stride;
+        Lanes t = load_lanes(f) * a[r][1] + load_lanes(f + 2) * v[r][1];
+        if constexpr (Stiffness) t = t + load_lanes(f + 4) * d[r][1];
+        acc = acc + t;
+      }
+      o[r][i] += acc[0] + acc[1];
+    }
+  }
+}
+
 }  // namespace
 
 FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
@@ -76,6 +117,134 @@ FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::Spa
         for (int idx = outer_[col]; idx < outer_[col + 1]; ++idx) end = std::max(end, inner_[static_cast<std::size_t>(idx)] + 1);
       }
     block_end_.push_back(end);
+  }
+  build_panels();
+}
+
+void FusedMatrices::use_panels(bool panels) {
+  if (panels)
+    build_panels();
+  else {
+    std::vector<Panel>().swap(panels_);
+    std::vector<int>().swap(panel_rows_);
+    std::vector<double>().swap(panel_values_);
+    std::vector<std::size_t>().swap(panel_block_);
+    std::vector<int>().swap(panel_block_end_);
+  }
+}
+
+void FusedMatrices::build_panels() {
+  use_panels(false);
+  // Panels for all entries in double precision only: on the lower triangle (the Rayleigh form
+  // included) they measured no faster than the pass by columns (ADR 0006).
+  if (lower_ || !mixed_values_.empty() || columns_.empty()) return;
+  const int pair_stride = has_stiffness_ ? 6 : 4;
+  const auto full_rows = [&](int col, std::vector<int>& out) {  // the diagonal and the stored rows
+    out.assign(1, col);
+    out.insert(out.end(), inner_.begin() + outer_[static_cast<std::size_t>(col)],
+               inner_.begin() + outer_[static_cast<std::size_t>(col) + 1]);
+    std::sort(out.begin(), out.end());
+  };
+  std::vector<int> position(static_cast<std::size_t>(size_), -1);
+  std::vector<int> rows, next, merged;
+  for (std::size_t slot = 0; slot < columns_.size();) {
+    full_rows(columns_[slot], rows);
+    std::size_t largest = rows.size();
+    int width = 1;
+    // Up to four consecutive columns whose rows together are at most 1.25 × the largest column's
+    // (a node's DOFs; a dropper's few rows on a node's position columns ride along as zeros).
+    for (; width < 4 && slot + static_cast<std::size_t>(width) < columns_.size(); ++width) {
+      full_rows(columns_[slot + static_cast<std::size_t>(width)], next);
+      merged.clear();
+      std::set_union(rows.begin(), rows.end(), next.begin(), next.end(), std::back_inserter(merged));
+      const std::size_t widest = std::max(largest, next.size());
+      if (4 * merged.size() > 5 * widest) break;
+      rows.swap(merged);
+      largest = widest;
+    }
+    Panel panel;
+    panel.slot = static_cast<int>(slot);
+    panel.width = width;
+    panel.pairs = (width + 1) / 2;
+    panel.row_begin = static_cast<int>(panel_rows_.size());
+    panel.row_end = panel.row_begin + static_cast<int>(rows.size());
+    panel.value_begin = panel_values_.size();
+    const std::size_t row_stride = static_cast<std::size_t>(panel.pairs * pair_stride);
+    panel_rows_.insert(panel_rows_.end(), rows.begin(), rows.end());
+    panel_values_.resize(panel_values_.size() + rows.size() * row_stride, 0.0);
+    for (std::size_t r = 0; r < rows.size(); ++r) position[static_cast<std::size_t>(rows[r])] = static_cast<int>(r);
+    for (int member = 0; member < width; ++member) {
+      const int col = columns_[slot + static_cast<std::size_t>(member)];
+      const std::size_t lane = static_cast<std::size_t>((member / 2) * pair_stride + member % 2);
+      const auto put = [&](int row, const double* mck) {  // lanes (m, m), (c, c)[, (k, k)]
+        double* e = panel_values_.data() + panel.value_begin +
+                    static_cast<std::size_t>(position[static_cast<std::size_t>(row)]) * row_stride + lane;
+        e[0] = mck[0];
+        e[2] = mck[1];
+        if (has_stiffness_) e[4] = mck[2];
+      };
+      put(col, diagonal_.data() + 3 * static_cast<std::size_t>(col));
+      for (int idx = outer_[static_cast<std::size_t>(col)]; idx < outer_[static_cast<std::size_t>(col) + 1]; ++idx)
+        put(inner_[static_cast<std::size_t>(idx)], values_.data() + 3 * static_cast<std::size_t>(idx));
+    }
+    for (const int row : rows) position[static_cast<std::size_t>(row)] = -1;
+    panels_.push_back(panel);
+    slot += static_cast<std::size_t>(width);
+  }
+  // Blocks of whole panels, about kBlockColumns columns each (the predicted pass's buffer), and
+  // 1 + the last vector entry each reads (its last column).
+  panel_block_.push_back(0);
+  std::size_t columns = 0;
+  int block_end = 0;
+  for (std::size_t p = 0; p < panels_.size(); ++p) {
+    const Panel& panel = panels_[p];
+    columns += static_cast<std::size_t>(panel.width);
+    block_end = std::max(block_end, columns_[static_cast<std::size_t>(panel.slot + panel.width - 1)] + 1);
+    if (columns >= kBlockColumns || p + 1 == panels_.size()) {
+      panel_block_.push_back(p + 1);
+      panel_block_end_.push_back(block_end);
+      columns = 0;
+      block_end = 0;
+    }
+  }
+}
+
+template <int K>
+void FusedMatrices::multiply_add_panels(std::size_t first, std::size_t last, const double* const* pa,
+                                        const double* const* pv, const double* const* pd, Index offset,
+                                        double* const* o) const {
+  Lanes a[K][2], v[K][2], d[K][2];
+  for (std::size_t p = first; p < last; ++p) {
+    const Panel& panel = panels_[p];
+    for (int r = 0; r < K; ++r) {
+      double sa[4], sv[4], sd[4];  // the panel's columns' entries; 0 in the lanes past its width
+      for (int lane = 0; lane < 4; ++lane) {
+        const bool inside = lane < panel.width;
+        const Index j = inside ? columns_[static_cast<std::size_t>(panel.slot + lane)] - offset : 0;
+        sa[lane] = inside ? pa[r][j] : 0.0;
+        sv[lane] = inside ? pv[r][j] : 0.0;
+        sd[lane] = inside && pd[r] ? pd[r][j] : 0.0;
+      }
+      for (int pair = 0; pair < 2; ++pair) {
+        a[r][pair] = Lanes{sa[2 * pair], sa[2 * pair + 1]};
+        v[r][pair] = Lanes{sv[2 * pair], sv[2 * pair + 1]};
+        d[r][pair] = Lanes{sd[2 * pair], sd[2 * pair + 1]};
+      }
+    }
+    const double* e = panel_values_.data() + panel.value_begin;
+    const int* rows = panel_rows_.data() + panel.row_begin;
+    const int count = panel.row_end - panel.row_begin;
+    if (has_stiffness_) {
+      if (panel.pairs == 2)
+        panel_rows<2, true, K>(e, rows, count, a, v, d, o);
+      else
+        panel_rows<1, true, K>(e, rows, count, a, v, d, o);
+    } else {
+      if (panel.pairs == 2)
+        panel_rows<2, false, K>(e, rows, count, a, v, d, o);
+      else
+        panel_rows<1, false, K>(e, rows, count, a, v, d, o);
+    }
   }
 }
 
@@ -156,10 +325,12 @@ void FusedMatrices::use_single_precision(bool single) {
   if (single && rayleigh_)
     throw std::logic_error("FusedMatrices: mixed precision needs the plain form (allow_rayleigh_form = false)");
   std::vector<MixedEntry>().swap(mixed_values_);
-  if (!single) return;
-  mixed_values_.resize(values_.size() / 3);
-  for (std::size_t i = 0; i < mixed_values_.size(); ++i)
-    mixed_values_[i] = {static_cast<float>(values_[3 * i]), static_cast<float>(values_[3 * i + 1]), values_[3 * i + 2]};
+  if (single) {
+    mixed_values_.resize(values_.size() / 3);
+    for (std::size_t i = 0; i < mixed_values_.size(); ++i)
+      mixed_values_[i] = {static_cast<float>(values_[3 * i]), static_cast<float>(values_[3 * i + 1]), values_[3 * i + 2]};
+  }
+  build_panels();  // the panels hold double values: none under mixed precision
 }
 
 void FusedMatrices::multiply_add(const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const {
@@ -168,6 +339,10 @@ void FusedMatrices::multiply_add(const VectorX& a, const VectorX& v, const Vecto
     buffer.resize(2 * static_cast<std::size_t>(size_));
     rayleigh_vectors(a.data(), v.data(), d.data(), size_, buffer.data(), buffer.data() + size_);
     multiply_add_rayleigh(0, columns_.size(), buffer.data(), buffer.data() + size_, v.data(), 0, out.data());
+  } else if (!panels_.empty()) {
+    const double *pa = a.data(), *pv = v.data(), *pd = has_stiffness_ ? d.data() : nullptr;
+    double* po = out.data();
+    multiply_add_panels<1>(0, panels_.size(), &pa, &pv, &pd, 0, &po);
   } else if (!mixed_values_.empty())
     multiply_add_with(mixed_values_.data(), a, v, d, out);
   else
@@ -249,10 +424,18 @@ void FusedMatrices::multiply_add_rayleigh(std::size_t first, std::size_t last, c
 void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& out) const {
   thread_local std::vector<double> buffer;  // a block's blends: a few kB, in L1
   const double wf = 1.0 - b.alpha_f;
-  for (std::size_t block = 0; block < block_end_.size(); ++block) {
-    const std::size_t first = block * kBlockColumns;
-    const std::size_t last = std::min(first + kBlockColumns, columns_.size());
-    const Index lo = columns_[first], width = block_end_[block] - lo;
+  const std::size_t blocks = panels_.empty() ? block_end_.size() : panel_block_.size() - 1;
+  for (std::size_t block = 0; block < blocks; ++block) {
+    std::size_t first = block * kBlockColumns;
+    std::size_t last = std::min(first + kBlockColumns, columns_.size());
+    Index end = panels_.empty() ? block_end_[block] : 0;
+    if (!panels_.empty()) {  // whole panels; the pass by columns reads the vectors at its columns only
+      const Panel& tail = panels_[panel_block_[block + 1] - 1];
+      first = static_cast<std::size_t>(panels_[panel_block_[block]].slot);
+      last = static_cast<std::size_t>(tail.slot + tail.width);
+      end = panel_block_end_[block];
+    }
+    const Index lo = columns_[first], width = end - lo;
     buffer.resize(3 * static_cast<std::size_t>(width));
     double* __restrict a = buffer.data();
     double* __restrict v = a + width;
@@ -282,7 +465,11 @@ void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& ou
       std::copy(a0, a0 + width, a);
     for (Index k = 0; k < width; ++k) v[k] = predictor.blended_v(v0[k], a0[k], af);
     for (Index k = 0; k < width; ++k) d[k] = af * q0[k] + wf * q1[k] - qs[k];
-    if (!mixed_values_.empty())
+    if (!panels_.empty()) {
+      const double *pa = a, *pv = v, *pd = has_stiffness_ ? d : nullptr;
+      double* po = out.data();
+      multiply_add_panels<1>(panel_block_[block], panel_block_[block + 1], &pa, &pv, &pd, lo, &po);
+    } else if (!mixed_values_.empty())
       multiply_add_columns(mixed_values_.data(), first, last, a, v, has_stiffness_ ? d : nullptr, lo, out.data());
     else
       multiply_add_columns(values_.data(), first, last, a, v, has_stiffness_ ? d : nullptr, lo, out.data());
@@ -296,7 +483,19 @@ struct FusedPassKernel {
                   VectorX* const* out) {
     if (m.rayleigh_)
       run_rayleigh(m, a, v, d, out);
-    else if (!m.mixed_values_.empty())
+    else if (!m.panels_.empty()) {
+      const double* pa[K];
+      const double* pv[K];
+      const double* pd[K];
+      double* o[K];
+      for (int r = 0; r < K; ++r) {
+        pa[r] = a[r]->data();
+        pv[r] = v[r]->data();
+        pd[r] = m.has_stiffness_ ? d[r]->data() : nullptr;
+        o[r] = out[r]->data();
+      }
+      m.multiply_add_panels<K>(0, m.panels_.size(), pa, pv, pd, 0, o);
+    } else if (!m.mixed_values_.empty())
       run_with(m, m.mixed_values_.data(), a, v, d, out);
     else
       run_with(m, m.values_.data(), a, v, d, out);

@@ -11,6 +11,11 @@
 /// taut stiffness), the pass evaluates M·(a + α·v) + K·(d + β·v) + E·v: two values per stored entry
 /// instead of three, four products per entry instead of six (the pass is bound by its instructions,
 /// not its bytes: ADR 0006). C·v then differs from the assembled product by round-off only.
+///
+/// Column panels (all entries stored, double precision: the non-symmetric damping of the seed's
+/// spatial model): consecutive columns with (nearly) the same rows — a node's DOFs — are stored
+/// as one dense panel, row by row, and each row of a panel is one product of short vectors (two
+/// lanes at a time) instead of one gathered product per entry (ADR 0006).
 
 #include <vector>
 
@@ -71,6 +76,11 @@ class FusedMatrices {
   bool rayleigh_form() const { return rayleigh_; }
   /// Off-diagonal entries of C that the Rayleigh form adds on their own (E above).
   std::size_t rayleigh_extra_entries() const { return extra_values_.size(); }
+  /// Lets the all-entries pass run on column panels (above; the default where it applies) or keeps
+  /// the pass by columns (`false`: the previous kernel, for benchmarks that compare the two).
+  void use_panels(bool panels);
+  /// True when the pass runs on column panels.
+  bool panels() const { return !panels_.empty(); }
   /// True when the off-diagonal M and C values are read in single precision.
   bool single_precision() const { return !mixed_values_.empty(); }
   /// True when M, C and K are all symmetric (the iteration matrix is: a Cholesky factor serves).
@@ -92,6 +102,19 @@ class FusedMatrices {
   std::vector<int> inner_;        // their rows
   std::vector<double> values_;    // (m, c, k) of each stored off-diagonal entry; (m, k) in the Rayleigh form
   std::vector<MixedEntry> mixed_values_;  // the same with M, C rounded, when single precision
+  /// A column panel: `width` (1–4) consecutive entries of columns_ from `slot`, their rows
+  /// panel_rows_[row_begin, row_end) (diagonal included), and per row `pairs` (1 or 2) lane pairs
+  /// of (m, m), (c, c)[, (k, k)] from panel_values_[value_begin] (missing entries and lanes: 0).
+  struct Panel {
+    int slot = 0, width = 0, pairs = 0, row_begin = 0, row_end = 0;
+    std::size_t value_begin = 0;
+    bool operator==(const Panel& other) const = default;
+  };
+  std::vector<Panel> panels_;
+  std::vector<int> panel_rows_;
+  std::vector<double> panel_values_;
+  std::vector<std::size_t> panel_block_;  // per block of about kBlockColumns columns: its first panel (+ the end)
+  std::vector<int> panel_block_end_;      // per such block: 1 + the last vector entry it reads
   double alpha_ = 0.0, beta_ = 0.0;              // Rayleigh form: C = α·M + β·K + E
   std::vector<int> extra_column_, extra_row_;     // E by columns (both triangles, diagonal included);
   std::vector<double> extra_values_;             // extra_column_ ends with the sentinel size_
@@ -101,6 +124,13 @@ class FusedMatrices {
   void rayleigh_vectors(const double* a, const double* v, const double* d, Index count, double* u, double* w) const;
   void multiply_add_rayleigh(std::size_t first, std::size_t last, const double* u, const double* w, const double* v,
                              Index offset, double* out) const;
+
+  void build_panels();
+  /// out[r] += the panels [first, last) of M·a[r] + C·v[r] + K·d[r] for K sets (vectors from `offset`
+  /// on, as multiply_add_columns); each set is summed as it is alone.
+  template <int K>
+  void multiply_add_panels(std::size_t first, std::size_t last, const double* const* a, const double* const* v,
+                           const double* const* d, Index offset, double* const* out) const;
 
   template <class T>
   void multiply_add_with(const T* values, const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const;
