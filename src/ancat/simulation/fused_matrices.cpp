@@ -334,11 +334,18 @@ void FusedMatrices::use_single_precision(bool single) {
 }
 
 void FusedMatrices::multiply_add(const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const {
-  if (rayleigh_) {
+  if (rayleigh_) {  // a block of columns at a time: u and w of the block's range in a small buffer
     thread_local std::vector<double> buffer;
-    buffer.resize(2 * static_cast<std::size_t>(size_));
-    rayleigh_vectors(a.data(), v.data(), d.data(), size_, buffer.data(), buffer.data() + size_);
-    multiply_add_rayleigh(0, columns_.size(), buffer.data(), buffer.data() + size_, v.data(), 0, out.data());
+    for (std::size_t block = 0; block < block_end_.size(); ++block) {
+      const std::size_t first = block * kBlockColumns;
+      const std::size_t last = std::min(first + kBlockColumns, columns_.size());
+      const Index lo = columns_[first], width = block_end_[block] - lo;
+      buffer.resize(2 * static_cast<std::size_t>(width));
+      double* u = buffer.data();
+      double* w = u + width;
+      rayleigh_vectors(a.data() + lo, v.data() + lo, d.data() + lo, width, u, w);
+      multiply_add_rayleigh(first, last, u, w, v.data() + lo, lo, out.data());
+    }
   } else if (!panels_.empty()) {
     const double *pa = a.data(), *pv = v.data(), *pd = has_stiffness_ ? d.data() : nullptr;
     double* po = out.data();
@@ -546,18 +553,10 @@ struct FusedPassKernel {
   /// The Rayleigh form, each set as multiply_add_rayleigh sums it.
   static void run_rayleigh(const FusedMatrices& m, const VectorX* const* a, const VectorX* const* v,
                            const VectorX* const* d, VectorX* const* out) {
-    thread_local std::vector<double> buffer;
-    const auto n = static_cast<std::size_t>(m.size_);
-    buffer.resize(2 * K * n);
-    const double* pu[K];
-    const double* pw[K];
+    thread_local std::vector<double> buffer;  // a block's u and w of every set (L1/L2)
     const double* pv[K];
     double* o[K];
     for (int r = 0; r < K; ++r) {
-      double* u = buffer.data() + 2 * static_cast<std::size_t>(r) * n;
-      m.rayleigh_vectors(a[r]->data(), v[r]->data(), d[r]->data(), m.size_, u, u + n);
-      pu[r] = u;
-      pw[r] = u + n;
       pv[r] = v[r]->data();
       o[r] = out[r]->data();
     }
@@ -565,27 +564,45 @@ struct FusedPassKernel {
     const int* row = m.inner_.data();
     const double* val = m.values_.data();
     std::size_t e = 0;
-    for (const int col : m.columns_) {
-      double uj[K], wj[K], sum[K];
-      for (int r = 0; r < K; ++r) {
-        uj[r] = pu[r][col];
-        wj[r] = pw[r][col];
-        sum[r] = dg[3 * col] * uj[r] + dg[3 * col + 2] * wj[r];
+    for (std::size_t block = 0; block < m.block_end_.size(); ++block) {
+      const std::size_t first = block * FusedMatrices::kBlockColumns;
+      const std::size_t last = std::min(first + FusedMatrices::kBlockColumns, m.columns_.size());
+      const Index lo = m.columns_[first], width = m.block_end_[block] - lo;
+      const auto w_size = static_cast<std::size_t>(width);
+      buffer.resize(2 * K * w_size);
+      const double* pu[K];
+      const double* pw[K];
+      for (int r = 0; r < K; ++r) {  // u = a + α·v, w = d + β·v over [lo, lo + width), as rayleigh_vectors
+        double* u = buffer.data() + 2 * static_cast<std::size_t>(r) * w_size;
+        m.rayleigh_vectors(a[r]->data() + lo, v[r]->data() + lo, d[r]->data() + lo, width, u, u + w_size);
+        pu[r] = u;
+        pw[r] = u + w_size;
       }
-      const int begin = m.outer_[static_cast<std::size_t>(col)];
-      const int end = m.outer_[static_cast<std::size_t>(col) + 1];
-      for (int idx = begin; idx < end; ++idx) {
-        const int i = row[idx];
-        const double mm = val[2 * idx], s = val[2 * idx + 1];
+      for (std::size_t c = first; c < last; ++c) {
+        const int col = m.columns_[c];
+        const Index j = col - lo;
+        double uj[K], wj[K], sum[K];
         for (int r = 0; r < K; ++r) {
-          o[r][i] += mm * uj[r] + s * wj[r];
-          sum[r] += mm * pu[r][i] + s * pw[r][i];
+          uj[r] = pu[r][j];
+          wj[r] = pw[r][j];
+          sum[r] = dg[3 * col] * uj[r] + dg[3 * col + 2] * wj[r];
         }
+        const int begin = m.outer_[static_cast<std::size_t>(col)];
+        const int end = m.outer_[static_cast<std::size_t>(col) + 1];
+        for (int idx = begin; idx < end; ++idx) {
+          const int i = row[idx];
+          const Index k = i - lo;
+          const double mm = val[2 * idx], s = val[2 * idx + 1];
+          for (int r = 0; r < K; ++r) {
+            o[r][i] += mm * uj[r] + s * wj[r];
+            sum[r] += mm * pu[r][k] + s * pw[r][k];
+          }
+        }
+        for (; m.extra_column_[e] < col; ++e) {}  // E of columns without stored entries (none in practice)
+        for (; m.extra_column_[e] == col; ++e)
+          for (int r = 0; r < K; ++r) o[r][m.extra_row_[e]] += m.extra_values_[e] * pv[r][col];
+        for (int r = 0; r < K; ++r) o[r][col] += sum[r];
       }
-      for (; m.extra_column_[e] < col; ++e) {}  // E of columns without stored entries (none in practice)
-      for (; m.extra_column_[e] == col; ++e)
-        for (int r = 0; r < K; ++r) o[r][m.extra_row_[e]] += m.extra_values_[e] * pv[r][col];
-      for (int r = 0; r < K; ++r) o[r][col] += sum[r];
     }
   }
 };
