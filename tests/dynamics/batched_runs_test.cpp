@@ -11,6 +11,7 @@
 #include "ancat/io/catenary_config.hpp"
 #include "support/short_line.hpp"
 #include "ancat/simulation/batched_runs.hpp"
+#include "ancat/simulation/memory_estimate.hpp"
 
 namespace ancat {
 namespace {
@@ -92,6 +93,25 @@ TEST(BatchedRuns, SpatialDampingGivesBitwiseTheRunsAlone) {
                                                                 {damping::Wire::messenger, 0.5, 0.04, 2e-4}},
                                                                1.0);
   check_batch(std::make_shared<const damping::SpatialDamping>(profile, std::vector<double>{0.0, 60.0, 120.0, 180.0}));
+}
+
+TEST(MemoryEstimate, ElementWiseDampingCountsItsLargerMatrices) {
+  // Non-symmetric C: every entry of M, C, K in the pass and an LU factor (peak RSS measured
+  // 4.8 kB per DOF against 4.2 kB for constant Rayleigh damping, memory_estimate.cpp).
+  const io::CatenaryCase input = io::read_catenary_case(
+      io::ConfigDocument::load(std::string(ANCAT_SOURCE_DIR) + "/examples/en50318-2002.toml", {}));
+  const auto constant = std::make_shared<const damping::RayleighDamping>(0.0125, 1.0e-4);
+  const damping::DampingProfile profile = damping::fit_profile({{damping::Wire::contact, 0.0, 0.01, 5e-5},
+                                                                {damping::Wire::contact, 0.5, 0.05, 3e-4}},
+                                                               1.0);
+  const auto spatial = std::make_shared<const damping::SpatialDamping>(profile, std::vector<double>{0.0, 60.0});
+  const simulation::MemoryEstimate with_constant =
+      simulation::estimate_memory(input.spec, {linearised_run(200.0, 120.0, 30.0, constant)});
+  const simulation::MemoryEstimate with_spatial =
+      simulation::estimate_memory(input.spec, {linearised_run(200.0, 120.0, 30.0, spatial)});
+  ASSERT_GT(with_constant.dofs, 1000.0);
+  EXPECT_EQ(with_spatial.dofs, with_constant.dofs);
+  EXPECT_NEAR((with_spatial.matrix_bytes - with_constant.matrix_bytes) / with_constant.dofs, 700.0, 1e-6);
 }
 
 TEST(BatchedRuns, OnlyRunsWithTheSameIterationMatrixShare) {

@@ -233,9 +233,11 @@ TEST(FusedPassColumnPanels, EqualTheAssembledProductsToRoundOff) {
   ASSERT_FALSE(fused.symmetric());
   ASSERT_TRUE(fused.panels());
   EXPECT_LT(pass_error(fused, mk, damping, 22), 1e-14);
-  fused.use_panels(false);  // the pass by columns: the same to round-off
+  fused.use_panels(false);  // the pass by columns (its values restored from the panels): the same to round-off
   ASSERT_FALSE(fused.panels());
   EXPECT_LT(pass_error(fused, mk, damping, 22), 1e-14);
+  fused.use_panels(true);  // and back: entry for entry what the constructor built
+  EXPECT_TRUE(fused == simulation::FusedMatrices(mk.mass, damping, &mk.stiffness));
   // Without K (the nonlinear formulation's M·a + C·v): d is not read.
   const simulation::FusedMatrices no_stiffness(mk.mass, damping, nullptr);
   ASSERT_TRUE(no_stiffness.panels());
@@ -250,6 +252,9 @@ TEST(FusedPassColumnPanels, EqualTheAssembledProductsToRoundOff) {
   simulation::FusedMatrices mixed(mk.mass, damping, &mk.stiffness, true, false);
   mixed.use_single_precision(true);
   EXPECT_FALSE(mixed.panels());
+  const double mixed_error = pass_error(mixed, mk, damping, 22);  // M and C rounded to float
+  EXPECT_GT(mixed_error, 1e-12);
+  EXPECT_LT(mixed_error, 1e-6);
 }
 
 TEST(FusedPassColumnPanels, PredictedAndBatchedPassesAreBitwiseTheSinglePass) {

@@ -100,7 +100,7 @@ FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::Spa
         if (rayleigh_) {
           values_.push_back(entry[0]);
           values_.push_back(entry[2]);
-        } else {
+        } else if (lower_) {  // all entries: the column panels take the values (below)
           values_.insert(values_.end(), entry, entry + 3);
         }
       }
@@ -118,23 +118,48 @@ FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::Spa
       }
     block_end_.push_back(end);
   }
-  build_panels();
+  build_panels(&mass, &damping, stiffness);  // straight from the matrices: no second copy of the values
 }
 
 void FusedMatrices::use_panels(bool panels) {
   if (panels)
     build_panels();
-  else {
-    std::vector<Panel>().swap(panels_);
-    std::vector<int>().swap(panel_rows_);
-    std::vector<double>().swap(panel_values_);
-    std::vector<std::size_t>().swap(panel_block_);
-    std::vector<int>().swap(panel_block_end_);
-  }
+  else
+    release_panels();
 }
 
-void FusedMatrices::build_panels() {
-  use_panels(false);
+void FusedMatrices::release_panels() {
+  if (!panels_.empty() && values_.empty()) {  // the (m, c, k) by columns back from the panels
+    const std::size_t pair_stride = has_stiffness_ ? 6 : 4;
+    values_.assign(3 * inner_.size(), 0.0);
+    for (const Panel& panel : panels_) {
+      const int* rows = panel_rows_.data() + panel.row_begin;
+      const int* rows_end = panel_rows_.data() + panel.row_end;
+      const std::size_t row_stride = static_cast<std::size_t>(panel.pairs) * pair_stride;
+      for (int member = 0; member < panel.width; ++member) {
+        const auto col = static_cast<std::size_t>(columns_[static_cast<std::size_t>(panel.slot + member)]);
+        const std::size_t lane = static_cast<std::size_t>(member / 2) * pair_stride + static_cast<std::size_t>(member % 2);
+        for (int idx = outer_[col]; idx < outer_[col + 1]; ++idx) {
+          const auto position = static_cast<std::size_t>(std::lower_bound(rows, rows_end, inner_[static_cast<std::size_t>(idx)]) - rows);
+          const double* e = panel_values_.data() + panel.value_begin + position * row_stride + lane;
+          double* value = values_.data() + 3 * static_cast<std::size_t>(idx);
+          value[0] = e[0];
+          value[1] = e[2];
+          value[2] = has_stiffness_ ? e[4] : 0.0;
+        }
+      }
+    }
+  }
+  std::vector<Panel>().swap(panels_);
+  std::vector<int>().swap(panel_rows_);
+  std::vector<double>().swap(panel_values_);
+  std::vector<std::size_t>().swap(panel_block_);
+  std::vector<int>().swap(panel_block_end_);
+}
+
+void FusedMatrices::build_panels(const linalg::SparseMatrix* mass, const linalg::SparseMatrix* damping,
+                                 const linalg::SparseMatrix* stiffness) {
+  release_panels();
   // Panels for all entries in double precision only: on the lower triangle (the Rayleigh form
   // included) they measured no faster than the pass by columns (ADR 0006).
   if (lower_ || !mixed_values_.empty() || columns_.empty()) return;
@@ -183,6 +208,14 @@ void FusedMatrices::build_panels() {
         e[2] = mck[1];
         if (has_stiffness_) e[4] = mck[2];
       };
+      if (mass) {  // the matrices as given (diagonal included)
+        for (int idx = mass->outerIndexPtr()[col]; idx < mass->outerIndexPtr()[col + 1]; ++idx) {
+          const double mck[3] = {mass->valuePtr()[idx], damping->valuePtr()[idx],
+                                 stiffness ? stiffness->valuePtr()[idx] : 0.0};
+          put(mass->innerIndexPtr()[idx], mck);
+        }
+        continue;
+      }
       put(col, diagonal_.data() + 3 * static_cast<std::size_t>(col));
       for (int idx = outer_[static_cast<std::size_t>(col)]; idx < outer_[static_cast<std::size_t>(col) + 1]; ++idx)
         put(inner_[static_cast<std::size_t>(idx)], values_.data() + 3 * static_cast<std::size_t>(idx));
@@ -207,6 +240,7 @@ void FusedMatrices::build_panels() {
       block_end = 0;
     }
   }
+  std::vector<double>().swap(values_);  // the panels hold every value (release_panels restores them)
 }
 
 template <int K>
@@ -324,6 +358,7 @@ bool FusedMatrices::fit_rayleigh_form(const linalg::SparseMatrix& mass, const li
 void FusedMatrices::use_single_precision(bool single) {
   if (single && rayleigh_)
     throw std::logic_error("FusedMatrices: mixed precision needs the plain form (allow_rayleigh_form = false)");
+  release_panels();  // values_ by columns, for the rounding
   std::vector<MixedEntry>().swap(mixed_values_);
   if (single) {
     mixed_values_.resize(values_.size() / 3);

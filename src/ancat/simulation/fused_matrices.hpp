@@ -101,6 +101,7 @@ class FusedMatrices {
   std::vector<int> outer_;        // column starts of the stored off-diagonal entries
   std::vector<int> inner_;        // their rows
   std::vector<double> values_;    // (m, c, k) of each stored off-diagonal entry; (m, k) in the Rayleigh form
+                                  // (empty while the column panels hold them)
   std::vector<MixedEntry> mixed_values_;  // the same with M, C rounded, when single precision
   /// A column panel: `width` (1–4) consecutive entries of columns_ from `slot`, their rows
   /// panel_rows_[row_begin, row_end) (diagonal included), and per row `pairs` (1 or 2) lane pairs
@@ -125,7 +126,10 @@ class FusedMatrices {
   void multiply_add_rayleigh(std::size_t first, std::size_t last, const double* u, const double* w, const double* v,
                              Index offset, double* out) const;
 
-  void build_panels();
+  /// Builds the column panels (where they apply) from the matrices given, else from values_.
+  void build_panels(const linalg::SparseMatrix* mass = nullptr, const linalg::SparseMatrix* damping = nullptr,
+                    const linalg::SparseMatrix* stiffness = nullptr);
+  void release_panels();  // back to the values by columns
   /// out[r] += the panels [first, last) of M·a[r] + C·v[r] + K·d[r] for K sets (vectors from `offset`
   /// on, as multiply_add_columns); each set is summed as it is alone.
   template <int K>

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "ancat/core/error.hpp"
+#include "ancat/damping/rayleigh.hpp"
 #include "ancat/mesh/catenary_mesh.hpp"
 
 namespace ancat::simulation {
@@ -22,6 +23,11 @@ namespace {
 // the recorded doubles: the estimate counts them twice.
 constexpr double program_bytes = 30e6;
 constexpr double bytes_per_dof = 4.2e3;  // per DOF of the upper bound, a little above the true count
+// Element-wise (spatial) damping: C is not symmetric, so the residual pass keeps every entry of M, C
+// and K (column panels, ADR 0006) and the factor is an LU. Peak RSS on the Gardermoen line, 200 Hz
+// settings, 93 570 DOF, linearised: 3D 481 MB spatial against 423 MB constant, planar 417 against
+// 391 MB (December 2026): 4.8 kB per DOF.
+constexpr double bytes_per_dof_element_wise = 4.9e3;
 constexpr double series_copies = 2.0;
 
 }  // namespace
@@ -31,7 +37,10 @@ MemoryEstimate estimate_memory(const model::CatenarySpec& catenary, const std::v
   MemoryEstimate estimate;
   const mesh::MeshSize size = mesh::estimate_mesh_size(catenary);
   estimate.dofs = size.dofs;
-  estimate.matrix_bytes = size.dofs * bytes_per_dof;
+  const bool element_wise = std::any_of(runs.begin(), runs.end(), [](const RunSpec& run) {
+    return run.damping && !dynamic_cast<const damping::RayleighDamping*>(run.damping.get());
+  });
+  estimate.matrix_bytes = size.dofs * (element_wise ? bytes_per_dof_element_wise : bytes_per_dof);
   double per_batch = 0.0;
   for (const RunSpec& run : runs) {
     const double speed = run.speed_kmh / 3.6;
