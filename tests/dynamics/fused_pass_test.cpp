@@ -28,29 +28,44 @@ struct Matrices {
   SparseMatrix mass, stiffness;
 };
 
-Matrices banded(Index n, Index w, unsigned seed) {
-  std::mt19937_64 random(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<Eigen::Triplet<double>> m, k;
-  for (Index j = 0; j < n; ++j)
-    for (Index i = j; i < std::min(n, j + w + 1); ++i) {
-      const double mv = i == j ? 1.0 + 0.1 * unit(random) : 0.05 * unit(random);
-      const double kv = i == j ? 4.0e6 : 1.6e6 * unit(random);
-      m.emplace_back(i, j, mv);
-      k.emplace_back(i, j, kv);
-      if (i != j) {
-        m.emplace_back(j, i, mv);
-        k.emplace_back(j, i, kv);
-      }
+/// Random symmetric M and K entries, entry pair by entry pair.
+class RandomEntries {
+ public:
+  explicit RandomEntries(unsigned seed) : random_(seed) {}
+  /// M(i, j) = M(j, i) and K(i, j) = K(j, i): random, the diagonal's larger.
+  void couple(Index i, Index j) {
+    const double mv = i == j ? 1.0 + 0.1 * unit_(random_) : 0.05 * unit_(random_);
+    const double kv = i == j ? 4.0e6 : 1.6e6 * unit_(random_);
+    m_.emplace_back(i, j, mv);
+    k_.emplace_back(i, j, kv);
+    if (i != j) {
+      m_.emplace_back(j, i, mv);
+      k_.emplace_back(j, i, kv);
     }
-  Matrices out;
-  out.mass.resize(n, n);
-  out.stiffness.resize(n, n);
-  out.mass.setFromTriplets(m.begin(), m.end());
-  out.stiffness.setFromTriplets(k.begin(), k.end());
-  out.mass.makeCompressed();
-  out.stiffness.makeCompressed();
-  return out;
+  }
+  /// The n × n matrices.
+  Matrices matrices(Index n) const {
+    Matrices out;
+    out.mass.resize(n, n);
+    out.stiffness.resize(n, n);
+    out.mass.setFromTriplets(m_.begin(), m_.end());
+    out.stiffness.setFromTriplets(k_.begin(), k_.end());
+    out.mass.makeCompressed();
+    out.stiffness.makeCompressed();
+    return out;
+  }
+
+ private:
+  std::mt19937_64 random_;
+  std::uniform_real_distribution<double> unit_{-1.0, 1.0};
+  std::vector<Eigen::Triplet<double>> m_, k_;
+};
+
+Matrices banded(Index n, Index w, unsigned seed) {
+  RandomEntries entries(seed);
+  for (Index j = 0; j < n; ++j)
+    for (Index i = j; i < std::min(n, j + w + 1); ++i) entries.couple(i, j);
+  return entries.matrices(n);
 }
 
 VectorX random_vector(Index n, double scale, unsigned seed) {
@@ -92,23 +107,41 @@ double pass_error(const simulation::FusedMatrices& fused, const Matrices& mk, co
 
 constexpr double kAlpha = 0.0125, kBeta = 1e-4;  // EN 50318:2018 Rayleigh values
 
+/// The blends of a step from random (q₀, v₀, a₀) to its predictor (seeds from `seed` on), written
+/// out as the integrator does, and the single pass on them (`single`); fails the test unless the
+/// block-wise predicted pass gives bitwise the same.
+struct Blends {
+  VectorX a, v, d, single;
+};
+Blends expect_predicted_pass_is_single(const simulation::FusedMatrices& fused, Index n, unsigned seed, double am) {
+  const VectorX q0 = random_vector(n, 1e-2, seed), v0 = random_vector(n, 0.3, seed + 1),
+                a0 = random_vector(n, 5.0, seed + 2), q1 = random_vector(n, 1e-2, seed + 3),
+                qs = random_vector(n, 1e-2, seed + 4);
+  const double h = 1e-4, beta = 0.275625, gamma = 0.55, af = 0.05;
+  const dynamics::Predictor predictor{h, h * h * (0.5 - beta), h * (1.0 - gamma), beta * h * h, gamma * h};
+  Blends b{a0, VectorX(n), VectorX(n), VectorX::Zero(n)};
+  for (Index i = 0; i < n; ++i) {
+    if (am != 0.0) b.a(i) = dynamics::Predictor::blended_a(a0(i), am);
+    b.v(i) = predictor.blended_v(v0(i), a0(i), af);
+    b.d(i) = af * q0(i) + (1.0 - af) * q1(i) - qs(i);
+  }
+  fused.multiply_add(b.a, b.v, b.d, b.single);
+  VectorX predicted = VectorX::Zero(n);
+  fused.multiply_add_predicted({q0.data(), v0.data(), a0.data(), q1.data(), qs.data(), predictor, am, af}, predicted);
+  for (Index i = 0; i < n; ++i)
+    if (predicted(i) != b.single(i)) {
+      ADD_FAILURE() << "predicted pass differs from the single pass at row " << i;
+      break;
+    }
+  return b;
+}
+
 /// A planar ANCF line's pattern: `nodes` nodes of six DOFs with the lateral two (1, 4) held (no
 /// entries), neighbouring nodes coupled densely, and every seventh node's positions (0, 2) coupled
 /// to a node half the line away (a dropper). M, K symmetric as in `banded`.
 Matrices node_blocks(Index nodes, unsigned seed) {
-  std::mt19937_64 random(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<Eigen::Triplet<double>> m, k;
-  const auto couple = [&](Index i, Index j) {
-    const double mv = i == j ? 1.0 + 0.1 * unit(random) : 0.05 * unit(random);
-    const double kv = i == j ? 4.0e6 : 1.6e6 * unit(random);
-    m.emplace_back(i, j, mv);
-    k.emplace_back(i, j, kv);
-    if (i != j) {
-      m.emplace_back(j, i, mv);
-      k.emplace_back(j, i, kv);
-    }
-  };
+  RandomEntries entries(seed);
+  const auto couple = [&entries](Index i, Index j) { entries.couple(i, j); };
   const int active[4] = {0, 2, 3, 5};
   for (Index node = 0; node < nodes; ++node) {
     for (int x = 0; x < 4; ++x)
@@ -120,15 +153,7 @@ Matrices node_blocks(Index nodes, unsigned seed) {
       for (const int x : {0, 2})
         for (const int y : {0, 2}) couple(6 * node + x, 6 * (node + nodes / 2) + y);
   }
-  const Index n = 6 * nodes;
-  Matrices out;
-  out.mass.resize(n, n);
-  out.stiffness.resize(n, n);
-  out.mass.setFromTriplets(m.begin(), m.end());
-  out.stiffness.setFromTriplets(k.begin(), k.end());
-  out.mass.makeCompressed();
-  out.stiffness.makeCompressed();
-  return out;
+  return entries.matrices(6 * nodes);
 }
 
 /// Element-wise damping as the seed's spatial model gives it: each row scaled by its own α, β.
@@ -171,20 +196,8 @@ TEST(FusedPassRayleighForm, PredictedAndBatchedPassesAreBitwiseTheSinglePass) {
   const simulation::FusedMatrices fused(mk.mass, damping, &mk.stiffness);
   ASSERT_TRUE(fused.rayleigh_form());
   // The blends of a step from (q0, v0, a0) to its predictor, written out as the integrator does.
-  const VectorX q0 = random_vector(n, 1e-2, 6), v0 = random_vector(n, 0.3, 7), a0 = random_vector(n, 5.0, 8),
-                q1 = random_vector(n, 1e-2, 9), qs = random_vector(n, 1e-2, 10);
-  const double h = 1e-4, beta = 0.275625, gamma = 0.55, af = 0.05, am = 0.0;
-  const dynamics::Predictor predictor{h, h * h * (0.5 - beta), h * (1.0 - gamma), beta * h * h, gamma * h};
-  VectorX a = a0, v(n), d(n);
-  for (Index i = 0; i < n; ++i) {
-    v(i) = af * v0(i) + (1.0 - af) * predictor.v_predicted(v0(i), a0(i));
-    d(i) = af * q0(i) + (1.0 - af) * q1(i) - qs(i);
-  }
-  VectorX single = VectorX::Zero(n);
-  fused.multiply_add(a, v, d, single);
-  VectorX predicted = VectorX::Zero(n);
-  fused.multiply_add_predicted({q0.data(), v0.data(), a0.data(), q1.data(), qs.data(), predictor, am, af}, predicted);
-  for (Index i = 0; i < n; ++i) ASSERT_EQ(predicted(i), single(i)) << "row " << i;
+  const Blends b = expect_predicted_pass_is_single(fused, n, 6, 0.0);
+  const VectorX &a = b.a, &v = b.v, &d = b.d, &single = b.single;
   // A batch of three sets, the middle one the set above.
   const VectorX a2 = random_vector(n, 2.0, 11), v2 = random_vector(n, 0.1, 12), d2 = random_vector(n, 1e-3, 13);
   VectorX out0 = VectorX::Zero(n), out1 = VectorX::Zero(n), out2 = VectorX::Zero(n);
@@ -263,21 +276,8 @@ TEST(FusedPassColumnPanels, PredictedAndBatchedPassesAreBitwiseTheSinglePass) {
   const simulation::FusedMatrices fused(mk.mass, damping, &mk.stiffness);
   ASSERT_TRUE(fused.panels());
   const Index n = mk.mass.cols();
-  const VectorX q0 = random_vector(n, 1e-2, 32), v0 = random_vector(n, 0.3, 33), a0 = random_vector(n, 5.0, 34),
-                q1 = random_vector(n, 1e-2, 35), qs = random_vector(n, 1e-2, 36);
-  const double h = 1e-4, beta = 0.275625, gamma = 0.55, af = 0.05, am = 0.1;
-  const dynamics::Predictor predictor{h, h * h * (0.5 - beta), h * (1.0 - gamma), beta * h * h, gamma * h};
-  VectorX a(n), v(n), d(n);
-  for (Index i = 0; i < n; ++i) {
-    a(i) = dynamics::Predictor::blended_a(a0(i), am);
-    v(i) = predictor.blended_v(v0(i), a0(i), af);
-    d(i) = af * q0(i) + (1.0 - af) * q1(i) - qs(i);
-  }
-  VectorX single = VectorX::Zero(n);
-  fused.multiply_add(a, v, d, single);
-  VectorX predicted = VectorX::Zero(n);
-  fused.multiply_add_predicted({q0.data(), v0.data(), a0.data(), q1.data(), qs.data(), predictor, am, af}, predicted);
-  for (Index i = 0; i < n; ++i) ASSERT_EQ(predicted(i), single(i)) << "row " << i;
+  const Blends b = expect_predicted_pass_is_single(fused, n, 32, 0.1);
+  const VectorX &a = b.a, &v = b.v, &d = b.d, &single = b.single;
   // A batch of six sets (kernels of four and two), the set above third and sixth.
   std::vector<VectorX> as, vs, ds;
   for (unsigned r = 0; r < 6; ++r) {

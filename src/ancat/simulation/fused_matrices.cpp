@@ -526,35 +526,37 @@ struct FusedPassKernel {
     if (m.rayleigh_)
       run_rayleigh(m, a, v, d, out);
     else if (!m.panels_.empty()) {
-      const double* pa[K];
-      const double* pv[K];
-      const double* pd[K];
-      double* o[K];
-      for (int r = 0; r < K; ++r) {
-        pa[r] = a[r]->data();
-        pv[r] = v[r]->data();
-        pd[r] = m.has_stiffness_ ? d[r]->data() : nullptr;
-        o[r] = out[r]->data();
-      }
-      m.multiply_add_panels<K>(0, m.panels_.size(), pa, pv, pd, 0, o);
+      const Pointers p(m, a, v, d, out);
+      m.multiply_add_panels<K>(0, m.panels_.size(), p.a, p.v, p.d, 0, p.out);
     } else if (!m.mixed_values_.empty())
       run_with(m, m.mixed_values_.data(), a, v, d, out);
     else
       run_with(m, m.values_.data(), a, v, d, out);
   }
+  /// The sets' data pointers (d null without K).
+  struct Pointers {
+    const double* a[K];
+    const double* v[K];
+    const double* d[K];
+    double* out[K];
+    Pointers(const FusedMatrices& m, const VectorX* const* pa, const VectorX* const* pv, const VectorX* const* pd,
+             VectorX* const* po) {
+      for (int r = 0; r < K; ++r) {
+        a[r] = pa[r]->data();
+        v[r] = pv[r]->data();
+        d[r] = m.has_stiffness_ ? pd[r]->data() : nullptr;
+        out[r] = po[r]->data();
+      }
+    }
+  };
   template <class T>
   static void run_with(const FusedMatrices& m, const T* val, const VectorX* const* a, const VectorX* const* v, const VectorX* const* d,
                   VectorX* const* out) {
-    const double* pa[K];
-    const double* pv[K];
-    const double* pd[K];
-    double* o[K];
-    for (int r = 0; r < K; ++r) {
-      pa[r] = a[r]->data();
-      pv[r] = v[r]->data();
-      pd[r] = m.has_stiffness_ ? d[r]->data() : nullptr;
-      o[r] = out[r]->data();
-    }
+    const Pointers p(m, a, v, d, out);
+    const double* const* pa = p.a;
+    const double* const* pv = p.v;
+    const double* const* pd = p.d;
+    double* const* o = p.out;
     const double* dg = m.diagonal_.data();
     const int* row = m.inner_.data();
     for (const int col : m.columns_) {
