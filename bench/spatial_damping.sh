@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Spatial (element-wise) damping, the Monte Carlo's workload (issue #14): this build against OLD
+# (any earlier ancat) in one call, one core (taskset -c 0), Release build. The seed case at 0-200 Hz
+# settings (Gardermoen, 2 x DSA380, contact wire 0.1 m, others 0.25 m, dt 1e-4 s, linearised,
+# damping.model = "spatial" on examples/damping-measurements-example.csv):
+#   single run at 220 km/h, planar and 3D;
+#   the Section V batch: `ancat run --speeds 250,280` (one sample's two speeds on one factor), planar.
+# Marginal CPU time between two distances (start-up drops out), least of REPS interleaved
+# repetitions (this VM's timings scatter by +-5 %; a second process on the other core slows both).
+#   bench/spatial_damping.sh OLD [quick] [REPS]   (quick: 2 m and 6 m; else 2 m and 12 m)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+old=${1:?usage: bench/spatial_damping.sh OLD [quick] [REPS]}
+new=build/release/apps/ancat/ancat
+mode=${2:-}
+reps=${3:-2}
+near=2; far=12
+[ "$mode" = quick ] && far=6
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+line=$out/gardermoen-s25.toml  # the example without run.band (an older ancat reads it too)
+sed -e '/^band = /d' -e "s|^measurements = \"|measurements = \"$PWD/examples/|" examples/gardermoen-s25.toml >"$line"
+settings=(--set run.time_step_s=1e-4 --set mesh.contact_element_length_m=0.1 --set mesh.element_length_m=0.25
+          --set run.formulation=linearised --set 'damping.model="spatial"')
+cpu_seconds() {  # cpu_seconds COMMAND...: user + system CPU seconds of the command
+  python3 -c '
+import resource, subprocess, sys
+subprocess.run(sys.argv[1:], check=True, stdout=subprocess.DEVNULL)
+r = resource.getrusage(resource.RUSAGE_CHILDREN)
+print(r.ru_utime + r.ru_stime)' "$@"
+}
+for case in planar 3d batch; do
+  planar=true; [ "$case" = 3d ] && planar=false
+  speeds=(--speed 220); [ "$case" = batch ] && speeds=(--speeds 250,280)
+  runs=1; [ "$case" = batch ] && runs=2
+  for rep in $(seq "$reps"); do
+    for side in old new; do
+      binary=$new; [ "$side" = old ] && binary=$old
+      for d in $near $far; do
+        cpu_seconds taskset -c 0 "$binary" run "$line" "${settings[@]}" --set run.planar=$planar "${speeds[@]}" \
+          --set run.distance_m=$d --out "$out/$case-$side-$d-$rep" >"$out/$case-$side-$d-$rep.cpu"
+      done
+    done
+  done
+  python3 - "$out" "$case" "$near" "$far" "$reps" "$runs" <<'PY'
+import sys
+out, case, near, far, reps, runs = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), int(sys.argv[5]), int(sys.argv[6])
+best = {}
+for side in ("old", "new"):
+    cpu = lambda d, rep: float(open(f"{out}/{case}-{side}-{d:g}-{rep}.cpu").read())
+    best[side] = min(cpu(far, rep) - cpu(near, rep) for rep in range(1, reps + 1))
+speeds = [220.0] if case != "batch" else [250.0, 280.0]
+run_steps = sum((far - near) / (s / 3.6) / 1e-4 for s in speeds)  # steps of all runs over the extra distance
+for side in ("old", "new"):
+    print(f"{case:6s} {side}: {best[side]:7.2f} s CPU for the extra {far - near:g} m of {runs} run(s)  "
+          f"{1e3 * best[side] / run_steps:6.3f} ms per run-step" + (f"  new/old {best['new'] / best['old']:5.3f}" if side == "new" else ""))
+PY
+done
