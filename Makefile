@@ -1,6 +1,8 @@
 # ancat — the user's entry points. Each target installs missing Debian packages first
 # (scripts/install-deps, idempotent), then configures and builds with the CMake presets.
-#   make run    build Release and run the main job: the Gardermoen line, two pantographs at 220 km/h (40 m)
+#   make run [MAIN_OUT=results/main]  build Release and run the main job, the seed case: the whole
+#               Gardermoen line, two pantographs at 220 km/h, 0-200 Hz settings (run.band = "200Hz"),
+#               fast path (linearised, planar); then its figures and HTML report into MAIN_OUT
 #   make test   build and run every test (Release), then the unit and verification tests under ASan+UBSan
 #   make install [PREFIX=~/.local]  build Release and install the ancat command into PREFIX/bin
 #   make fuzz [FUZZ_SECONDS=60] [HARNESS=name]  fuzz every reader (libFuzzer, clang) for FUZZ_SECONDS
@@ -13,6 +15,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 ANCAT := build/release/apps/ancat/ancat
 SKIP_ASAN ?= 0
 PREFIX ?= $(HOME)/.local
+MAIN_OUT ?= results/main
 
 .PHONY: run test bench bench-runs deps release asan test-release test-asan clean install fuzz
 
@@ -28,7 +31,11 @@ asan: deps
 	@cmake --build --preset asan -j $(JOBS)
 
 run: release
-	$(ANCAT) run examples/gardermoen-s25.toml --set run.distance_m=40
+	$(ANCAT) run examples/gardermoen-s25.toml --out $(MAIN_OUT) --set 'run.band="200Hz"' \
+	  --set run.formulation=linearised --set run.planar=true
+	$(ANCAT) plot $(MAIN_OUT)
+	$(ANCAT) report $(MAIN_OUT)
+	@echo "the seed case: $(MAIN_OUT)/summary.json, series.h5, figures/, report.html"
 	@echo "ancat is $(ANCAT); 'make install' puts it on PATH as $(PREFIX)/bin/ancat"
 
 install: release

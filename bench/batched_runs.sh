@@ -17,13 +17,11 @@ planar=true; [ "$reduction" = 3d ] && planar=false
 near=2; far=12
 [ "$mode" = quick ] && far=6
 speeds=(160 190 220 250 280)
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-# The example without run.band (an ancat before the presets reads it too), measurements by path.
+source bench/seed_case.sh
+scratch_folder
 line=$out/gardermoen-s25.toml
-sed -e '/^band = /d' -e "s|^measurements = \"|measurements = \"$PWD/examples/|" examples/gardermoen-s25.toml >"$line"
-settings=(--set run.time_step_s=1e-4 --set mesh.contact_element_length_m=0.1 --set mesh.element_length_m=0.25
-          --set run.formulation=linearised --set run.planar=$planar)
+seed_case_line "$line"
+settings=("${seed_case_200hz[@]}" --set run.planar=$planar)
 for d in $near $far; do
   for s in "${speeds[@]}"; do
     taskset -c 0 "$old" run "$line" "${settings[@]}" --set run.distance_m=$d --speed "$s" --out "$out/old-$d/${s}kmh" >/dev/null

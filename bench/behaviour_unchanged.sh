@@ -29,10 +29,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 distance=()
 [ "$mode" = quick ] && distance=(--set run.distance_m=60)
-# The Gardermoen example without run.band (an ancat before the presets reads it too; band "20Hz" is
-# the keys' own defaults), its measurements by absolute path.
-sed -e '/^band = /d' -e "s|^measurements = \"|measurements = \"$PWD/examples/|" examples/gardermoen-s25.toml \
-  >"$work/gardermoen-s25.toml"
+# The Gardermoen example without run.band (band "20Hz" is the keys' own defaults).
+source bench/seed_case.sh
+seed_case_line "$work/gardermoen-s25.toml"
 line=("$work/gardermoen-s25.toml" --set run.formulation=linearised)
 mc=(--samples 4 --seed 11 --speeds 220,250 --set run.distance_m=20 --threads 2)
 

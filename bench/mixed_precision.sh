@@ -15,12 +15,11 @@ mode=${2:-}
 reps=${3:-2}
 near=1; far=12
 [ "$mode" = quick ] && far=5
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+source bench/seed_case.sh
+scratch_folder
 line=$out/gardermoen-s25.toml
-sed -e '/^band = /d' -e "s|^measurements = \"|measurements = \"$PWD/examples/|" examples/gardermoen-s25.toml >"$line"
-settings=(--set run.time_step_s=1e-4 --set mesh.contact_element_length_m=0.1 --set mesh.element_length_m=0.25
-          --set run.formulation=linearised)
+seed_case_line "$line"
+settings=("${seed_case_200hz[@]}")
 for reduction in planar 3d; do
   planar=true; [ "$reduction" = 3d ] && planar=false
   for rep in $(seq "$reps"); do

@@ -10,8 +10,8 @@ new=build/release/apps/ancat/ancat
 mode=${1:-}
 old=${2:-}
 [ -n "$mode" ] && [ "$mode" != quick ] && [ -z "$old" ] && { old=$mode; mode=; }
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+source bench/seed_case.sh
+scratch_folder
 distance_en=480
 [ "$mode" = quick ] && distance_en=60
 sides=(new)
@@ -52,9 +52,8 @@ done
 # factorisation) drops out.
 distance_gm=20
 [ "$mode" = quick ] && distance_gm=6
-# The example as an ancat before run.band reads it too (this case gives its mesh and step anyway).
-gardermoen=$out/gardermoen-s25.toml
-sed -e '/^band = /d' -e "s|^measurements = \"|measurements = \"$PWD/examples/|" examples/gardermoen-s25.toml >"$gardermoen"
+gardermoen=$out/gardermoen-s25.toml  # this case gives its mesh and step itself
+seed_case_line "$gardermoen"
 for variant in nonlinear linearised linearised-planar; do
   formulation=${variant%-planar}
   planar=false; [ "$variant" != "$formulation" ] && planar=true

@@ -16,19 +16,11 @@ mode=${2:-}
 reps=${3:-2}
 near=2; far=12
 [ "$mode" = quick ] && far=6
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-line=$out/gardermoen-s25.toml  # the example without run.band (an older ancat reads it too)
-sed -e '/^band = /d' -e "s|^measurements = \"|measurements = \"$PWD/examples/|" examples/gardermoen-s25.toml >"$line"
-settings=(--set run.time_step_s=1e-4 --set mesh.contact_element_length_m=0.1 --set mesh.element_length_m=0.25
-          --set run.formulation=linearised --set 'damping.model="spatial"')
-cpu_seconds() {  # cpu_seconds COMMAND...: user + system CPU seconds of the command
-  python3 -c '
-import resource, subprocess, sys
-subprocess.run(sys.argv[1:], check=True, stdout=subprocess.DEVNULL)
-r = resource.getrusage(resource.RUSAGE_CHILDREN)
-print(r.ru_utime + r.ru_stime)' "$@"
-}
+source bench/seed_case.sh
+scratch_folder
+line=$out/gardermoen-s25.toml
+seed_case_line "$line"
+settings=("${seed_case_200hz[@]}" --set 'damping.model="spatial"')
 for case in planar 3d batch; do
   planar=true; [ "$case" = 3d ] && planar=false
   speeds=(--speed 220); [ "$case" = batch ] && speeds=(--speeds 250,280)
