@@ -55,6 +55,17 @@ enum class FactorPrecision {
 /// Right-hand sides one pass of the envelope solvers' block kernels serves (register budget).
 inline constexpr int kBlockWidth = 8;
 
+/// The width the envelope block kernels solve `count` right-hand sides in (zero columns added):
+/// chunks of eight, and what is left in one pass of two, four or eight columns — whichever is
+/// the narrowest that holds it (a pass of two costs about 0.8 of a pass of four, of four about
+/// 0.7 of a pass of eight: `BM_LineSolveBlock`). One column stays one (the single solve).
+inline constexpr Index block_solve_width(Index count) {
+  if (count <= 1) return count;
+  const Index rest = count % kBlockWidth;
+  const Index tail = rest == 0 ? 0 : rest <= 2 ? 2 : rest <= 4 ? 4 : kBlockWidth;
+  return count - rest + tail;
+}
+
 /// Square sparse linear solver A·x = b.
 class LinearSolver {
  public:

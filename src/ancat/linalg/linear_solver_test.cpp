@@ -60,7 +60,8 @@ TEST_P(LinearSolverTest, SolvesToRoundOffAndRefactorises) {
 
 TEST_P(LinearSolverTest, BlockSolveIsBitwiseTheSingleSolves) {
   // k right-hand sides at once (batched runs): every column exactly as solve() gives it, for block
-  // widths below, at and above the kernel's chunk (kBlockWidth = 8), with a variable envelope.
+  // widths below, at and above the kernel's chunk (kBlockWidth = 8) — chunks of 8, 4 and 2, other
+  // widths padded — with a variable envelope.
   const Case c = GetParam();
   const bool symmetric = c.symmetry == MatrixSymmetry::symmetric_positive_definite;
   const SparseMatrix matrix = random_banded(257, 9, symmetric, 5);
@@ -70,7 +71,7 @@ TEST_P(LinearSolverTest, BlockSolveIsBitwiseTheSingleSolves) {
   const Index n = matrix.rows();
   std::mt19937 generator(8);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (Index k : {1, 3, 8, 11}) {
+  for (Index k : {1, 2, 3, 6, 8, 10, 11}) {
     std::vector<double> block(static_cast<std::size_t>(n * k));
     for (double& value : block) value = unit(generator);
     std::vector<VectorX> expected(static_cast<std::size_t>(k));

@@ -65,9 +65,13 @@ void CatenaryIterationMatrix::solve_many(const std::vector<const VectorX*>& rhs,
                                          std::vector<double>& block) const {
   const auto m = static_cast<Index>(moving_.size());
   const auto count = static_cast<Index>(rhs.size());
-  // Zero columns up to a multiple of four: the block kernels' vector width (envelope_block.hpp).
-  const Index k = count == 1 ? 1 : (count + 3) / 4 * 4;
-  block.assign(static_cast<std::size_t>(m * k), 0.0);
+  // Zero columns up to the block kernels' width (linalg::block_solve_width); without any, every
+  // entry of the block is written below.
+  const Index k = linalg::block_solve_width(count);
+  if (k == count)
+    block.resize(static_cast<std::size_t>(m * k));
+  else
+    block.assign(static_cast<std::size_t>(m * k), 0.0);
   for (Index i = 0; i < m; ++i) {
     const Index dof = moving_[static_cast<std::size_t>(i)];
     for (Index r = 0; r < count; ++r)
