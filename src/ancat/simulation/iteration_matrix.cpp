@@ -61,6 +61,27 @@ void CatenaryIterationMatrix::solve(const VectorX& r, VectorX& dx) const {
   for (Index i = 0; i < m; ++i) dx(moving_[static_cast<std::size_t>(i)]) = rhs_(i);
 }
 
+namespace {
+/// block[2i + r] = x_r[moving[i]] for the two vectors x_0, x_1.
+void gather_pair(const Index* __restrict moving, Index m, const double* __restrict x0, const double* __restrict x1,
+                 double* __restrict block) {
+  for (Index i = 0; i < m; ++i) {
+    const Index dof = moving[i];
+    block[2 * i] = x0[dof];
+    block[2 * i + 1] = x1[dof];
+  }
+}
+/// x_r[moving[i]] = block[2i + r].
+void scatter_pair(const Index* __restrict moving, Index m, const double* __restrict block, double* __restrict x0,
+                  double* __restrict x1) {
+  for (Index i = 0; i < m; ++i) {
+    const Index dof = moving[i];
+    x0[dof] = block[2 * i];
+    x1[dof] = block[2 * i + 1];
+  }
+}
+}  // namespace
+
 void CatenaryIterationMatrix::solve_many(const std::vector<const VectorX*>& rhs, const std::vector<VectorX*>& dx,
                                          std::vector<double>& block) const {
   const auto m = static_cast<Index>(moving_.size());
@@ -72,16 +93,29 @@ void CatenaryIterationMatrix::solve_many(const std::vector<const VectorX*>& rhs,
     block.resize(static_cast<std::size_t>(m * k));
   else
     block.assign(static_cast<std::size_t>(m * k), 0.0);
+  std::vector<const double*> from(static_cast<std::size_t>(count));
+  std::vector<double*> to(static_cast<std::size_t>(count));
+  for (std::size_t r = 0; r < from.size(); ++r) {
+    from[r] = rhs[r]->data();
+    to[r] = dx[r]->data();
+  }
+  const Index* moving = moving_.data();
+  if (count == 2) {  // the Section V batch (two speeds per damping sample): unrolled
+    gather_pair(moving, m, from[0], from[1], block.data());
+    solver_->solve_block(block.data(), m, k);
+    scatter_pair(moving, m, block.data(), to[0], to[1]);
+    return;
+  }
   for (Index i = 0; i < m; ++i) {
-    const Index dof = moving_[static_cast<std::size_t>(i)];
-    for (Index r = 0; r < count; ++r)
-      block[static_cast<std::size_t>(i * k + r)] = (*rhs[static_cast<std::size_t>(r)])(dof);
+    const Index dof = moving[i];
+    double* row = block.data() + i * k;
+    for (Index r = 0; r < count; ++r) row[r] = from[static_cast<std::size_t>(r)][dof];
   }
   solver_->solve_block(block.data(), m, k);
   for (Index i = 0; i < m; ++i) {
-    const Index dof = moving_[static_cast<std::size_t>(i)];
-    for (Index r = 0; r < count; ++r)
-      (*dx[static_cast<std::size_t>(r)])(dof) = block[static_cast<std::size_t>(i * k + r)];
+    const Index dof = moving[i];
+    const double* row = block.data() + i * k;
+    for (Index r = 0; r < count; ++r) to[static_cast<std::size_t>(r)][dof] = row[r];
   }
 }
 
