@@ -61,6 +61,13 @@ inline std::vector<Index> envelope_first(const SparseMatrix& matrix) {
   return first;
 }
 
+/// The largest i − first[i]: how far back any row of the envelope reaches.
+inline Index envelope_widest(const std::vector<Index>& first) {
+  Index widest = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) widest = std::max(widest, static_cast<Index>(i) - first[i]);
+  return widest;
+}
+
 /// Offsets start[i] = (storage index of row i's first entry) − first[i]; returns the storage size.
 inline Index envelope_offsets(const std::vector<Index>& first, std::vector<Index>& start) {
   start.resize(first.size());

@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "ancat/core/types.hpp"
 #include "ancat/linalg/sparse_matrix.hpp"
@@ -66,6 +68,12 @@ inline constexpr Index block_solve_width(Index count) {
   return count - rest + tail;
 }
 
+/// A solution kept on the window of its significant entries: x[begin + i] = values[i], zero elsewhere.
+struct LocalSolution {
+  Index begin = 0;             ///< first index of the window
+  std::vector<double> values;  ///< the entries on the window
+};
+
 /// Square sparse linear solver A·x = b.
 class LinearSolver {
  public:
@@ -81,6 +89,14 @@ class LinearSolver {
   /// solvers read their factor once per kBlockWidth columns (batched runs, ADR 0006), the others
   /// solve column by column.
   virtual SolverStatus solve_block(double* x, Index n, Index k) const;
+  /// x = A⁻¹·b for a b with few nonzeros (index, value), computed only on the window where x
+  /// exceeds about `drop` times its largest entry (the envelope solvers: the inverse of a banded,
+  /// diagonally dominant matrix decays away from the diagonal; envelope_local_solve.hpp). Returns
+  /// false where the solver has none (the caller solves in full).
+  virtual bool solve_local(const std::vector<std::pair<Index, double>>& b, double drop, LocalSolution& x) const {
+    (void)b, (void)drop, (void)x;
+    return false;
+  }
   /// Chooses the factor's storage precision, effective from the next factorize(); returns false
   /// (and keeps double) where the solver has no single-precision storage (only the envelope
   /// solvers have it).

@@ -88,6 +88,59 @@ TEST_P(LinearSolverTest, BlockSolveIsBitwiseTheSingleSolves) {
   }
 }
 
+TEST(EnvelopeLocalSolve, IsTheFullSolveOnItsWindowAndNegligibleOutside) {
+  // The Woodbury columns A⁻¹·e_j (and A⁻¹·b for a dropper's few entries) on the window of their
+  // significant entries: inside it as the full solve to round-off of the column's largest entry,
+  // outside it every entry of the full solve below 1e-15 of it — and the window a small part of
+  // the matrix (the solve's cost). Cholesky and LU, double and single-precision factors.
+  const Index n = 3000;
+  for (const bool symmetric : {true, false})
+    for (const FactorPrecision precision : {FactorPrecision::double_precision, FactorPrecision::single_precision}) {
+      const SparseMatrix matrix = random_banded(n, 9, symmetric, 7);
+      auto solver = make_linear_solver(symmetric ? SolverKind::skyline_cholesky : SolverKind::skyline_lu,
+                                       symmetric ? MatrixSymmetry::symmetric_positive_definite : MatrixSymmetry::general);
+      ASSERT_TRUE(solver->set_factor_precision(precision));
+      LocalSolution local;
+      EXPECT_FALSE(solver->solve_local({{5, 1.0}}, 1e-17, local));  // not factorised yet
+      ASSERT_EQ(solver->analyze(matrix), SolverStatus::success);
+      ASSERT_EQ(solver->factorize(matrix), SolverStatus::success);
+      const std::vector<std::vector<std::pair<Index, double>>> cases = {
+          {{0, 1.0}}, {{1500, 1.0}}, {{n - 1, 1.0}}, {{700, 0.3}, {703, -1.2}, {709, 0.5}}};
+      for (const auto& b : cases) {
+        VectorX rhs = VectorX::Zero(n), full;
+        for (const auto& [i, value] : b) rhs(i) = value;
+        ASSERT_EQ(solver->solve(rhs, full), SolverStatus::success);
+        ASSERT_TRUE(solver->solve_local(b, 1e-17, local)) << solver->name();
+        const double peak = full.cwiseAbs().maxCoeff();
+        const auto width = static_cast<Index>(local.values.size());
+        EXPECT_GT(width, 0);
+        EXPECT_LT(width, n / 5) << solver->name() << ": the window is no local solve";
+        for (Index i = 0; i < n; ++i) {
+          const Index k = i - local.begin;
+          if (k >= 0 && k < width)
+            EXPECT_LE(std::abs(local.values[static_cast<std::size_t>(k)] - full(i)), 1e-15 * peak)
+                << solver->name() << " row " << i;
+          else
+            EXPECT_LE(std::abs(full(i)), 1e-15 * peak) << solver->name() << " row " << i << " outside the window";
+        }
+      }
+      // The solver's scratch is clean again: the first case once more gives the same window.
+      LocalSolution again;
+      ASSERT_TRUE(solver->solve_local(cases[0], 1e-17, again));
+      ASSERT_TRUE(solver->solve_local(cases[0], 1e-17, local));
+      EXPECT_EQ(again.begin, local.begin);
+      EXPECT_EQ(again.values, local.values);
+      EXPECT_FALSE(solver->solve_local({{n, 1.0}}, 1e-17, local));  // outside the matrix
+    }
+  // Other solvers have none (the caller solves in full).
+  auto banded = make_linear_solver(SolverKind::banded_cholesky, MatrixSymmetry::symmetric_positive_definite);
+  const SparseMatrix small = random_banded(50, 3, true, 9);
+  banded->analyze(small);
+  banded->factorize(small);
+  LocalSolution local;
+  EXPECT_FALSE(banded->solve_local({{3, 1.0}}, 1e-17, local));
+}
+
 TEST(SinglePrecisionFactor, SolvesToFloatAccuracyAndBlocksAreBitwise) {
   // Mixed precision (issue #14 item 2): the envelope factors stored in float solve to a relative
   // error of a few float epsilons (not to double accuracy: the storage is really single), and the

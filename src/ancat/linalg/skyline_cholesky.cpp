@@ -5,6 +5,7 @@
 
 #include "ancat/linalg/envelope_block.hpp"
 #include "ancat/linalg/envelope_kernels.hpp"
+#include "ancat/linalg/envelope_local_solve.hpp"
 
 namespace ancat::linalg {
 
@@ -16,7 +17,8 @@ SolverStatus SkylineCholeskySolver::analyze(const SparseMatrix& matrix) {
     return status_ = SolverStatus::pattern_mismatch;
   n_ = matrix.rows();
   nonzeros_ = matrix.nonZeros();
-  first_ = detail::envelope_first(matrix);  // the lower triangle's envelope (pattern symmetric)
+  first_ = detail::envelope_first(matrix);
+  widest_ = detail::envelope_widest(first_);  // the lower triangle's envelope (pattern symmetric)
   const Index offset = detail::envelope_offsets(first_, row_start_);
   const int* outer = matrix.outerIndexPtr();
   const int* inner = matrix.innerIndexPtr();
@@ -123,6 +125,21 @@ SolverStatus SkylineCholeskySolver::solve_block(double* x, Index n, Index k) con
     detail::cholesky_block_solve(
         {n_, first_.data(), row_start_.data(), values_.data(), nullptr, inverse_diagonal_.data()}, x, k);
   return SolverStatus::success;
+}
+
+bool SkylineCholeskySolver::solve_local(const std::vector<std::pair<Index, double>>& b, double drop, LocalSolution& x) const {
+  if (!factorized_) return false;
+  for (const auto& entry : b)
+    if (entry.first < 0 || entry.first >= n_) return false;
+  if (precision_ == FactorPrecision::single_precision)
+    detail::envelope_local_solve(
+        detail::EnvelopeFactorSingle{n_, first_.data(), row_start_.data(), single_values_.data(), nullptr, inverse_diagonal_.data()},
+        widest_, b, drop, x);
+  else
+    detail::envelope_local_solve(
+        detail::EnvelopeFactor{n_, first_.data(), row_start_.data(), values_.data(), nullptr, inverse_diagonal_.data()},
+        widest_, b, drop, x);
+  return true;
 }
 
 }  // namespace ancat::linalg

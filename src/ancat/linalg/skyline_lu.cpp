@@ -5,6 +5,7 @@
 
 #include "ancat/linalg/envelope_block.hpp"
 #include "ancat/linalg/envelope_kernels.hpp"
+#include "ancat/linalg/envelope_local_solve.hpp"
 
 namespace ancat::linalg {
 
@@ -17,6 +18,7 @@ SolverStatus SkylineLuSolver::analyze(const SparseMatrix& matrix) {
   n_ = matrix.rows();
   nonzeros_ = matrix.nonZeros();
   first_ = detail::envelope_first(matrix);
+  widest_ = detail::envelope_widest(first_);
   const Index offset = detail::envelope_offsets(first_, start_);
   const int* outer = matrix.outerIndexPtr();
   const int* inner = matrix.innerIndexPtr();
@@ -130,6 +132,21 @@ SolverStatus SkylineLuSolver::solve_block(double* x, Index n, Index k) const {
   else
     detail::lu_block_solve({n_, first_.data(), start_.data(), lower_.data(), upper_.data(), nullptr}, x, k);
   return SolverStatus::success;
+}
+
+bool SkylineLuSolver::solve_local(const std::vector<std::pair<Index, double>>& b, double drop, LocalSolution& x) const {
+  if (!factorized_) return false;
+  for (const auto& entry : b)
+    if (entry.first < 0 || entry.first >= n_) return false;
+  if (precision_ == FactorPrecision::single_precision)
+    detail::envelope_local_solve(
+        detail::EnvelopeFactorSingle{n_, first_.data(), start_.data(), single_lower_.data(), single_upper_.data(), nullptr},
+        widest_, b, drop, x);
+  else
+    detail::envelope_local_solve(
+        detail::EnvelopeFactor{n_, first_.data(), start_.data(), lower_.data(), upper_.data(), nullptr},
+        widest_, b, drop, x);
+  return true;
 }
 
 }  // namespace ancat::linalg

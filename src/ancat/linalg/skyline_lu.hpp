@@ -22,6 +22,8 @@ class SkylineLuSolver final : public LinearSolver {
   SolverStatus solve(const VectorX& rhs, VectorX& solution) const override;
   /// k right-hand sides in one pass over L and U per kBlockWidth columns, bitwise equal to solve().
   SolverStatus solve_block(double* x, Index n, Index k) const override;
+  /// The local solve of envelope_local_solve.hpp (in the factor's storage precision).
+  bool solve_local(const std::vector<std::pair<Index, double>>& b, double drop, LocalSolution& x) const override;
   bool set_factor_precision(FactorPrecision precision) override;
   SolverStatus status() const override { return status_; }
   std::string name() const override { return "skyline_lu"; }
@@ -33,6 +35,7 @@ class SkylineLuSolver final : public LinearSolver {
   SolverStatus status_ = SolverStatus::not_analyzed;
   bool factorized_ = false;
   Index n_ = 0;
+  Index widest_ = 0;  // the largest i − first_[i]
   Index nonzeros_ = 0;
   std::vector<Index> first_;           // first column of row i (= first row of column i)
   std::vector<Index> start_;           // offset of row/column i, minus first_[i]

@@ -45,6 +45,9 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
       coupling_(size_, catenary_->piece_count(), [this](const VectorX& r, VectorX& dx) { solve_blocks(r, dx); },
                 [this](const std::vector<const VectorX*>& r, const std::vector<VectorX*>& dx) {
                   solve_blocks_many(r, dx);
+                },
+                [this](const std::vector<std::pair<Index, double>>& b, linalg::WindowedVector& column) {
+                  return solve_local(b, column);
                 }) {
   for (Index i = 0; i < catenary_size_; ++i)
     if (held_[static_cast<std::size_t>(i)]) held_list_.push_back(i);

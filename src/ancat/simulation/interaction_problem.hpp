@@ -97,6 +97,8 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   void add_pieces_at_both_ends(const dynamics::State& s0, double t1, const VectorX& q1, double alpha_f, VectorX& out);
   void solve_blocks(const VectorX& r, VectorX& dx) const;
   void solve_blocks_many(const std::vector<const VectorX*>& r, const std::vector<VectorX*>& dx) const;
+  // A₀⁻¹·b on its window for b on catenary DOFs (false otherwise: the coupling solves in full).
+  bool solve_local(const std::vector<std::pair<Index, double>>& b, linalg::WindowedVector& column) const;
   void prefetch_columns(std::size_t p) const;  // A₀⁻¹·e_j of the wire DOFs pantograph p will reach
   std::vector<RankOneChange> active_changes() const;
 

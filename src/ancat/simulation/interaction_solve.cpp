@@ -44,6 +44,15 @@ void InteractionProblem::solve_blocks_many(const std::vector<const VectorX*>& r,
   for (std::size_t i = 0; i < r.size(); ++i) blocks_.solve(*r[i], *dx[i]);
 }
 
+bool InteractionProblem::solve_local(const std::vector<std::pair<Index, double>>& b,
+                                     linalg::WindowedVector& column) const {
+  // The pantograph blocks are apart from the catenary's in A₀: a catenary b has no part there.
+  for (const auto& entry : b)
+    if (entry.first >= catenary_size_) return false;
+  if (member_ && member_->active()) return member_->shared().solve_local_now(b, column);
+  return matrix_.solve_local(b, column);
+}
+
 void InteractionProblem::prefetch_columns(std::size_t p) const {
   // The wire's z DOFs at the contact point and just ahead of it (the train moves in +x): their
   // columns in one block solve instead of one solve each as the pantograph reaches them.

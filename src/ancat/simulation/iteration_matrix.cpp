@@ -7,10 +7,10 @@ namespace ancat::simulation {
 CatenaryIterationMatrix::CatenaryIterationMatrix(const linalg::SparseMatrix& pattern, const std::vector<char>& held,
                                                  bool symmetric, linalg::FactorPrecision precision) {
   const Index n = pattern.rows();
-  std::vector<int> position(static_cast<std::size_t>(n), -1);
+  position_.assign(static_cast<std::size_t>(n), -1);
   for (Index i = 0; i < n; ++i)
     if (!held[static_cast<std::size_t>(i)]) {
-      position[static_cast<std::size_t>(i)] = static_cast<int>(moving_.size());
+      position_[static_cast<std::size_t>(i)] = static_cast<Index>(moving_.size());
       moving_.push_back(i);
     }
   // The pattern restricted to the moving DOFs; rows stay sorted since the map is monotone.
@@ -20,7 +20,7 @@ CatenaryIterationMatrix::CatenaryIterationMatrix(const linalg::SparseMatrix& pat
   std::vector<int> moving_outer(moving_.size() + 1, 0), moving_inner;
   for (std::size_t c = 0; c < moving_.size(); ++c) {
     for (int k = outer[moving_[c]]; k < outer[moving_[c] + 1]; ++k) {
-      const int row = position[static_cast<std::size_t>(inner[k])];
+      const auto row = static_cast<int>(position_[static_cast<std::size_t>(inner[k])]);
       if (row < 0) continue;
       to_moving_value_[static_cast<std::size_t>(k)] = static_cast<int>(moving_inner.size());
       moving_inner.push_back(row);
@@ -51,6 +51,35 @@ bool CatenaryIterationMatrix::factorize(const std::vector<double>& stiffness_and
     analyzed_ = true;
   }
   return solver_->factorize(matrix_) == linalg::SolverStatus::success;
+}
+
+bool CatenaryIterationMatrix::solve_local(const std::vector<std::pair<Index, double>>& b,
+                                          linalg::WindowedVector& column) const {
+  // Entries below 1e-17 of the largest are left out: two decades under the trimming below, so the
+  // trimmed window is the full solve's to round-off.
+  constexpr double drop = 1e-17;
+  std::vector<std::pair<Index, double>> moving_b;
+  for (const auto& [dof, value] : b) {
+    if (dof < 0 || dof >= static_cast<Index>(position_.size())) return false;
+    const Index i = position_[static_cast<std::size_t>(dof)];
+    if (i >= 0) moving_b.emplace_back(i, value);
+  }
+  linalg::LocalSolution local;
+  if (!solver_->solve_local(moving_b, drop, local)) return false;
+  if (local.values.empty()) {
+    column = linalg::WindowedVector{};
+    return true;
+  }
+  // Back to system DOFs (the DOFs between that do not move are zero), then trimmed.
+  const auto count = static_cast<Index>(local.values.size());
+  const Index first = moving_[static_cast<std::size_t>(local.begin)];
+  const Index last = moving_[static_cast<std::size_t>(local.begin + count - 1)];
+  VectorX window = VectorX::Zero(last - first + 1);
+  for (Index k = 0; k < count; ++k)
+    window(moving_[static_cast<std::size_t>(local.begin + k)] - first) = local.values[static_cast<std::size_t>(k)];
+  column = linalg::WindowedVector::trimmed(window);
+  column.begin += first;
+  return true;
 }
 
 void CatenaryIterationMatrix::solve(const VectorX& r, VectorX& dx) const {

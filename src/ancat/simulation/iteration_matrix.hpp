@@ -10,6 +10,7 @@
 #include "ancat/core/types.hpp"
 #include "ancat/linalg/linear_solver.hpp"
 #include "ancat/linalg/sparse_matrix.hpp"
+#include "ancat/linalg/windowed_vector.hpp"
 
 namespace ancat::simulation {
 
@@ -29,11 +30,16 @@ class CatenaryIterationMatrix {
   /// `block` is scratch.
   void solve_many(const std::vector<const VectorX*>& rhs, const std::vector<VectorX*>& dx,
                   std::vector<double>& block) const;
+  /// column = A₀⁻¹·b for b given by its nonzeros (system DOFs; those not moving are ignored), on
+  /// the window of its significant entries, trimmed at 1e-15 of its largest (as
+  /// WindowedVector::trimmed); false where the solver has no local solve.
+  bool solve_local(const std::vector<std::pair<Index, double>>& b, linalg::WindowedVector& column) const;
   /// Number of moving DOFs.
   Index moving_size() const { return static_cast<Index>(moving_.size()); }
 
  private:
   std::vector<Index> moving_;           // the solver's unknowns, ascending
+  std::vector<Index> position_;         // each DOF's index among them, or −1
   linalg::SparseMatrix matrix_;         // A₀ on the moving DOFs
   std::vector<int> to_moving_value_;    // value index in matrix_ of each pattern entry, or −1
   std::unique_ptr<linalg::LinearSolver> solver_;

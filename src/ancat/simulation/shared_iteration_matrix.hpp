@@ -50,6 +50,11 @@ class SharedIterationMatrix {
                       std::vector<double>& block) const {
     matrix_->solve_many(r, dx, block);
   }
+  /// The local solve of the shared factor (CatenaryIterationMatrix::solve_local), at once: members
+  /// may call it concurrently. Only by an active Member after adopt() == true.
+  bool solve_local_now(const std::vector<std::pair<Index, double>>& b, linalg::WindowedVector& column) const {
+    return matrix_->solve_local(b, column);
+  }
   /// out += M·a + C·v + K·d with `fused` (every member's fused matrices are the same; checked at a
   /// member's first pass), evaluated together with the other members' pending passes in one read
   /// of the matrices (FusedMatrices::multiply_add_many). Only by an active Member.

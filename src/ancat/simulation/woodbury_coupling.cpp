@@ -11,8 +11,17 @@ namespace {
 constexpr std::size_t max_cached_columns = 48;  // A₀⁻¹·e_j kept for the DOFs under the pantographs
 }
 
-WoodburyCoupling::WoodburyCoupling(Index size, std::size_t pieces, BaseSolve solve, BlockSolve block)
-    : size_(size), solve_(std::move(solve)), block_solve_(std::move(block)), piece_columns_(pieces) {}
+WoodburyCoupling::WoodburyCoupling(Index size, std::size_t pieces, BaseSolve solve, BlockSolve block, LocalSolve local)
+    : size_(size),
+      solve_(std::move(solve)),
+      block_solve_(std::move(block)),
+      local_solve_(std::move(local)),
+      piece_columns_(pieces) {}
+
+bool WoodburyCoupling::solve_local(const std::vector<std::pair<Index, double>>& b,
+                                   linalg::WindowedVector& column) const {
+  return local_solve_ && local_solve_(b, column);
+}
 
 void WoodburyCoupling::make_room(std::size_t count) const {
   if (dof_columns_.size() + count <= max_cached_columns) return;
@@ -31,7 +40,7 @@ void WoodburyCoupling::prefetch(const std::vector<Index>& dofs) const {
     if (!has_dof_column(dof) && std::find(missing.begin(), missing.end(), dof) == missing.end())
       missing.push_back(dof);
   if (missing.empty()) return;
-  if (!block_solve_ || missing.size() == 1) {
+  if (local_solve_ || !block_solve_ || missing.size() == 1) {  // a local solve costs its window only
     for (Index dof : missing) dof_column(dof);
     return;
   }
@@ -66,12 +75,13 @@ const linalg::WindowedVector& WoodburyCoupling::dof_column(Index dof) const {
     return found->second.column;
   }
   make_room(1);
+  CachedColumn& entry = dof_columns_[dof];
+  entry.used = solves_;
+  if (solve_local({{dof, 1.0}}, entry.column)) return entry.column;
   VectorX unit = VectorX::Zero(size_), column;
   unit(dof) = 1.0;
   solve_(unit, column);
-  CachedColumn& entry = dof_columns_[dof];
   entry.column = linalg::WindowedVector::trimmed(column);
-  entry.used = solves_;
   return entry.column;
 }
 
@@ -79,6 +89,11 @@ const linalg::WindowedVector& WoodburyCoupling::piece_column(std::size_t id,
                                                             const std::vector<std::pair<Index, double>>& b) const {
   std::unique_ptr<linalg::WindowedVector>& slot = piece_columns_[id];
   if (!slot) {
+    linalg::WindowedVector local;
+    if (solve_local(b, local)) {
+      slot = std::make_unique<linalg::WindowedVector>(std::move(local));
+      return *slot;
+    }
     VectorX direction = VectorX::Zero(size_), column;
     for (const auto& [dof, value] : b) direction(dof) = value;
     solve_(direction, column);

@@ -31,9 +31,12 @@ class WoodburyCoupling {
   using BaseSolve = std::function<void(const VectorX& r, VectorX& dx)>;
   /// dx[i] = A₀⁻¹·r[i] for several right-hand sides in one pass (bitwise BaseSolve's results).
   using BlockSolve = std::function<void(const std::vector<const VectorX*>& r, const std::vector<VectorX*>& dx)>;
+  /// column = A₀⁻¹·b for b given by its nonzeros, on the window of its significant entries
+  /// (CatenaryIterationMatrix::solve_local); false where there is none (then `BaseSolve` serves).
+  using LocalSolve = std::function<bool(const std::vector<std::pair<Index, double>>& b, linalg::WindowedVector& column)>;
   /// For `size` unknowns and `pieces` piece directions, solving with `solve` (and `block` for
-  /// prefetch(); empty: one by one).
-  WoodburyCoupling(Index size, std::size_t pieces, BaseSolve solve, BlockSolve block = {});
+  /// prefetch(); empty: one by one), and with `local` first where given.
+  WoodburyCoupling(Index size, std::size_t pieces, BaseSolve solve, BlockSolve block = {}, LocalSolve local = {});
   /// Forgets the columns (A₀ was factorised anew).
   void clear();
   /// A₀⁻¹·e_dof (least-recently-used cache of at most 48 columns).
@@ -54,9 +57,11 @@ class WoodburyCoupling {
     long used = 0;
   };
   void make_room(std::size_t count) const;  // evicts least-recently-used columns for `count` new ones
+  bool solve_local(const std::vector<std::pair<Index, double>>& b, linalg::WindowedVector& column) const;
   Index size_;
   BaseSolve solve_;
   BlockSolve block_solve_;
+  LocalSolve local_solve_;
   mutable std::unordered_map<Index, CachedColumn> dof_columns_;
   mutable std::vector<std::unique_ptr<linalg::WindowedVector>> piece_columns_;
   mutable long solves_ = 0;
