@@ -22,13 +22,16 @@
 namespace ancat::linalg::detail {
 
 /// x = A⁻¹·b with the envelope factor f (Cholesky: L by rows with inverse_diagonal; LU: unit L
-/// by rows, U by columns), b given by its nonzeros; `widest` is the largest i − first[i].
+/// by rows, U by columns), b given by its nonzeros; `widest` is the largest i − first[i]. False
+/// (nothing solved) when an index of b lies outside the matrix.
 template <class T>
-void envelope_local_solve(const EnvelopeFactorOf<T>& f, Index widest, const std::vector<std::pair<Index, double>>& b,
-                          double drop, LocalSolution& out) {
+bool envelope_local_solve(const EnvelopeFactorOf<T>& f, Index widest,
+                          const std::vector<std::pair<Index, double>>& b, double drop, LocalSolution& out) {
   out.begin = 0;
   out.values.clear();
-  if (b.empty() || f.n == 0) return;
+  for (const auto& entry : b)
+    if (entry.first < 0 || entry.first >= f.n) return false;
+  if (b.empty()) return true;
   thread_local std::vector<double> work;  // all zero between calls
   work.resize(static_cast<std::size_t>(f.n), 0.0);
   Index lo = f.n, hi = -1;
@@ -61,7 +64,8 @@ void envelope_local_solve(const EnvelopeFactorOf<T>& f, Index widest, const std:
   for (Index i = end - 1; i >= 0; --i) {
     const Index fi = f.first[i];
     const T* column = (f.upper ? f.upper : f.lower) + f.start[i];
-    const double xi = f.inverse_diagonal ? carried * f.inverse_diagonal[i] : carried / static_cast<double>(column[i]);
+    const double xi =
+        f.inverse_diagonal ? carried * f.inverse_diagonal[i] : carried / static_cast<double>(column[i]);
     x[i] = xi;
     peak_x = std::max(peak_x, std::abs(xi));
     quiet = i < lo && std::abs(xi) <= drop * peak_x ? quiet + 1 : 0;
@@ -76,6 +80,7 @@ void envelope_local_solve(const EnvelopeFactorOf<T>& f, Index widest, const std:
   out.values.assign(work.begin() + begin, work.begin() + end);
   // Back to zero: the window and the partial updates below it (at most `widest` rows).
   std::fill(work.begin() + std::max<Index>(0, begin - widest), work.begin() + end, 0.0);
+  return true;
 }
 
 }  // namespace ancat::linalg::detail

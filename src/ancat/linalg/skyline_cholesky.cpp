@@ -127,19 +127,18 @@ SolverStatus SkylineCholeskySolver::solve_block(double* x, Index n, Index k) con
   return SolverStatus::success;
 }
 
-bool SkylineCholeskySolver::solve_local(const std::vector<std::pair<Index, double>>& b, double drop, LocalSolution& x) const {
+bool SkylineCholeskySolver::solve_local(const std::vector<std::pair<Index, double>>& b, double drop,
+                                        LocalSolution& x) const {
   if (!factorized_) return false;
-  for (const auto& entry : b)
-    if (entry.first < 0 || entry.first >= n_) return false;
   if (precision_ == FactorPrecision::single_precision)
-    detail::envelope_local_solve(
-        detail::EnvelopeFactorSingle{n_, first_.data(), row_start_.data(), single_values_.data(), nullptr, inverse_diagonal_.data()},
+    return detail::envelope_local_solve(
+        detail::EnvelopeFactorSingle{n_, first_.data(), row_start_.data(), single_values_.data(), nullptr,
+                                     inverse_diagonal_.data()},
         widest_, b, drop, x);
-  else
-    detail::envelope_local_solve(
-        detail::EnvelopeFactor{n_, first_.data(), row_start_.data(), values_.data(), nullptr, inverse_diagonal_.data()},
-        widest_, b, drop, x);
-  return true;
+  return detail::envelope_local_solve(
+      detail::EnvelopeFactor{n_, first_.data(), row_start_.data(), values_.data(), nullptr,
+                             inverse_diagonal_.data()},
+      widest_, b, drop, x);
 }
 
 }  // namespace ancat::linalg

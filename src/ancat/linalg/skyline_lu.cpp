@@ -134,19 +134,17 @@ SolverStatus SkylineLuSolver::solve_block(double* x, Index n, Index k) const {
   return SolverStatus::success;
 }
 
-bool SkylineLuSolver::solve_local(const std::vector<std::pair<Index, double>>& b, double drop, LocalSolution& x) const {
+bool SkylineLuSolver::solve_local(const std::vector<std::pair<Index, double>>& b, double drop,
+                                  LocalSolution& x) const {
   if (!factorized_) return false;
-  for (const auto& entry : b)
-    if (entry.first < 0 || entry.first >= n_) return false;
   if (precision_ == FactorPrecision::single_precision)
-    detail::envelope_local_solve(
-        detail::EnvelopeFactorSingle{n_, first_.data(), start_.data(), single_lower_.data(), single_upper_.data(), nullptr},
+    return detail::envelope_local_solve(
+        detail::EnvelopeFactorSingle{n_, first_.data(), start_.data(), single_lower_.data(),
+                                     single_upper_.data(), nullptr},
         widest_, b, drop, x);
-  else
-    detail::envelope_local_solve(
-        detail::EnvelopeFactor{n_, first_.data(), start_.data(), lower_.data(), upper_.data(), nullptr},
-        widest_, b, drop, x);
-  return true;
+  return detail::envelope_local_solve(
+      detail::EnvelopeFactor{n_, first_.data(), start_.data(), lower_.data(), upper_.data(), nullptr},
+      widest_, b, drop, x);
 }
 
 }  // namespace ancat::linalg
