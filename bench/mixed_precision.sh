@@ -9,16 +9,10 @@
 #   bench/mixed_precision.sh OLD [quick] [REPS]   (quick: 1 m and 5 m; else 1 m and 12 m)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-old=${1:?usage: bench/mixed_precision.sh OLD [quick] [REPS]}
-new=build/release/apps/ancat/ancat
-mode=${2:-}
-reps=${3:-2}
+source bench/seed_case.sh
+seed_case_setup "bench/mixed_precision.sh OLD [quick] [REPS]" "$@"
 near=1; far=12
 [ "$mode" = quick ] && far=5
-source bench/seed_case.sh
-scratch_folder
-line=$out/gardermoen-s25.toml
-seed_case_line "$line"
 settings=("${seed_case_200hz[@]}")
 for reduction in planar 3d; do
   planar=true; [ "$reduction" = 3d ] && planar=false

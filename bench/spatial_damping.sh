@@ -10,16 +10,10 @@
 #   bench/spatial_damping.sh OLD [quick] [REPS]   (quick: 2 m and 6 m; else 2 m and 12 m)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-old=${1:?usage: bench/spatial_damping.sh OLD [quick] [REPS]}
-new=build/release/apps/ancat/ancat
-mode=${2:-}
-reps=${3:-2}
+source bench/seed_case.sh
+seed_case_setup "bench/spatial_damping.sh OLD [quick] [REPS]" "$@"
 near=2; far=12
 [ "$mode" = quick ] && far=6
-source bench/seed_case.sh
-scratch_folder
-line=$out/gardermoen-s25.toml
-seed_case_line "$line"
 settings=("${seed_case_200hz[@]}" --set 'damping.model="spatial"')
 for case in planar 3d batch; do
   planar=true; [ "$case" = 3d ] && planar=false

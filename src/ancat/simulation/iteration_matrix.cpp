@@ -122,18 +122,18 @@ void CatenaryIterationMatrix::solve_many(const std::vector<const VectorX*>& rhs,
     block.resize(static_cast<std::size_t>(m * k));
   else
     block.assign(static_cast<std::size_t>(m * k), 0.0);
+  const Index* moving = moving_.data();
+  if (count == 2) {  // the Section V batch (two speeds per damping sample): unrolled
+    gather_pair(moving, m, rhs[0]->data(), rhs[1]->data(), block.data());
+    solver_->solve_block(block.data(), m, k);
+    scatter_pair(moving, m, block.data(), dx[0]->data(), dx[1]->data());
+    return;
+  }
   std::vector<const double*> from(static_cast<std::size_t>(count));
   std::vector<double*> to(static_cast<std::size_t>(count));
   for (std::size_t r = 0; r < from.size(); ++r) {
     from[r] = rhs[r]->data();
     to[r] = dx[r]->data();
-  }
-  const Index* moving = moving_.data();
-  if (count == 2) {  // the Section V batch (two speeds per damping sample): unrolled
-    gather_pair(moving, m, from[0], from[1], block.data());
-    solver_->solve_block(block.data(), m, k);
-    scatter_pair(moving, m, block.data(), to[0], to[1]);
-    return;
   }
   for (Index i = 0; i < m; ++i) {
     const Index dof = moving[i];
