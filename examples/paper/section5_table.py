@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Markdown tables of a Section V campaign (campaign.json of ancat mc): per speed, pantograph and
-cut-off, the spread of σ, max and min over the stochastic samples, with the reference runs.
+cut-off, the spread of σ, max, min and contact loss over the stochastic samples, with the reference
+runs, and the Monte Carlo errors of each mean and variance.
 
 Usage: /usr/bin/python3 examples/paper/section5_table.py OUT_DIR/campaign.json
 """
@@ -13,8 +14,8 @@ NAMES = {"0": "leading", "1": "trailing"}
 def main():
     campaign = json.load(open(sys.argv[1]))
     print("| speed | pantograph | band | statistic | constant | mean spatial | samples | mean | std | variance "
-          "| min | median | max | MC error |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          "| MC error of the variance | min | median | max | MC error of the mean |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for speed in campaign["speeds_kmh"]:
         entry = campaign["speeds"][f"{speed:g}"]
         for p, bands in entry["stochastic"]["pantographs"].items():
@@ -22,13 +23,16 @@ def main():
                 for stat, label in (("std_N", "σ (N)"), ("max_N", "max (N)"), ("min_N", "min (N)"),
                                     ("contact_loss_percent", "loss (%)")):
                     s = bands[band][stat]
+                    # campaign.json from before the variance's error was recorded: not given
+                    variance_error = (f"{s['variance_standard_error']:.4f}" if "variance_standard_error" in s
+                                      else "")
                     refs = []
                     for kind in ("constant", "mean_spatial"):
                         run = entry.get(kind, {})
                         refs.append(f"{run['pantographs'][int(p)]['stats'][band][stat]:.3f}"
                                     if run.get("status") == "ok" else "")
                     print(f"| {speed:g} | {NAMES.get(p, p)} | {band} | {label} | {refs[0]} | {refs[1]} | {s['count']} | "
-                          f"{s['mean']:.3f} | {s['std']:.3f} | {s['variance']:.4f} | {s['min']:.3f} | "
+                          f"{s['mean']:.3f} | {s['std']:.3f} | {s['variance']:.4f} | {variance_error} | {s['min']:.3f} | "
                           f"{s['median']:.3f} | {s['max']:.3f} | {s['standard_error']:.3f} |")
 
 

@@ -108,11 +108,13 @@ def _mc_tables(campaign):
                     if stat in stats:
                         v = stats[stat]
                         rows.append([speed, p, band, stat, v["count"], _number(v["mean"]), _number(v["std"]),
-                                     _number(v["variance"]), _number(v["min"]), _number(v["median"]),
+                                     _number(v["variance"]),
+                                     _number(v["variance_standard_error"]) if "variance_standard_error" in v else "",
+                                     _number(v["min"]), _number(v["median"]),
                                      _number(v["max"]), _number(v["standard_error"])])
     return "<h2>Monte Carlo statistics over the stochastic samples</h2>" + _table(
-        ["speed (km/h)", "pantograph", "band", "statistic", "samples", "mean", "std", "variance", "min", "median",
-         "max", "MC error"], rows, "campaign")
+        ["speed (km/h)", "pantograph", "band", "statistic", "samples", "mean", "std", "variance",
+         "MC error of the variance", "min", "median", "max", "MC error of the mean"], rows, "campaign")
 
 
 def _csv_table(path, title, table_id):

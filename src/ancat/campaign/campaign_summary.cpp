@@ -21,7 +21,8 @@ nlohmann::json to_json(const Summary& m) {
           {"min", m.min},       {"q1", m.q1},
           {"median", m.median}, {"q3", m.q3},
           {"max", m.max},       {"spread_low", m.spread_low},
-          {"spread_high", m.spread_high}, {"standard_error", m.standard_error}};
+          {"spread_high", m.spread_high}, {"standard_error", m.standard_error},
+          {"variance_standard_error", m.variance_standard_error}};
 }
 
 nlohmann::json speed_entry(const std::vector<nlohmann::json>& runs, double speed) {

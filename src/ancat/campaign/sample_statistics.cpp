@@ -33,6 +33,12 @@ Summary summarize(std::vector<double> values) {
   s.spread_low = s.mean - 3.0 * s.std;
   s.spread_high = s.mean + 3.0 * s.std;
   s.standard_error = s.std / std::sqrt(n);
+  if (values.size() >= 4) {
+    double m4 = 0.0;
+    for (double v : values) m4 += std::pow(v - s.mean, 4) / n;
+    const double var_of_variance = m4 / n - s.variance * s.variance * (n - 3.0) / (n * (n - 1.0));
+    s.variance_standard_error = std::sqrt(std::max(var_of_variance, 0.0));
+  }
   return s;
 }
 

@@ -20,6 +20,12 @@ struct Summary {
   double spread_low = 0.0;      ///< mean − 3·std
   double spread_high = 0.0;     ///< mean + 3·std
   double standard_error = 0.0;  ///< std/√n: the Monte Carlo error of the mean
+  /// The Monte Carlo error of the variance: √(m₄/n − s⁴·(n − 3)/(n·(n − 1))), the exact standard
+  /// deviation of the sample variance, Var(s²) = μ₄/n − σ⁴(n − 3)/(n(n − 1)) (e.g. Cramér,
+  /// Mathematical Methods of Statistics, 1946, §27.4), with the sample's fourth central moment m₄
+  /// and s² for μ₄ and σ²; no normality assumed (for normal samples it tends to s²·√(2/(n − 1))).
+  /// 0 for n < 4.
+  double variance_standard_error = 0.0;
 };
 
 /// Summary of `values` (empty: count 0, all zero).

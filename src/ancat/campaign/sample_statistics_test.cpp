@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -26,6 +27,36 @@ TEST(Summary, KnownValues) {
   EXPECT_DOUBLE_EQ(s.standard_error, std::sqrt(2.5) / std::sqrt(5.0));
   EXPECT_DOUBLE_EQ(summarize({1.0, 2.0}).q1, 1.25);  // type-7 interpolation
   EXPECT_EQ(summarize({}).count, 0);
+  // m4 = (16 + 1 + 0 + 1 + 16)/5 = 6.8: Var(s²) ≈ (6.8 − 6.25·2/4)/5 = 0.735.
+  EXPECT_DOUBLE_EQ(s.variance_standard_error, std::sqrt(0.735));
+  EXPECT_EQ(summarize({1.0, 2.0, 4.0}).variance_standard_error, 0.0);  // n < 4: not given
+}
+
+// The Monte Carlo error of the variance against the exact spread of s² over many repeated
+// campaigns, and against the normal-theory value for normal samples.
+TEST(Summary, VarianceErrorIsTheSpreadOfTheSampleVariance) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  // Uniform on [0, 1): σ² = 1/12, μ₄ = 1/80, so for n = 50 Var(s²) = μ₄/n − σ⁴(n − 3)/(n(n − 1)).
+  const int n = 50, repeats = 20000;
+  const double exact = std::sqrt(1.0 / 80.0 / n - (n - 3.0) / (144.0 * n * (n - 1.0)));
+  double sum = 0.0, sum_sq = 0.0, estimated = 0.0;
+  for (int r = 0; r < repeats; ++r) {
+    std::vector<double> values(n);
+    for (double& v : values) v = uniform(random);
+    const Summary s = summarize(values);
+    sum += s.variance;
+    sum_sq += s.variance * s.variance;
+    estimated += s.variance_standard_error * s.variance_standard_error / repeats;
+  }
+  const double spread = std::sqrt(sum_sq / repeats - (sum / repeats) * (sum / repeats));
+  EXPECT_NEAR(spread / exact, 1.0, 0.02);  // the formula is the spread of s²
+  EXPECT_NEAR(std::sqrt(estimated) / exact, 1.0, 0.05);  // one campaign estimates it (plug-in bias −2.4 %)
+  std::normal_distribution<double> normal(3.0, 2.0);
+  std::vector<double> values(4000);
+  for (double& v : values) v = normal(random);
+  const Summary g = summarize(values);
+  EXPECT_NEAR(g.variance_standard_error / (g.variance * std::sqrt(2.0 / 3999.0)), 1.0, 0.05);
 }
 
 TEST(TaskPool, RunsEveryTaskOnceOnAnyThreadCount) {
