@@ -6,6 +6,45 @@
 
 namespace ancat::dynamics {
 
+namespace {
+
+/// max|x[i]| over n entries, NaN if any entry is not finite. In a loop of its own with four partial
+/// maxima: folded into the update loop, the reduction kept that loop from being vectorised (a max
+/// is exact in any order, so the value is the same).
+double largest_magnitude(const double* x, Index n) {
+  double m[4] = {0.0, 0.0, 0.0, 0.0};
+  bool nan = false;
+  Index i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int k = 0; k < 4; ++k) {
+      const double a = std::abs(x[i + k]);
+      m[k] = m[k] < a ? a : m[k];
+      nan = nan || a != a;
+    }
+  for (; i < n; ++i) {
+    const double a = std::abs(x[i]);
+    m[0] = m[0] < a ? a : m[0];
+    nan = nan || a != a;
+  }
+  const double largest = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+  return nan || !std::isfinite(largest) ? std::numeric_limits<double>::quiet_NaN() : largest;
+}
+
+/// q₁ −= Δq, then a₁ and v₁ from q₁ (q_b, v_b recomputed from the state at t₀). The seven vectors
+/// are distinct (state, next and the correction are different objects), which lets the loop be
+/// vectorised: with that many pointers the compiler does not version it for aliasing.
+void correct_state(Index n, const double* __restrict dq, double* __restrict q1, double* __restrict a1,
+                   double* __restrict v1, const double* __restrict q0, const double* __restrict v0,
+                   const double* __restrict a0, const Predictor p, double inverse_c_q) {
+  for (Index i = 0; i < n; ++i) {
+    q1[i] -= dq[i];
+    a1[i] = (q1[i] - p.q_base(q0[i], v0[i], a0[i])) * inverse_c_q;
+    v1[i] = p.v_base(v0[i], a0[i]) + p.c_v * a1[i];
+  }
+}
+
+}  // namespace
+
 AlphaParameters AlphaParameters::newmark() {
   return {0.0, 0.0, 0.25, 0.5, "newmark"};
 }
@@ -85,23 +124,13 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     // (the same values bit for bit as negating r first: every operation of a linear solve is odd).
     problem.solve(residual_, correction_);
     problem.constrain(correction_);
-    // q₁ += Δq, then a₁ and v₁ from it (q_b, v_b recomputed from the state at t₀), and max|Δq|: one pass.
+    // q₁ += Δq, then a₁ and v₁ from it (q_b, v_b recomputed from the state at t₀); then max|Δq|.
     double change = 0.0;
-    bool finite = true;
     {
       const double* dq = correction_.data();
-      double* q1 = next.q.data();
-      double* a1 = next.a.data();
-      double* v1 = next.v.data();
-      for (Index i = 0; i < n; ++i) {
-        q1[i] -= dq[i];
-        a1[i] = (q1[i] - predictor.q_base(q0[i], v0[i], a0[i])) * inverse_c_q;
-        v1[i] = predictor.v_base(v0[i], a0[i]) + predictor.c_v * a1[i];
-        change = std::max(change, std::abs(dq[i]));
-        finite = finite && std::isfinite(dq[i]);
-      }
+      correct_state(n, dq, next.q.data(), next.a.data(), next.v.data(), q0, v0, a0, predictor, inverse_c_q);
+      change = largest_magnitude(dq, n);
     }
-    if (!finite) change = std::numeric_limits<double>::quiet_NaN();
     report.iterations = iteration;
     report.finite = std::isfinite(change);
     if (!report.finite) return report;
