@@ -300,6 +300,57 @@ TEST(Interaction, LinearisedStepSolvesTheStepEquationInOneSolve) {
   EXPECT_GT(one_solve_steps, 150);  // most steps need one solve
 }
 
+TEST(Interaction, SolveIgnoresTheHeldRowsOfTheResidualAndLeavesThemZero) {
+  // What lets the integrator skip constraining the residual and the correction: the planar,
+  // linearised problem with slack droppers (Woodbury pieces) and the nonlinear one, held and fixed
+  // rows of r filled with garbage, give the same correction bit for bit, zero on those rows.
+  simulation::ShapedCatenary shaped = short_line();
+  const assembly::System& system = shaped.system;
+  const contact::ContactWire wire(system, shaped.catenary.contact_nodes, shaped.catenary.contact_beams);
+  linalg::SparseMatrix damping;
+  damping::RayleighDamping(0.0125, 1e-4).assemble(system, shaped.shape.q, damping);
+  for (const auto formulation : {simulation::Formulation::linearised, simulation::Formulation::nonlinear}) {
+    simulation::InteractionProblem problem(system, wire, {}, damping, 0.0, formulation, shaped.shape.q, true,
+                                           shaped.shape.q);
+    ASSERT_TRUE(problem.solve_keeps_constraints());
+    dynamics::State state{0.0, shaped.shape.q, VectorX::Zero(system.dof_count()), VectorX::Zero(system.dof_count())};
+    for (Index node : shaped.catenary.contact_nodes) {
+      const double x = system.mesh().nodes[static_cast<std::size_t>(node)].position.x();
+      if (x > 70.0 && x < 110.0) state.v(system.dofs().dof(node, 2)) = 2.0;
+    }
+    problem.constrain(state.v);
+    dynamics::GeneralizedAlpha integrator(dynamics::AlphaParameters::hht(-0.05));
+    dynamics::State next;
+    for (int i = 0; i < 40; ++i) {  // droppers go slack: the linearised solve carries pieces
+      ASSERT_TRUE(integrator.step(problem, state, 5e-4, next).converged);
+      state = next;
+    }
+    const double h = 5e-4, beta = 0.25 * 1.05 * 1.05, gamma = 0.55;
+    ASSERT_TRUE(problem.factorize(state.t, state.q, 0.95, 0.95 * gamma / (beta * h), 1.0 / (beta * h * h)));
+    const VectorX r = VectorX::Random(system.dof_count());
+    VectorX clean = r, garbage = r, ones = VectorX::Zero(system.dof_count());
+    problem.constrain(clean);
+    ones.setOnes();
+    problem.constrain(ones);  // 1 on free rows, 0 on held and fixed ones
+    int held = 0;
+    for (Index i = 0; i < system.dof_count(); ++i)
+      if (ones(i) == 0.0) {
+        garbage(i) = 1e3 * (1.0 + static_cast<double>(i));
+        ++held;
+      }
+    ASSERT_GT(held, system.dof_count() / 4);  // the planar reduction holds the lateral DOFs
+    VectorX from_clean, from_garbage;
+    problem.solve(clean, from_clean);
+    problem.solve(garbage, from_garbage);
+    for (Index i = 0; i < system.dof_count(); ++i) {
+      ASSERT_EQ(from_garbage(i), from_clean(i)) << "row " << i;
+      if (ones(i) == 0.0) {
+        ASSERT_EQ(from_garbage(i), 0.0) << "held row " << i;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ancat
 

@@ -98,6 +98,7 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     for (Index i = 0; i < n; ++i) q1[i] = predictor.q_base(q0[i], v0[i], a0[i]) + predictor.c_q * a0[i];
   }
   const double inverse_c_q = 1.0 / (beta * h * h);
+  const bool keeps_constraints = problem.solve_keeps_constraints();
   for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
     bool evaluated = iteration == 1 && problem.predicted_step_residual(state, next.q, predictor, am, af, residual_);
     if (!evaluated) {
@@ -119,11 +120,11 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
       problem.residual_terms(next.t, next.q, next.a, next.v, 1.0 - am, 1.0 - af, 1.0 - af, residual_);
       residual_ += previous_part_;
     }
-    problem.constrain(residual_);
+    if (!keeps_constraints) problem.constrain(residual_);
     // The Newton correction is Δq = −A⁻¹·r: the solve takes r as it is and the update subtracts
     // (the same values bit for bit as negating r first: every operation of a linear solve is odd).
     problem.solve(residual_, correction_);
-    problem.constrain(correction_);
+    if (!keeps_constraints) problem.constrain(correction_);
     // q₁ += Δq, then a₁ and v₁ from it (q_b, v_b recomputed from the state at t₀); then max|Δq|.
     double change = 0.0;
     {

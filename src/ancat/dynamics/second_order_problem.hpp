@@ -75,6 +75,10 @@ class SecondOrderProblem {
   virtual void solve(const VectorX& r, VectorX& dx) const = 0;
   /// Zeroes the entries of constrained DOFs (fixed supports).
   virtual void constrain(VectorX& x) const = 0;
+  /// True when solve() reads no constrained entry of r and writes zero to every constrained entry
+  /// of dx: the integrator then skips constraining the residual and the correction (two sweeps
+  /// over the constrained entries per iteration; a third of all DOFs under a planar reduction).
+  virtual bool solve_keeps_constraints() const { return false; }
 
   /// Optional fused residual of the family's step equation between s0 and s1 in one pass:
   ///   out = M·(αm·a₀ + (1−αm)·a₁) + αf·(C·v₀ + f(q₀, t₀)) + (1−αf)·(C·v₁ + f(q₁, t₁)).

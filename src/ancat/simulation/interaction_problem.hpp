@@ -69,6 +69,9 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   bool factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) override;
   void solve(const VectorX& r, VectorX& dx) const override;
   void constrain(VectorX& x) const override;
+  /// True: the catenary solve gathers the moving DOFs only and scatters into a zeroed dx, the
+  /// pantograph blocks and the Woodbury columns have no held entries (interaction_solve.cpp).
+  bool solve_keeps_constraints() const override { return true; }
   bool step_residual(const dynamics::State& s0, const dynamics::State& s1, double alpha_m, double alpha_f,
                      VectorX& out) override;
   bool predicted_step_residual(const dynamics::State& s0, const VectorX& q1, const dynamics::Predictor& predictor,
