@@ -2,7 +2,9 @@
 // A = K + M/(β·Δt²) (β = 1/4, Δt = 1e-4 s) of a 1 km two-wire line with 0.1 m elements
 // (≈ 120k DOF), one core; banded (LAPACK) against general sparse (Eigen) factorisations.
 
+#include <atomic>
 #include <memory>
+#include <thread>
 
 #include <benchmark/benchmark.h>
 
@@ -192,5 +194,94 @@ BENCHMARK(BM_LineAnalyze)
     ->Arg(static_cast<int>(linalg::SolverKind::sparse_ldlt))
     ->Arg(static_cast<int>(linalg::SolverKind::sparse_lu))
     ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+// What a two-thread single run could gain on this machine at best (issue #14): the line split into
+// two independent halves (a 500 m line each, about the seed case's 62 000 moving DOFs in all), each
+// with its envelope Cholesky factor and Rayleigh-form residual pass, worked one after the other on
+// one thread (arg 0 = 1) or concurrently on two (arg 0 = 2; a spinning worker, released and joined
+// once per iteration like a step's barrier). arg 1: 0 the solve, 1 the pass, 2 both (a step's two
+// big sweeps). A partitioned solve (two halves and a separator) adds its separator's work to this.
+namespace {
+
+struct HalfLine {
+  HalfLine() : system([] {
+    mesh::Mesh mesh = bench::two_wire_line(500.0, 0.1);
+    mesh::DofMap dofs = mesh::number_dofs_along_track(mesh);
+    return assembly::System(std::move(mesh), std::move(dofs));
+  }()) {
+    const VectorX q = system.initial_coordinates();
+    linalg::SparseMatrix matrix;
+    system.combined_matrix(q, 1.0, 1.0 / (0.25 * 1e-4 * 1e-4), matrix);
+    solver = linalg::make_linear_solver(linalg::SolverKind::skyline_cholesky,
+                                        linalg::MatrixSymmetry::symmetric_positive_definite);
+    solver->analyze(matrix);
+    solver->factorize(matrix);
+    linalg::SparseMatrix mass, stiffness = system.pattern();
+    system.mass_matrix(mass);
+    system.combined_matrix(q, 1.0, 0.0, stiffness);
+    fused = std::make_unique<simulation::FusedMatrices>(mass, 0.0125 * mass + 1e-4 * stiffness, &stiffness, true, true);
+    const Index n = system.dof_count();
+    rhs = VectorX::Ones(n);
+    a = VectorX::LinSpaced(n, -1.0, 1.0);
+    v = VectorX::LinSpaced(n, 2.0, 0.5);
+    d = VectorX::LinSpaced(n, 0.1, -0.3);
+    out = VectorX::Zero(n);
+  }
+  void work(int what) {
+    if (what != 1) solver->solve(rhs, x);
+    if (what != 0) {
+      out.setZero();
+      fused->multiply_add(a, v, d, out);
+    }
+  }
+  assembly::System system;
+  std::unique_ptr<linalg::LinearSolver> solver;
+  std::unique_ptr<simulation::FusedMatrices> fused;
+  VectorX rhs, x, a, v, d, out;
+};
+
+void BM_LineHalvesOnTwoThreads(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const int what = static_cast<int>(state.range(1));
+  static HalfLine halves[2];
+  std::atomic<long> released{0}, finished{0};
+  std::atomic<bool> stop{false};
+  std::thread worker;
+  if (threads == 2)
+    worker = std::thread([&] {
+      for (long seen = 0;;) {
+        long now;
+        while ((now = released.load(std::memory_order_acquire)) == seen && !stop.load(std::memory_order_relaxed)) {
+        }
+        if (stop.load()) return;
+        seen = now;
+        halves[1].work(what);
+        finished.store(seen, std::memory_order_release);
+      }
+    });
+  long iteration = 0;
+  for (auto _ : state) {
+    if (threads == 2) {
+      released.store(++iteration, std::memory_order_release);
+      halves[0].work(what);
+      while (finished.load(std::memory_order_acquire) != iteration) {
+      }
+    } else {
+      halves[0].work(what);
+      halves[1].work(what);
+    }
+    benchmark::DoNotOptimize(halves[0].x.data());
+    benchmark::DoNotOptimize(halves[1].out.data());
+  }
+  if (worker.joinable()) {
+    stop.store(true);
+    worker.join();
+  }
+  state.SetLabel(std::string(what == 0 ? "solve" : what == 1 ? "pass" : "solve + pass") + ", " +
+                 std::to_string(threads) + " thread(s), " + std::to_string(2 * halves[0].system.dof_count()) + " DOF");
+}
+BENCHMARK(BM_LineHalvesOnTwoThreads)->ArgsProduct({{1, 2}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
