@@ -32,13 +32,20 @@ double largest_magnitude(const double* x, Index n) {
 
 /// q₁ −= Δq, then a₁ and v₁ from q₁ (q_b, v_b recomputed from the state at t₀). The seven vectors
 /// are distinct (state, next and the correction are different objects), which lets the loop be
-/// vectorised: with that many pointers the compiler does not version it for aliasing.
+/// vectorised: with that many pointers the compiler does not version it for aliasing. `Predicted`:
+/// q₁ still holds the predictor (the first iteration), which is recomputed from the state at t₀ by
+/// the predictor's own expression instead of read (the same value; one vector fewer to read).
+template <bool Predicted>
 void correct_state(Index n, const double* __restrict dq, double* __restrict q1, double* __restrict a1,
                    double* __restrict v1, const double* __restrict q0, const double* __restrict v0,
                    const double* __restrict a0, const Predictor p, double inverse_c_q) {
   for (Index i = 0; i < n; ++i) {
-    q1[i] -= dq[i];
-    a1[i] = (q1[i] - p.q_base(q0[i], v0[i], a0[i])) * inverse_c_q;
+    const double base = p.q_base(q0[i], v0[i], a0[i]);
+    if constexpr (Predicted)
+      q1[i] = (base + p.c_q * a0[i]) - dq[i];
+    else
+      q1[i] -= dq[i];
+    a1[i] = (q1[i] - base) * inverse_c_q;
     v1[i] = p.v_base(v0[i], a0[i]) + p.c_v * a1[i];
   }
 }
@@ -93,14 +100,18 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
   const double* q0 = state.q.data();
   const double* v0 = state.v.data();
   const double* a0 = state.a.data();
-  {
+  // The problem may write q₁ in its own first residual's sweep; else it is written here.
+  const bool predicted_by_problem =
+      problem.predicted_step_residual_writing_q1(state, next.q, predictor, am, af, residual_);
+  if (!predicted_by_problem) {
     double* q1 = next.q.data();
     for (Index i = 0; i < n; ++i) q1[i] = predictor.q_base(q0[i], v0[i], a0[i]) + predictor.c_q * a0[i];
   }
   const double inverse_c_q = 1.0 / (beta * h * h);
   const bool keeps_constraints = problem.solve_keeps_constraints();
   for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
-    bool evaluated = iteration == 1 && problem.predicted_step_residual(state, next.q, predictor, am, af, residual_);
+    bool evaluated = iteration == 1 && (predicted_by_problem ||
+                                        problem.predicted_step_residual(state, next.q, predictor, am, af, residual_));
     if (!evaluated) {
       if (iteration == 1) {  // the predictor's v₁ and a₁
         double* v1 = next.v.data();
@@ -129,7 +140,10 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     double change = 0.0;
     {
       const double* dq = correction_.data();
-      correct_state(n, dq, next.q.data(), next.a.data(), next.v.data(), q0, v0, a0, predictor, inverse_c_q);
+      if (iteration == 1)  // q₁ is the predictor's (the problem's residual only reads it)
+        correct_state<true>(n, dq, next.q.data(), next.a.data(), next.v.data(), q0, v0, a0, predictor, inverse_c_q);
+      else
+        correct_state<false>(n, dq, next.q.data(), next.a.data(), next.v.data(), q0, v0, a0, predictor, inverse_c_q);
       change = largest_magnitude(dq, n);
     }
     report.iterations = iteration;

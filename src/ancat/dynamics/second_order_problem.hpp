@@ -97,6 +97,15 @@ class SecondOrderProblem {
                                        double /*alpha_m*/, double /*alpha_f*/, VectorX& /*out*/) {
     return false;
   }
+  /// Optional: predicted_step_residual that also writes the predictor's positions into q1 (sized,
+  /// unwritten; every entry predictor.q_base(q0, v0, a0) + predictor.c_q·a0, as the integrator
+  /// would) in the sweep over the state at t₀ it makes anyway, so that the integrator's own
+  /// predictor sweep is saved. Returns false, q1 untouched, if the problem does not provide it.
+  virtual bool predicted_step_residual_writing_q1(const State& /*s0*/, VectorX& /*q1*/,
+                                                  const Predictor& /*predictor*/, double /*alpha_m*/,
+                                                  double /*alpha_f*/, VectorX& /*out*/) {
+    return false;
+  }
   /// True when the matrix and corrections used by the last solve() are the exact Jacobian of the
   /// residual all along the way from the point where it was last evaluated to (t, q): a
   /// piecewise-linear problem whose pieces (slack droppers, contact) did not change. The last

@@ -150,6 +150,34 @@ class LinearisedCatenary final : public CatenaryFormulation {
                                    alpha_m, alpha_f},
                                   out);
   }
+  bool writes_predicted_positions() const override { return pass_ != nullptr; }
+  void predicted_smooth_residual_writing_q1(const dynamics::State& s0, VectorX& q1, const dynamics::Predictor& predictor,
+                                            double alpha_m, double alpha_f, VectorX& out) override {
+    // The batch's written-out blends (as predicted_smooth_residual's), q₁ computed and written in the
+    // same sweep over the state at t₀: each entry by the integrator's and the vector expressions.
+    const Index n = q_static_.size();
+    out.head(n) = static_residual_;
+    blend_q_.resize(n);
+    blend_v_.resize(n);
+    blend_a_.resize(alpha_m != 0.0 ? n : 0);
+    const double* q0 = s0.q.data();
+    const double* v0 = s0.v.data();
+    const double* a0 = s0.a.data();
+    const double* qs = q_static_.data();
+    double* p1 = q1.data();
+    double* bq = blend_q_.data();
+    double* bv = blend_v_.data();
+    const double wf = 1.0 - alpha_f;
+    for (Index i = 0; i < n; ++i) {
+      const double q = predictor.q_base(q0[i], v0[i], a0[i]) + predictor.c_q * a0[i];
+      p1[i] = q;
+      bq[i] = (alpha_f * q0[i] + wf * q) - qs[i];
+      bv[i] = predictor.blended_v(v0[i], a0[i], alpha_f);
+    }
+    if (alpha_m != 0.0)
+      for (Index i = 0; i < n; ++i) blend_a_(i) = dynamics::Predictor::blended_a(a0[i], alpha_m);
+    fused_pass(fused_, alpha_m != 0.0 ? blend_a_ : s0.a, blend_v_, blend_q_, out);
+  }
   void add_pieces(const VectorX& q, double factor, VectorX& out, bool remember) override {
     droppers_.add_slack_corrections(q, factor, out, remember ? slack_ : scratch_);
   }

@@ -7,6 +7,7 @@
 /// matrix, and — when piecewise linear — the pieces (slack droppers) as rank-one changes of it.
 
 #include <memory>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -61,6 +62,16 @@ class CatenaryFormulation {
   virtual void predicted_smooth_residual(const dynamics::State& s0, const VectorX& q1,
                                          const dynamics::Predictor& predictor, double alpha_m, double alpha_f,
                                          VectorX& out) = 0;
+  /// True when predicted_smooth_residual_writing_q1 is provided (a batch's written-out blends).
+  virtual bool writes_predicted_positions() const { return false; }
+  /// predicted_smooth_residual that also writes the predictor's positions into q1's catenary
+  /// entries (SecondOrderProblem::predicted_step_residual_writing_q1). Only when
+  /// writes_predicted_positions().
+  virtual void predicted_smooth_residual_writing_q1(const dynamics::State& /*s0*/, VectorX& /*q1*/,
+                                                    const dynamics::Predictor& /*predictor*/, double /*alpha_m*/,
+                                                    double /*alpha_f*/, VectorX& /*out*/) {
+    throw std::logic_error("CatenaryFormulation: the predicted positions are not written by this formulation");
+  }
   /// out += factor·(the pieces' force corrections at q); remembers the pieces' state if `remember`.
   virtual void add_pieces(const VectorX& q, double factor, VectorX& out, bool remember) = 0;
   /// True when f is affine in q between changes of the pieces: the step residual may then be

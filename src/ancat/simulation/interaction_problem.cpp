@@ -139,6 +139,26 @@ bool InteractionProblem::predicted_step_residual(const dynamics::State& s0, cons
   out.resize(size_);
   out.tail(size_ - catenary_size_).setZero();
   catenary_->predicted_smooth_residual(s0, q1, predictor, alpha_m, alpha_f, out);
+  finish_predicted_residual(s0, q1, predictor, alpha_m, alpha_f, out);
+  return true;  // the integrator constrains the residual
+}
+
+bool InteractionProblem::predicted_step_residual_writing_q1(const dynamics::State& s0, VectorX& q1,
+                                                            const dynamics::Predictor& predictor, double alpha_m,
+                                                            double alpha_f, VectorX& out) {
+  if (!catenary_->piecewise_linear() || !catenary_->writes_predicted_positions()) return false;
+  out.resize(size_);
+  out.tail(size_ - catenary_size_).setZero();
+  catenary_->predicted_smooth_residual_writing_q1(s0, q1, predictor, alpha_m, alpha_f, out);
+  for (Index i = catenary_size_; i < size_; ++i)  // the pantographs' positions, as the integrator's predictor
+    q1(i) = predictor.q_base(s0.q(i), s0.v(i), s0.a(i)) + predictor.c_q * s0.a(i);
+  finish_predicted_residual(s0, q1, predictor, alpha_m, alpha_f, out);
+  return true;
+}
+
+void InteractionProblem::finish_predicted_residual(const dynamics::State& s0, const VectorX& q1,
+                                                   const dynamics::Predictor& predictor, double alpha_m,
+                                                   double alpha_f, VectorX& out) {
   blend_a_.resize(size_);
   blend_v_.resize(size_);
   for (Index i = catenary_size_; i < size_; ++i) {
@@ -148,7 +168,6 @@ bool InteractionProblem::predicted_step_residual(const dynamics::State& s0, cons
   }
   blocks_.add_inertia(blend_a_, blend_v_, out);
   add_pieces_at_both_ends(s0, s0.t + predictor.h, q1, alpha_f, out);
-  return true;  // the integrator constrains the residual
 }
 
 void InteractionProblem::add_pieces_at_both_ends(const dynamics::State& s0, double t1, const VectorX& q1,

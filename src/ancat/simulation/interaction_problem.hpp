@@ -76,6 +76,8 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
                      VectorX& out) override;
   bool predicted_step_residual(const dynamics::State& s0, const VectorX& q1, const dynamics::Predictor& predictor,
                                double alpha_m, double alpha_f, VectorX& out) override;
+  bool predicted_step_residual_writing_q1(const dynamics::State& s0, VectorX& q1, const dynamics::Predictor& predictor,
+                                          double alpha_m, double alpha_f, VectorX& out) override;
   bool correction_exact(double t, const VectorX& q) const override;
 
   /// Track position of pantograph p at time t (m).
@@ -98,6 +100,9 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
  private:
   void add_pantograph_and_contact_forces(double t, const VectorX& q, double factor, VectorX& f);
   void add_pieces_at_both_ends(const dynamics::State& s0, double t1, const VectorX& q1, double alpha_f, VectorX& out);
+  /// The pantographs' part of the predicted step residual, and the pieces and contact at both ends.
+  void finish_predicted_residual(const dynamics::State& s0, const VectorX& q1, const dynamics::Predictor& predictor,
+                                 double alpha_m, double alpha_f, VectorX& out);
   void solve_blocks(const VectorX& r, VectorX& dx) const;
   void solve_blocks_many(const std::vector<const VectorX*>& r, const std::vector<VectorX*>& dx) const;
   // A₀⁻¹·b on its window for b on catenary DOFs (false otherwise: the coupling solves in full).
