@@ -133,6 +133,27 @@ Blends expect_predicted_pass_is_single(const simulation::FusedMatrices& fused, I
       ADD_FAILURE() << "predicted pass differs from the single pass at row " << i;
       break;
     }
+  // The pass that computes the predictor's positions itself (q1 null) writes every one of them, as
+  // the integrator computes them, and gives the single pass on the blends of those positions.
+  VectorX q1p(n), single_p = VectorX::Zero(n), d_p(n), written = VectorX::Constant(n, -1e300);
+  for (Index i = 0; i < n; ++i) {
+    q1p(i) = predictor.q_base(q0(i), v0(i), a0(i)) + predictor.c_q * a0(i);
+    d_p(i) = af * q0(i) + (1.0 - af) * q1p(i) - qs(i);
+  }
+  fused.multiply_add(b.a, b.v, d_p, single_p);
+  VectorX predicting = VectorX::Zero(n);
+  fused.multiply_add_predicted({q0.data(), v0.data(), a0.data(), nullptr, qs.data(), predictor, am, af, written.data()},
+                               predicting);
+  for (Index i = 0; i < n; ++i) {
+    if (written(i) != q1p(i)) {
+      ADD_FAILURE() << "predicted position " << i << " not written as the integrator's";
+      break;
+    }
+    if (predicting(i) != single_p(i)) {
+      ADD_FAILURE() << "predicting pass differs from the single pass at row " << i;
+      break;
+    }
+  }
   return b;
 }
 

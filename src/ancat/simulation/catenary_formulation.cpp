@@ -150,13 +150,19 @@ class LinearisedCatenary final : public CatenaryFormulation {
                                    alpha_m, alpha_f},
                                   out);
   }
-  bool writes_predicted_positions() const override { return pass_ != nullptr; }
+  bool writes_predicted_positions() const override { return true; }
   void predicted_smooth_residual_writing_q1(const dynamics::State& s0, VectorX& q1, const dynamics::Predictor& predictor,
                                             double alpha_m, double alpha_f, VectorX& out) override {
-    // The batch's written-out blends (as predicted_smooth_residual's), q₁ computed and written in the
-    // same sweep over the state at t₀: each entry by the integrator's and the vector expressions.
     const Index n = q_static_.size();
     out.head(n) = static_residual_;
+    if (!pass_) {  // the blends a block at a time, the predicted positions written by the pass
+      fused_.multiply_add_predicted({s0.q.data(), s0.v.data(), s0.a.data(), nullptr, q_static_.data(), predictor,
+                                     alpha_m, alpha_f, q1.data()},
+                                    out);
+      return;
+    }
+    // The batch's written-out blends (as predicted_smooth_residual's), q₁ computed and written in the
+    // same sweep over the state at t₀: each entry by the integrator's and the vector expressions.
     blend_q_.resize(n);
     blend_v_.resize(n);
     blend_a_.resize(alpha_m != 0.0 ? n : 0);

@@ -464,9 +464,15 @@ void FusedMatrices::multiply_add_rayleigh(std::size_t first, std::size_t last, c
 }
 
 void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& out) const {
-  thread_local std::vector<double> buffer;  // a block's blends: a few kB, in L1
+  thread_local std::vector<double> buffer;  // a block's blends (and predicted positions): a few kB, in L1
   const double wf = 1.0 - b.alpha_f;
   const std::size_t blocks = panels_.empty() ? block_end_.size() : panel_block_.size() - 1;
+  const bool predicts = b.q1 == nullptr;
+  const dynamics::Predictor& pr = b.predictor;
+  Index written = 0;  // q1_out is written below this entry (the blocks' ranges overlap and may leave gaps)
+  const auto write_predicted = [&](Index from, Index to) {
+    for (Index i = from; i < to; ++i) b.q1_out[i] = pr.q_base(b.q0[i], b.v0[i], b.a0[i]) + pr.c_q * b.a0[i];
+  };
   for (std::size_t block = 0; block < blocks; ++block) {
     std::size_t first = block * kBlockColumns;
     std::size_t last = std::min(first + kBlockColumns, columns_.size());
@@ -478,7 +484,7 @@ void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& ou
       end = panel_block_end_[block];
     }
     const Index lo = columns_[first], width = end - lo;
-    buffer.resize(3 * static_cast<std::size_t>(width));
+    buffer.resize((predicts ? 4 : 3) * static_cast<std::size_t>(width));
     double* __restrict a = buffer.data();
     double* __restrict v = a + width;
     double* __restrict d = v + width;
@@ -486,7 +492,17 @@ void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& ou
     const double* __restrict a0 = b.a0 + lo;
     const double* __restrict v0 = b.v0 + lo;
     const double* __restrict q0 = b.q0 + lo;
-    const double* __restrict q1 = b.q1 + lo;
+    const double* q1 = predicts ? d + width : b.q1 + lo;
+    if (predicts) {  // the predictor's positions of the block, as the integrator computes them
+      double* __restrict p = d + width;
+      for (Index k = 0; k < width; ++k) p[k] = pr.q_base(q0[k], v0[k], a0[k]) + pr.c_q * a0[k];
+      const Index from = std::max(written, lo);
+      write_predicted(written, std::min(from, lo));  // a gap before this block's range
+      if (from < lo + width) {
+        std::copy(p + (from - lo), p + width, b.q1_out + from);
+        written = lo + width;
+      }
+    }
     const double* __restrict qs = b.q_static + lo;
     const double af = b.alpha_f, am = b.alpha_m;
     const dynamics::Predictor predictor = b.predictor;
@@ -516,6 +532,7 @@ void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& ou
     else
       multiply_add_columns(values_.data(), first, last, a, v, has_stiffness_ ? d : nullptr, lo, out.data());
   }
+  if (predicts) write_predicted(written, size_);  // past the last block's range
 }
 
 /// multiply_add for K vector sets at once, each set summed in multiply_add's order.

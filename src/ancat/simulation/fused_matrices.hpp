@@ -45,11 +45,14 @@ class FusedMatrices {
     const double* q0;                 ///< positions at t₀
     const double* v0;                 ///< velocities at t₀
     const double* a0;                 ///< accelerations at t₀
-    const double* q1;                 ///< predicted positions at t₁
+    const double* q1;                 ///< predicted positions at t₁ (null: computed, see q1_out)
     const double* q_static;           ///< linearisation point q_s
     dynamics::Predictor predictor;    ///< v₁ of the predictor
     double alpha_m;                   ///< αm
     double alpha_f;                   ///< αf
+    /// When q1 is null: where the pass writes the predicted positions it computes from the state at
+    /// t₀ (predictor.q_base(q₀, v₀, a₀) + predictor.c_q·a₀, every one of the size() entries).
+    double* q1_out = nullptr;
   };
   /// out += M·a + C·v + K·d with the blends evaluated in the pass, a block of columns at a time
   /// into a small buffer (no blended vector is written or read): bitwise multiply_add of the
