@@ -2,6 +2,7 @@
 // located contact events, and determinism.
 
 #include <cmath>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -261,23 +262,37 @@ TEST(Interaction, LoweredPantographLeavesTheWireForGood) {
   }
 }
 
+/// The short line without pantographs, its contact wire and Rayleigh damping, and a hard upward
+/// kick (2 m/s) of the middle span's contact wire that slackens droppers.
+struct KickedLine {
+  simulation::ShapedCatenary shaped = short_line();
+  const assembly::System& system = shaped.system;
+  const contact::ContactWire wire{system, shaped.catenary.contact_nodes, shaped.catenary.contact_beams};
+  linalg::SparseMatrix damping = [this] {
+    linalg::SparseMatrix c;
+    damping::RayleighDamping(0.0125, 1e-4).assemble(system, shaped.shape.q, c);
+    return c;
+  }();
+  /// The kicked state at rest in the shape (constrained by `problem`).
+  dynamics::State kicked(const simulation::InteractionProblem& problem) const {
+    dynamics::State state{0.0, shaped.shape.q, VectorX::Zero(system.dof_count()), VectorX::Zero(system.dof_count())};
+    for (Index node : shaped.catenary.contact_nodes) {
+      const double x = system.mesh().nodes[static_cast<std::size_t>(node)].position.x();
+      if (x > 70.0 && x < 110.0) state.v(system.dofs().dof(node, 2)) = 2.0;
+    }
+    problem.constrain(state.v);
+    return state;
+  }
+};
+
 TEST(Interaction, LinearisedStepSolvesTheStepEquationInOneSolve) {
   // A hard upward kick of the middle span slackens droppers; every step must still satisfy the
   // step equation after its single correction, through the slack set changing step by step.
-  simulation::ShapedCatenary shaped = short_line();
-  const assembly::System& system = shaped.system;
-  const contact::ContactWire wire(system, shaped.catenary.contact_nodes, shaped.catenary.contact_beams);
-  linalg::SparseMatrix damping;
-  damping::RayleighDamping(0.0125, 1e-4).assemble(system, shaped.shape.q, damping);
+  const KickedLine line;
+  const auto& [shaped, system, wire, damping] = std::tie(line.shaped, line.system, line.wire, line.damping);
   simulation::InteractionProblem problem(system, wire, {}, damping, 0.0, simulation::Formulation::linearised,
                                          shaped.shape.q);
-  dynamics::State state{0.0, shaped.shape.q, VectorX::Zero(system.dof_count()),
-                        VectorX::Zero(system.dof_count())};
-  for (Index node : shaped.catenary.contact_nodes) {
-    const double x = system.mesh().nodes[static_cast<std::size_t>(node)].position.x();
-    if (x > 70.0 && x < 110.0) state.v(system.dofs().dof(node, 2)) = 2.0;
-  }
-  problem.constrain(state.v);
+  dynamics::State state = line.kicked(problem);
   const dynamics::AlphaParameters scheme = dynamics::AlphaParameters::hht(-0.05);
   dynamics::GeneralizedAlpha integrator(scheme);
   dynamics::State next;
@@ -304,21 +319,13 @@ TEST(Interaction, SolveIgnoresTheHeldRowsOfTheResidualAndLeavesThemZero) {
   // What lets the integrator skip constraining the residual and the correction: the planar,
   // linearised problem with slack droppers (Woodbury pieces) and the nonlinear one, held and fixed
   // rows of r filled with garbage, give the same correction bit for bit, zero on those rows.
-  simulation::ShapedCatenary shaped = short_line();
-  const assembly::System& system = shaped.system;
-  const contact::ContactWire wire(system, shaped.catenary.contact_nodes, shaped.catenary.contact_beams);
-  linalg::SparseMatrix damping;
-  damping::RayleighDamping(0.0125, 1e-4).assemble(system, shaped.shape.q, damping);
+  const KickedLine line;
+  const auto& [shaped, system, wire, damping] = std::tie(line.shaped, line.system, line.wire, line.damping);
   for (const auto formulation : {simulation::Formulation::linearised, simulation::Formulation::nonlinear}) {
     simulation::InteractionProblem problem(system, wire, {}, damping, 0.0, formulation, shaped.shape.q, true,
                                            shaped.shape.q);
     ASSERT_TRUE(problem.solve_keeps_constraints());
-    dynamics::State state{0.0, shaped.shape.q, VectorX::Zero(system.dof_count()), VectorX::Zero(system.dof_count())};
-    for (Index node : shaped.catenary.contact_nodes) {
-      const double x = system.mesh().nodes[static_cast<std::size_t>(node)].position.x();
-      if (x > 70.0 && x < 110.0) state.v(system.dofs().dof(node, 2)) = 2.0;
-    }
-    problem.constrain(state.v);
+    dynamics::State state = line.kicked(problem);
     dynamics::GeneralizedAlpha integrator(dynamics::AlphaParameters::hht(-0.05));
     dynamics::State next;
     for (int i = 0; i < 40; ++i) {  // droppers go slack: the linearised solve carries pieces
