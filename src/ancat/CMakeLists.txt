@@ -9,8 +9,12 @@ ancat_module(linalg
 # The envelope solves and their block kernels round every product and sum on its own (no FMA
 # contraction), so a block solve is bitwise the single solves on any build; the AVX2 copy of the
 # block kernels is chosen at run time where the processor has it (linalg/envelope_block.hpp).
+# The predictor's positions are computed in the passes (fused_matrices.cpp, the batch's blends in
+# catenary_formulation.cpp) and recomputed by the integrator's update (generalized_alpha.cpp), and
+# the pantographs' in interaction_problem.cpp: all four round alike, on builds with FMA too.
 set_source_files_properties(linalg/skyline_cholesky.cpp linalg/skyline_lu.cpp linalg/envelope_block_baseline.cpp
-  simulation/fused_matrices.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  simulation/fused_matrices.cpp simulation/catenary_formulation.cpp simulation/interaction_problem.cpp
+  dynamics/generalized_alpha.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx2 -mno-fma" ANCAT_COMPILER_HAS_AVX2)
 if(ANCAT_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")

@@ -265,6 +265,9 @@ TEST(Interaction, LoweredPantographLeavesTheWireForGood) {
 /// The short line without pantographs, its contact wire and Rayleigh damping, and a hard upward
 /// kick (2 m/s) of the middle span's contact wire that slackens droppers.
 struct KickedLine {
+  KickedLine() = default;
+  KickedLine(const KickedLine&) = delete;  // `system` refers to this object's own `shaped`
+  KickedLine& operator=(const KickedLine&) = delete;
   simulation::ShapedCatenary shaped = short_line();
   const assembly::System& system = shaped.system;
   const contact::ContactWire wire{system, shaped.catenary.contact_nodes, shaped.catenary.contact_beams};
@@ -332,6 +335,10 @@ TEST(Interaction, SolveIgnoresTheHeldRowsOfTheResidualAndLeavesThemZero) {
       ASSERT_TRUE(integrator.step(problem, state, 5e-4, next).converged);
       state = next;
     }
+    const simulation::LinearDroppers droppers(system, shaped.shape.q);
+    int slack = 0;
+    for (std::size_t d = 0; d < droppers.size(); ++d) slack += droppers.slack(d, state.q) ? 1 : 0;
+    ASSERT_GT(slack, 0);  // the Woodbury pieces are in the linearised solve below
     const double h = 5e-4, beta = 0.25 * 1.05 * 1.05, gamma = 0.55;
     ASSERT_TRUE(problem.factorize(state.t, state.q, 0.95, 0.95 * gamma / (beta * h), 1.0 / (beta * h * h)));
     const VectorX r = VectorX::Random(system.dof_count());

@@ -51,12 +51,12 @@ TEST(Summary, VarianceErrorIsTheSpreadOfTheSampleVariance) {
   }
   const double spread = std::sqrt(sum_sq / repeats - (sum / repeats) * (sum / repeats));
   EXPECT_NEAR(spread / exact, 1.0, 0.02);  // the formula is the spread of s²
-  EXPECT_NEAR(std::sqrt(estimated) / exact, 1.0, 0.05);  // one campaign estimates it (plug-in bias −2.4 %)
+  EXPECT_NEAR(std::sqrt(estimated) / exact, 1.0, 0.05);  // a campaign's estimate is right on average (bias −2.4 %)
   std::normal_distribution<double> normal(3.0, 2.0);
-  std::vector<double> values(4000);
+  std::vector<double> values(40000);  // the estimate's own spread is then about 1 % (5 % = 5 of them)
   for (double& v : values) v = normal(random);
   const Summary g = summarize(values);
-  EXPECT_NEAR(g.variance_standard_error / (g.variance * std::sqrt(2.0 / 3999.0)), 1.0, 0.05);
+  EXPECT_NEAR(g.variance_standard_error / (g.variance * std::sqrt(2.0 / 39999.0)), 1.0, 0.05);
 }
 
 TEST(TaskPool, RunsEveryTaskOnceOnAnyThreadCount) {
