@@ -153,9 +153,10 @@ int run_run_command(const RunCommandOptions& options) {
   const simulation::ShapedCatenary shaped = shape_for_runs(input);
   // ParaView snapshots as the run goes (none unless run.vtk_every_s > 0).
   io::VtkRecorder vtk(out, shaped, run_case.vtk_every_s, run_case.vtk_scale);
-  const auto observe = [&vtk](const dynamics::State& state, const simulation::RunResult& so_far) {
-    vtk.observe(state, so_far);
-  };
+  // Only with snapshots: an observer costs the run a copy of its state a step (interaction_run.hpp).
+  simulation::RunObserver observe;
+  if (run_case.vtk_every_s > 0.0)
+    observe = [&vtk](const dynamics::State& state, const simulation::RunResult& so_far) { vtk.observe(state, so_far); };
   Progress progress("run");
   const simulation::RunResult result =
       simulation::run_interaction(shaped, run, [&progress](double f) { progress.update(f); }, observe);

@@ -52,7 +52,7 @@ ancat_module(simulation
     simulation/woodbury_coupling.cpp simulation/interaction_problem.cpp simulation/run_recorder.cpp
     simulation/event_stepper.cpp
     simulation/interaction_solve.cpp simulation/interaction_run.cpp simulation/shared_iteration_matrix.cpp
-    simulation/batched_runs.cpp simulation/memory_estimate.cpp
+    simulation/batched_runs.cpp simulation/memory_estimate.cpp simulation/dynamic_numbering.cpp
   DEPENDS ancat::assembly ancat::contact ancat::core ancat::damping ancat::dynamics ancat::linalg ancat::mesh
     ancat::model ancat::pantograph ancat::statics fmt::fmt)
 # MPI is optional (scripts/install-deps installs Open MPI); without it `ancat mc` runs on threads only.

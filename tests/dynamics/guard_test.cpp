@@ -24,7 +24,12 @@ class PoisonedDamping final : public damping::DampingModel {
  public:
   void assemble(const assembly::System& system, const VectorX& q_static, linalg::SparseMatrix& C) const override {
     damping::RayleighDamping(0.1, 1e-4).assemble(system, q_static, C);
-    C.valuePtr()[C.nonZeros() / 2] = std::numeric_limits<double>::quiet_NaN();
+    // The vertical DOF of a free node near the middle: moved in every formulation (the planar
+    // reduction holds the lateral ones), wherever the numbering puts it.
+    Index node = system.dofs().node_count() / 2;
+    while (system.fixed_mask()[static_cast<std::size_t>(system.dofs().dof(node, 2))]) ++node;
+    const Index dof = system.dofs().dof(node, 2);
+    C.coeffRef(dof, dof) = std::numeric_limits<double>::quiet_NaN();
   }
   damping::DampingProfile profile() const override { return damping::RayleighDamping(0.1, 1e-4).profile(); }
 };

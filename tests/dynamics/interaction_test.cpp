@@ -9,6 +9,7 @@
 #include "ancat/damping/rayleigh.hpp"
 #include "ancat/io/catenary_config.hpp"
 #include "support/short_line.hpp"
+#include "ancat/simulation/dynamic_numbering.hpp"
 #include "ancat/simulation/interaction_problem.hpp"
 #include "ancat/simulation/linear_droppers.hpp"
 #include "ancat/simulation/interaction_run.hpp"
@@ -361,6 +362,81 @@ TEST(Interaction, SolveIgnoresTheHeldRowsOfTheResidualAndLeavesThemZero) {
       if (ones(i) == 0.0) {
         ASSERT_EQ(from_garbage(i), 0.0) << "held row " << i;
       }
+    }
+  }
+}
+
+TEST(Interaction, MovingFirstNumberingStepsBitwiseAsTheShapeFindingOne) {
+  // The dynamic phase renumbers the moving DOFs first (dynamic_numbering.hpp): the integrator, the
+  // residual and the solve then leave the held block alone. A kicked planar line with a pantograph in
+  // contact (its Woodbury columns) and slack droppers (their pieces) must step bit for bit as in the
+  // shape finding's numbering, linearised and nonlinear.
+  const KickedLine line;
+  const auto& [shaped, system, wire, damping] = std::tie(line.shaped, line.system, line.wire, line.damping);
+  const std::vector<Index> new_index = simulation::moving_first_numbering(simulation::held_dofs(system, true, {}));
+  const simulation::ShapedCatenary moved = simulation::renumbered(shaped, new_index);
+  const contact::ContactWire moved_wire(moved.system, moved.catenary.contact_nodes, moved.catenary.contact_beams);
+  linalg::SparseMatrix moved_damping;
+  damping::RayleighDamping(0.0125, 1e-4).assemble(moved.system, moved.shape.q, moved_damping);
+  const auto pantograph_at = [](const contact::ContactWire& w, const VectorX& q) {
+    simulation::PantographOnTrack p{pantograph::en50318_2002(), 60.0, 120.0};
+    p.reference_z_m = w.height(w.locate(p.start_x_m), q) + 0.5 * p.uplift_force_N / p.spec.contact_stiffness_N_per_m;
+    return std::vector<simulation::PantographOnTrack>{p};
+  };
+  const Index n = system.dof_count();
+  // The lateral DOFs held at a stagger of ±0.01 m (not the shape's y = 0), so that the held block is
+  // not zero: the integrator must carry its values.
+  VectorX held_state = shaped.shape.q;
+  for (Index node = 0; node < system.dofs().node_count(); ++node)
+    if (const Index dof = system.dofs().dof(node, 1); dof >= 0 && !system.fixed_mask()[static_cast<std::size_t>(dof)])
+      held_state(dof) = 0.01 * std::sin(system.mesh().nodes[static_cast<std::size_t>(node)].position.x() / 30.0);
+  const VectorX moved_held_state = simulation::renumbered(held_state, new_index);
+  for (const auto formulation : {simulation::Formulation::linearised, simulation::Formulation::nonlinear}) {
+    simulation::InteractionProblem original(system, wire, pantograph_at(wire, shaped.shape.q), damping, 60.0,
+                                            formulation, shaped.shape.q, true, held_state);
+    simulation::InteractionProblem renumbered(moved.system, moved_wire, pantograph_at(moved_wire, moved.shape.q),
+                                              moved_damping, 60.0, formulation, moved.shape.q, true, moved_held_state);
+    const auto [begin, end] = renumbered.held_block();
+    EXPECT_EQ(begin, renumbered.moving_size());
+    EXPECT_EQ(end, n);
+    EXPECT_GT(end - begin, n / 4);                                  // the lateral DOFs: a third
+    EXPECT_LT(original.held_block().second - original.held_block().first, n / 100);  // interleaved: the tail only
+    const Index size = original.size();
+    dynamics::State a = line.kicked(original);
+    for (Index i = 0; i < n; ++i)
+      if (new_index[static_cast<std::size_t>(i)] >= begin) a.q(i) = held_state(i);
+    a.q.conservativeResize(size);
+    a.v.conservativeResize(size);
+    a.a.conservativeResize(size);
+    a.q.tail(size - n).setZero();
+    a.v.tail(size - n).setZero();
+    a.a.tail(size - n).setZero();
+    dynamics::State b{0.0, simulation::renumbered(a.q, new_index), simulation::renumbered(a.v, new_index),
+                      simulation::renumbered(a.a, new_index)};
+    dynamics::GeneralizedAlpha first(dynamics::AlphaParameters::hht(-0.05)), second(dynamics::AlphaParameters::hht(-0.05));
+    dynamics::State next_a, next_b;
+    VectorX back;
+    const int steps = formulation == simulation::Formulation::linearised ? 60 : 8;
+    bool contact = false;
+    for (int i = 0; i < steps; ++i) {
+      ASSERT_TRUE(first.step(original, a, 5e-4, next_a).converged) << "step " << i;
+      ASSERT_TRUE(second.step(renumbered, b, 5e-4, next_b).converged) << "step " << i;
+      std::swap(a, next_a);
+      std::swap(b, next_b);
+      for (const VectorX* x : {&b.q, &b.v, &b.a}) {
+        simulation::numbered_back(*x, new_index, back);
+        const VectorX& expected = x == &b.q ? a.q : x == &b.v ? a.v : a.a;
+        for (Index k = 0; k < size; ++k) ASSERT_EQ(back(k), expected(k)) << "step " << i << ", unknown " << k;
+      }
+      contact = contact || original.contact_force(0, a.t, a.q) > 0.0;
+    }
+    EXPECT_TRUE(contact);
+    EXPECT_GT(b.q.segment(begin, end - begin).cwiseAbs().maxCoeff(), 0.005);  // the stagger, carried
+    if (formulation == simulation::Formulation::linearised) {
+      const simulation::LinearDroppers droppers(system, shaped.shape.q);
+      int slack = 0;
+      for (std::size_t d = 0; d < droppers.size(); ++d) slack += droppers.slack(d, a.q) ? 1 : 0;
+      EXPECT_GT(slack, 0);  // the pieces' columns were in the solves
     }
   }
 }

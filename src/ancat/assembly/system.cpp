@@ -21,6 +21,60 @@ System::System(mesh::Mesh mesh, mesh::DofMap dofs)
   build_loads();
 }
 
+System System::renumbered(const std::vector<Index>& new_index) const {
+  return System(*this, new_index);
+}
+
+System::System(const System& from, const std::vector<Index>& new_index)
+    : mesh_(from.mesh_), dofs_(from.dofs_.renumbered(new_index)), fixed_(from.fixed_.size(), 0) {
+  const Index n = dof_count();
+  const auto at = [&new_index](Index i) { return static_cast<std::size_t>(new_index[static_cast<std::size_t>(i)]); };
+  for (Index i = 0; i < n; ++i) fixed_[at(i)] = from.fixed_[static_cast<std::size_t>(i)];
+  sets_ = make_element_sets(mesh_, dofs_);
+  beams_ = &set(ElementKind::beam);
+  cables_ = &set(ElementKind::cable);
+  // The pattern: column j becomes column new_index[j], its rows renumbered and sorted; moved[k] is
+  // the new position of the entry at position k.
+  const SparseMatrix& old = from.pattern_;
+  const int* old_outer = old.outerIndexPtr();
+  const int* old_inner = old.innerIndexPtr();
+  const auto nonzeros = static_cast<std::size_t>(old.nonZeros());
+  std::vector<int> outer(static_cast<std::size_t>(n) + 1, 0), inner(nonzeros), moved(nonzeros);
+  for (Index j = 0; j < n; ++j) outer[at(j) + 1] = old_outer[j + 1] - old_outer[j];
+  for (std::size_t c = 0; c < static_cast<std::size_t>(n); ++c) outer[c + 1] += outer[c];
+  std::vector<std::pair<int, int>> column;  // (new row, old position)
+  for (Index j = 0; j < n; ++j) {
+    column.clear();
+    for (int k = old_outer[j]; k < old_outer[j + 1]; ++k)
+      column.emplace_back(static_cast<int>(at(old_inner[k])), k);
+    std::sort(column.begin(), column.end());
+    int position = outer[at(j)];
+    for (const auto& [row, k] : column) {
+      inner[static_cast<std::size_t>(position)] = row;
+      moved[static_cast<std::size_t>(k)] = position++;
+    }
+  }
+  const std::vector<double> zeros(nonzeros, 0.0);
+  pattern_ = Eigen::Map<const SparseMatrix>(n, n, static_cast<Index>(nonzeros), outer.data(), inner.data(), zeros.data());
+  for (std::size_t s = 0; s < sets_.size(); ++s) {
+    std::vector<int> map = from.sets_[s]->scatter_map();
+    for (int& position : map)
+      if (position >= 0) position = moved[static_cast<std::size_t>(position)];
+    sets_[s]->set_scatter_map(std::move(map));
+  }
+  diagonal_position_.resize(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i)
+    diagonal_position_[at(i)] = moved[static_cast<std::size_t>(from.diagonal_position_[static_cast<std::size_t>(i)])];
+  mass_values_.resize(from.mass_values_.size());
+  for (std::size_t k = 0; k < nonzeros; ++k) mass_values_[static_cast<std::size_t>(moved[k])] = from.mass_values_[k];
+  constant_load_.resize(n);
+  ramped_load_.resize(n);
+  for (Index i = 0; i < n; ++i) {
+    constant_load_(static_cast<Index>(at(i))) = from.constant_load_(i);
+    ramped_load_(static_cast<Index>(at(i))) = from.ramped_load_(i);
+  }
+}
+
 std::vector<Index> System::free_dofs() const {
   std::vector<Index> free;
   for (Index i = 0; i < dof_count(); ++i)

@@ -22,6 +22,10 @@ class System {
  public:
   /// Builds DOF lists, the pattern and the scatter maps. Keeps a copy of the mesh.
   System(mesh::Mesh mesh, mesh::DofMap dofs);
+  /// The same system under new DOF indices (DOF i becomes `new_index[i]`, a permutation): entry for
+  /// entry what System(mesh(), dofs().renumbered(new_index)) builds, with its parameters as they are
+  /// now, its pattern, scatter maps, mass and loads permuted instead of assembled anew.
+  System renumbered(const std::vector<Index>& new_index) const;
 
   /// Number of global DOFs (fixed ones included).
   Index dof_count() const { return dofs_.dof_count(); }
@@ -94,6 +98,7 @@ class System {
   const linalg::SparseMatrix& pattern() const { return pattern_; }
 
  private:
+  System(const System& from, const std::vector<Index>& new_index);  // renumbered()
   void accumulate(const VectorX& q, VectorX* force, double stiffness_factor, double mass_factor,
                   linalg::SparseMatrix* matrix) const;
   void build_pattern();

@@ -1,5 +1,7 @@
 #include "ancat/assembly/system.hpp"
 
+#include <algorithm>
+#include <numeric>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -166,6 +168,64 @@ TEST(System, AlongTrackNumberingIsBanded) {
   const auto band_order = linalg::bandwidth_of(in_order.pattern());
   EXPECT_LE(band_along.lower, 30);
   EXPECT_GT(band_order.lower, band_along.lower);
+}
+
+/// Entry for entry equality of two sparse matrices (pattern and values).
+void expect_identical(const linalg::SparseMatrix& a, const linalg::SparseMatrix& b) {
+  ASSERT_EQ(a.nonZeros(), b.nonZeros());
+  ASSERT_EQ(a.outerSize(), b.outerSize());
+  for (Index c = 0; c <= a.outerSize(); ++c) ASSERT_EQ(a.outerIndexPtr()[c], b.outerIndexPtr()[c]);
+  for (Index k = 0; k < a.nonZeros(); ++k) {
+    ASSERT_EQ(a.innerIndexPtr()[k], b.innerIndexPtr()[k]);
+    ASSERT_EQ(a.valuePtr()[k], b.valuePtr()[k]);
+  }
+}
+
+TEST(System, RenumberedIsTheSystemBuiltOnTheRenumberedMapBitwise) {
+  // The moving-first numbering of the dynamic phase permutes a built system; every array must be
+  // what a system assembled on the renumbered map holds, and every product the same bit for bit.
+  Mesh mesh = mixed_structure();
+  const mesh::DofMap along = mesh::number_dofs_along_track(mesh);
+  System original(mesh, along);
+  original.set_beam_length(3, 0.98);  // a changed parameter travels with the mesh copy
+  original.refresh_loads();
+  const Index n = original.dof_count();
+  std::vector<Index> new_index(static_cast<std::size_t>(n));
+  std::mt19937 generator(5);
+  std::iota(new_index.begin(), new_index.end(), Index{0});
+  std::shuffle(new_index.begin(), new_index.end(), generator);
+  const System permuted = original.renumbered(new_index);
+  const System built(original.mesh(), along.renumbered(new_index));
+  expect_identical(permuted.pattern(), built.pattern());
+  for (std::size_t s = 0; s < 6; ++s) {
+    const auto kind = static_cast<ElementKind>(s);
+    EXPECT_EQ(permuted.set(kind).dofs(), built.set(kind).dofs());
+    EXPECT_EQ(permuted.set(kind).scatter_map(), built.set(kind).scatter_map());
+  }
+  EXPECT_EQ(permuted.fixed_mask(), built.fixed_mask());
+  for (Index i = 0; i < n; ++i) {
+    EXPECT_EQ(permuted.constant_load()(i), built.constant_load()(i));
+    EXPECT_EQ(permuted.ramped_load()(i), built.ramped_load()(i));
+  }
+  const VectorX q = perturbed(original, 3);
+  VectorX p(n);
+  for (Index i = 0; i < n; ++i) p(new_index[static_cast<std::size_t>(i)]) = q(i);
+  linalg::SparseMatrix a, b;
+  permuted.mass_matrix(a);
+  built.mass_matrix(b);
+  expect_identical(a, b);
+  permuted.combined_matrix(p, 0.7, 3.0, a);
+  built.combined_matrix(p, 0.7, 3.0, b);
+  expect_identical(a, b);
+  VectorX r_permuted, r_built, r_original;
+  permuted.residual(p, 0.8, r_permuted);
+  built.residual(p, 0.8, r_built);
+  original.residual(q, 0.8, r_original);
+  for (Index i = 0; i < n; ++i) {
+    EXPECT_EQ(r_permuted(i), r_built(i));
+    EXPECT_EQ(r_permuted(new_index[static_cast<std::size_t>(i)]), r_original(i));  // per-DOF sums: the same order
+  }
+  EXPECT_EQ(permuted.potential_energy(p, 0.8), built.potential_energy(p, 0.8));
 }
 
 }  // namespace

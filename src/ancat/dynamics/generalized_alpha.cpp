@@ -94,9 +94,19 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
   next.t = state.t + h;
   const Index n = state.q.size();
   const Predictor predictor{h, h * h * (0.5 - beta), h * (1.0 - gamma), beta * h * h, gamma * h};
-  next.q.resize(n);
-  next.v.resize(n);
-  next.a.resize(n);
+  // The problem's held block is the same in every state of the run: copied into `next` when its
+  // vectors are sized here, left alone otherwise. The sweeps below run over the two ranges around it.
+  const auto [held_begin, held_end] = problem.held_block();
+  const Index held_count = held_end - held_begin;
+  if (next.q.size() != n || next.v.size() != n || next.a.size() != n) {
+    next.q.resize(n);
+    next.v.resize(n);
+    next.a.resize(n);
+    next.q.segment(held_begin, held_count) = state.q.segment(held_begin, held_count);
+    next.v.segment(held_begin, held_count) = state.v.segment(held_begin, held_count);
+    next.a.segment(held_begin, held_count) = state.a.segment(held_begin, held_count);
+  }
+  const Index ranges[2][2] = {{0, held_begin}, {held_end, n}};
   const double* q0 = state.q.data();
   const double* v0 = state.v.data();
   const double* a0 = state.a.data();
@@ -105,7 +115,8 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
       problem.predicted_step_residual_writing_q1(state, next.q, predictor, am, af, residual_);
   if (!predicted_by_problem) {
     double* q1 = next.q.data();
-    for (Index i = 0; i < n; ++i) q1[i] = predictor.q_base(q0[i], v0[i], a0[i]) + predictor.c_q * a0[i];
+    for (const auto& range : ranges)
+      for (Index i = range[0]; i < range[1]; ++i) q1[i] = predictor.q_base(q0[i], v0[i], a0[i]) + predictor.c_q * a0[i];
   }
   const double inverse_c_q = 1.0 / (beta * h * h);
   const bool keeps_constraints = problem.solve_keeps_constraints();
@@ -116,10 +127,11 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
       if (iteration == 1) {  // the predictor's v₁ and a₁
         double* v1 = next.v.data();
         double* a1 = next.a.data();
-        for (Index i = 0; i < n; ++i) {
-          v1[i] = predictor.v_predicted(v0[i], a0[i]);
-          a1[i] = a0[i];
-        }
+        for (const auto& range : ranges)
+          for (Index i = range[0]; i < range[1]; ++i) {
+            v1[i] = predictor.v_predicted(v0[i], a0[i]);
+            a1[i] = a0[i];
+          }
       }
       evaluated = problem.step_residual(state, next, am, af, residual_);
     }
@@ -139,12 +151,19 @@ StepReport GeneralizedAlpha::step(SecondOrderProblem& problem, const State& stat
     // q₁ += Δq, then a₁ and v₁ from it (q_b, v_b recomputed from the state at t₀); then max|Δq|.
     double change = 0.0;
     {
-      const double* dq = correction_.data();
-      if (iteration == 1)  // q₁ is the predictor's (the problem's residual only reads it)
-        correct_state<true>(n, dq, next.q.data(), next.a.data(), next.v.data(), q0, v0, a0, predictor, inverse_c_q);
-      else
-        correct_state<false>(n, dq, next.q.data(), next.a.data(), next.v.data(), q0, v0, a0, predictor, inverse_c_q);
-      change = largest_magnitude(dq, n);
+      for (const auto& range : ranges) {
+        const Index b = range[0], count = range[1] - range[0];
+        const double* dq = correction_.data() + b;
+        if (iteration == 1)  // q₁ is the predictor's (the problem's residual only reads it)
+          correct_state<true>(count, dq, next.q.data() + b, next.a.data() + b, next.v.data() + b, q0 + b, v0 + b,
+                              a0 + b, predictor, inverse_c_q);
+        else
+          correct_state<false>(count, dq, next.q.data() + b, next.a.data() + b, next.v.data() + b, q0 + b, v0 + b,
+                               a0 + b, predictor, inverse_c_q);
+        const double largest = largest_magnitude(dq, count);
+        change = std::isnan(largest) || std::isnan(change) ? std::numeric_limits<double>::quiet_NaN()
+                                                           : std::max(change, largest);
+      }
     }
     report.iterations = iteration;
     report.finite = std::isfinite(change);

@@ -5,6 +5,8 @@
 /// SecondOrderTimeDependentOperator idea). The problem owns its linear algebra: the integrator asks
 /// it to factorise c_K·K + c_C·C + c_M·M and to solve with it.
 
+#include <utility>
+
 #include "ancat/core/types.hpp"
 
 namespace ancat::dynamics {
@@ -79,6 +81,12 @@ class SecondOrderProblem {
   /// of dx: the integrator then skips constraining the residual and the correction (two sweeps
   /// over the constrained entries per iteration; a third of all DOFs under a planar reduction).
   virtual bool solve_keeps_constraints() const { return false; }
+  /// The unknowns [first, second) that the problem holds at their initial values, with zero velocity
+  /// and acceleration, all along (a block of constrained DOFs: the held ones of a moving-first
+  /// numbering). Its residuals neither read nor write them and its solve writes zero there, so the
+  /// integrator leaves them alone: it copies them into a state whose vectors it sizes, and never
+  /// touches them again. Empty by default.
+  virtual std::pair<Index, Index> held_block() const { return {size(), size()}; }
 
   /// Optional fused residual of the family's step equation between s0 and s1 in one pass:
   ///   out = M·(αm·a₀ + (1−αm)·a₁) + αf·(C·v₀ + f(q₀, t₀)) + (1−αf)·(C·v₁ + f(q₁, t₁)).

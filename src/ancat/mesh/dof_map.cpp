@@ -27,6 +27,20 @@ DofMap::DofMap(const Mesh& mesh, const std::vector<Index>& order) {
   }
 }
 
+DofMap DofMap::renumbered(const std::vector<Index>& new_index) const {
+  ANCAT_ASSERT(static_cast<Index>(new_index.size()) == count_);
+  std::vector<char> taken(new_index.size(), 0);
+  for (const Index i : new_index) {
+    ANCAT_ASSERT(i >= 0 && i < count_ && !taken[static_cast<std::size_t>(i)]);
+    taken[static_cast<std::size_t>(i)] = 1;
+  }
+  DofMap out = *this;
+  for (auto& node : out.map_)
+    for (Index& dof : node)
+      if (dof >= 0) dof = new_index[static_cast<std::size_t>(dof)];
+  return out;
+}
+
 Index DofMap::dof(const DofRef& ref) const {
   const Index index = dof(ref.node, static_cast<int>(ref.component));
   ANCAT_ASSERT(index >= 0);

@@ -26,6 +26,8 @@ class DofMap {
   Index dof_count() const { return count_; }
   /// Number of nodes mapped.
   Index node_count() const { return static_cast<Index>(map_.size()); }
+  /// The same DOFs under new indices: DOF i becomes `new_index[i]` (a permutation of 0 … dof_count()−1).
+  DofMap renumbered(const std::vector<Index>& new_index) const;
 
  private:
   std::vector<std::array<Index, 6>> map_;  // −1 where a node has no such component

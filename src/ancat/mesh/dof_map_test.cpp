@@ -34,6 +34,21 @@ TEST(DofMap, AlongTrackNumberingInterleavesWires) {
   EXPECT_EQ(in_order.dof(40, 0), 240);
 }
 
+TEST(DofMap, RenumberedMapsEveryDofThroughThePermutation) {
+  const Mesh mesh = two_wires(6);
+  const DofMap along = number_dofs_along_track(mesh);
+  const Index n = along.dof_count();
+  std::vector<Index> reversed(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i) reversed[static_cast<std::size_t>(i)] = n - 1 - i;
+  const DofMap renumbered = along.renumbered(reversed);
+  EXPECT_EQ(renumbered.dof_count(), n);
+  for (Index node = 0; node < along.node_count(); ++node)
+    for (int c = 0; c < 6; ++c)
+      EXPECT_EQ(renumbered.dof(node, c), along.dof(node, c) < 0 ? -1 : n - 1 - along.dof(node, c));
+  const VectorX q = initial_coordinates(mesh, along), p = initial_coordinates(mesh, renumbered);
+  for (Index i = 0; i < n; ++i) EXPECT_EQ(p(n - 1 - i), q(i));
+}
+
 TEST(DofMap, InitialCoordinatesCarryPositionsAndSlopes) {
   const Mesh mesh = two_wires(4);
   const DofMap dofs = number_dofs_along_track(mesh);

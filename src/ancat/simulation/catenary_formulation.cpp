@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "ancat/simulation/dynamic_numbering.hpp"
 #include "ancat/simulation/fused_matrices.hpp"
 #include "ancat/simulation/linear_droppers.hpp"
 
@@ -80,7 +81,10 @@ class LinearisedCatenary final : public CatenaryFormulation {
   LinearisedCatenary(const assembly::System& system, linalg::SparseMatrix mass, linalg::SparseMatrix damping,
                      const VectorX& q_static, const std::vector<char>& held, const VectorX& held_state,
                      Precision precision)
-      : CatenaryFormulation(std::move(mass), std::move(damping)), q_static_(q_static), droppers_(system, q_static) {
+      : CatenaryFormulation(std::move(mass), std::move(damping)),
+        q_static_(q_static),
+        droppers_(system, q_static),
+        sweep_(held_tail_begin(held)) {
     const std::vector<char>& fixed = system.fixed_mask();
     const Index n = system.dof_count();
     linalg::SparseMatrix cables;
@@ -153,11 +157,13 @@ class LinearisedCatenary final : public CatenaryFormulation {
   bool writes_predicted_positions() const override { return true; }
   void predicted_smooth_residual_writing_q1(const dynamics::State& s0, VectorX& q1, const dynamics::Predictor& predictor,
                                             double alpha_m, double alpha_f, VectorX& out) override {
-    const Index n = q_static_.size();
-    out.head(n) = static_residual_;
+    // The held tail (from sweep_ on) is neither read nor written: the pass does not reach it, and
+    // the integrator keeps its positions (SecondOrderProblem::held_block).
+    const Index n = q_static_.size(), m = sweep_;
+    out.head(m) = static_residual_.head(m);
     if (!pass_) {  // the blends a block at a time, the predicted positions written by the pass
       fused_.multiply_add_predicted({s0.q.data(), s0.v.data(), s0.a.data(), nullptr, q_static_.data(), predictor,
-                                     alpha_m, alpha_f, q1.data()},
+                                     alpha_m, alpha_f, q1.data(), m},
                                     out);
       return;
     }
@@ -174,14 +180,14 @@ class LinearisedCatenary final : public CatenaryFormulation {
     double* bq = blend_q_.data();
     double* bv = blend_v_.data();
     const double wf = 1.0 - alpha_f;
-    for (Index i = 0; i < n; ++i) {
+    for (Index i = 0; i < m; ++i) {
       const double q = predictor.q_base(q0[i], v0[i], a0[i]) + predictor.c_q * a0[i];
       p1[i] = q;
       bq[i] = (alpha_f * q0[i] + wf * q) - qs[i];
       bv[i] = predictor.blended_v(v0[i], a0[i], alpha_f);
     }
     if (alpha_m != 0.0)
-      for (Index i = 0; i < n; ++i) blend_a_(i) = dynamics::Predictor::blended_a(a0[i], alpha_m);
+      for (Index i = 0; i < m; ++i) blend_a_(i) = dynamics::Predictor::blended_a(a0[i], alpha_m);
     fused_pass(fused_, alpha_m != 0.0 ? blend_a_ : s0.a, blend_v_, blend_q_, out);
   }
   void add_pieces(const VectorX& q, double factor, VectorX& out, bool remember) override {
@@ -212,6 +218,7 @@ class LinearisedCatenary final : public CatenaryFormulation {
   LinearDroppers droppers_;
   linalg::SparseMatrix stiffness_;  // K(q_s) with the droppers' taut axial stiffness only
   VectorX static_residual_;         // R(q_s), with the held DOFs' share
+  Index sweep_;                     // the held DOFs that end the numbering start here (held_tail_begin)
   FusedMatrices fused_;             // M, C, K_lin for the residual pass
   std::vector<char> slack_, scratch_;
   VectorX blend_q_, blend_v_, blend_a_;

@@ -532,7 +532,7 @@ void FusedMatrices::multiply_add_predicted(const PredictedBlends& b, VectorX& ou
     else
       multiply_add_columns(values_.data(), first, last, a, v, has_stiffness_ ? d : nullptr, lo, out.data());
   }
-  if (predicts) write_predicted(written, size_);  // past the last block's range
+  if (predicts) write_predicted(written, b.q1_count < 0 ? size_ : b.q1_count);  // past the last block's range
 }
 
 /// multiply_add for K vector sets at once, each set summed in multiply_add's order.

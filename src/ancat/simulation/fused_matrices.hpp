@@ -53,6 +53,8 @@ class FusedMatrices {
     /// When q1 is null: where the pass writes the predicted positions it computes from the state at
     /// t₀ (predictor.q_base(q₀, v₀, a₀) + predictor.c_q·a₀, every one of the size() entries).
     double* q1_out = nullptr;
+    /// How many entries of q1_out are written (−1: size()); the pass reads no entry past them.
+    Index q1_count = -1;
   };
   /// out += M·a + C·v + K·d with the blends evaluated in the pass, a block of columns at a time
   /// into a small buffer (no blended vector is written or read): bitwise multiply_add of the

@@ -1,5 +1,7 @@
 #include "ancat/simulation/interaction_problem.hpp"
 
+#include "ancat/simulation/dynamic_numbering.hpp"
+
 
 namespace ancat::simulation {
 
@@ -9,17 +11,6 @@ std::vector<pantograph::PantographSpec> specs_of(const std::vector<PantographOnT
   std::vector<pantograph::PantographSpec> specs;
   for (const PantographOnTrack& p : pantographs) specs.push_back(p.spec);
   return specs;
-}
-
-/// Fixed DOFs, `also_held`, and under `planar` the lateral ones (y and y' of every node).
-std::vector<char> held_dofs(const assembly::System& system, bool planar, const std::vector<Index>& also_held) {
-  std::vector<char> held(system.fixed_mask().begin(), system.fixed_mask().end());
-  for (Index dof : also_held) held[static_cast<std::size_t>(dof)] = 1;
-  if (planar)
-    for (Index node = 0; node < system.dofs().node_count(); ++node)
-      for (int component : {1, 4})
-        if (const Index dof = system.dofs().dof(node, component); dof >= 0) held[static_cast<std::size_t>(dof)] = 1;
-  return held;
 }
 
 }  // namespace
@@ -35,6 +26,7 @@ InteractionProblem::InteractionProblem(const assembly::System& system, const con
       speed_(speed),
       catenary_size_(system.dof_count()),
       held_(held_dofs(system, planar, also_held)),
+      held_tail_begin_(held_tail_begin(held_)),
       catenary_(make_catenary_formulation(formulation, system, std::move(damping), q_static, held_,
                                           planar ? held_state : VectorX(), precision)),
       factor_precision_(precision == Precision::mixed ? linalg::FactorPrecision::single_precision

@@ -72,6 +72,9 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   /// True: the catenary solve gathers the moving DOFs only and scatters into a zeroed dx, the
   /// pantograph blocks and the Woodbury columns have no held entries (interaction_solve.cpp).
   bool solve_keeps_constraints() const override { return true; }
+  /// The held catenary DOFs that end the catenary's unknowns (all of the held ones under a
+  /// moving-first numbering, dynamic_numbering.hpp).
+  std::pair<Index, Index> held_block() const override { return {held_tail_begin_, catenary_size_}; }
   bool step_residual(const dynamics::State& s0, const dynamics::State& s1, double alpha_m, double alpha_f,
                      VectorX& out) override;
   bool predicted_step_residual(const dynamics::State& s0, const VectorX& q1, const dynamics::Predictor& predictor,
@@ -117,6 +120,7 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   Index catenary_size_;
   std::vector<char> held_;        // fixed, or lateral under `planar`
   std::vector<Index> held_list_;  // their indices
+  Index held_tail_begin_;         // the held DOFs from here to the catenary's end (held_tail_begin)
   std::unique_ptr<CatenaryFormulation> catenary_;
   linalg::FactorPrecision factor_precision_;  // of A₀'s factor (single under Precision::mixed)
   PantographBlocks blocks_;  // the pantographs' dense blocks (unknowns after the catenary's)

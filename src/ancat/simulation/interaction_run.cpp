@@ -11,6 +11,7 @@
 #include "ancat/core/error.hpp"
 #include "ancat/core/interrupt.hpp"
 #include "ancat/damping/rayleigh.hpp"
+#include "ancat/simulation/dynamic_numbering.hpp"
 #include "ancat/simulation/event_stepper.hpp"
 #include "ancat/simulation/interaction_problem.hpp"
 #include "ancat/simulation/run_recorder.hpp"
@@ -82,7 +83,11 @@ VectorX preload(const assembly::System& system, const contact::ContactWire& wire
 /// grows over many steps.
 class RunawayGuard {
  public:
-  RunawayGuard(const VectorX& q0, Index catenary_dofs, double limit) : q0_(q0), catenary_(catenary_dofs), limit_(limit) {}
+  /// `new_index`: the numbering of q (dynamic_numbering.hpp), whose DOFs it names in the old one.
+  RunawayGuard(const VectorX& q0, Index catenary_dofs, double limit, const std::vector<Index>& new_index)
+      : q0_(q0), catenary_(catenary_dofs), limit_(limit), old_index_(new_index.size()) {
+    for (std::size_t i = 0; i < new_index.size(); ++i) old_index_[static_cast<std::size_t>(new_index[i])] = static_cast<Index>(i);
+  }
 
   /// Why `q` after step `step` is refused (empty: accepted); `final` forces the full check.
   std::string check(const VectorX& q, long step, bool final) const {
@@ -105,20 +110,23 @@ class RunawayGuard {
     for (Index i = begin; i < end; ++i) {
       const double d = std::abs(q[i] - q0_[i]);
       if (!(d <= largest)) {  // also true for a NaN
-        if (!std::isfinite(d)) return fmt::format("a non-finite value (NaN or Inf) in DOF {}", i);
+        if (!std::isfinite(d)) return fmt::format("a non-finite value (NaN or Inf) in DOF {}", old_dof(i));
         largest = d;
         where = i;
       }
     }
     if (largest > limit_)
       return fmt::format("a displacement of {:.3g} m (over the limit {:.3g} m: 10 x the system height) in DOF {}",
-                         largest, limit_, where);
+                         largest, limit_, old_dof(where));
     return "";
   }
+
+  Index old_dof(Index i) const { return i < static_cast<Index>(old_index_.size()) ? old_index_[static_cast<std::size_t>(i)] : i; }
 
   const VectorX& q0_;
   Index catenary_;
   double limit_;
+  std::vector<Index> old_index_;
 };
 
 /// The runaway limit: 10 × the largest system height (m).
@@ -135,14 +143,21 @@ std::string to_string(StaticReference reference) {
   return reference == StaticReference::unloaded_wire ? "unloaded_wire" : "start_point";
 }
 
-RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
+RunResult run_interaction(const ShapedCatenary& found, const RunSpec& spec,
                           const std::function<void(double)>& progress, const RunObserver& observe,
                           SharedIterationMatrix::Member* member) {
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
+  const double speed = spec.speed_kmh / 3.6;
+  // The dynamic phase numbers the moving DOFs first (dynamic_numbering.hpp); the static lift is
+  // solved in the numbering the catenary was shape-found in, and its result renumbered.
+  std::vector<Index> found_held;  // the messenger's device end, lengthwise
+  if (spec.fixed_messenger_end) found_held.push_back(found.system.dofs().dof(found.catenary.messenger_nodes.back(), 0));
+  const std::vector<Index> new_index = moving_first_numbering(held_dofs(found.system, spec.planar, found_held));
+  const contact::ContactWire found_wire(found.system, found.catenary.contact_nodes, found.catenary.contact_beams);
+  const ShapedCatenary shaped = renumbered(found, new_index);
   const assembly::System& system = shaped.system;
   const contact::ContactWire wire(system, shaped.catenary.contact_nodes, shaped.catenary.contact_beams);
-  const double speed = spec.speed_kmh / 3.6;
 
   std::vector<PantographOnTrack> list;
   for (const PantographPlacement& placement : spec.pantographs)
@@ -150,7 +165,8 @@ RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
                     placement.lower_at_m});
   std::string failure;
   std::vector<double> rest_force_N;  // each pantograph's contact force at rest (N)
-  const VectorX q_static = preload(system, wire, list, spec.pantographs, shaped.shape.q, rest_force_N, failure);
+  const VectorX q_static = renumbered(
+      preload(found.system, found_wire, list, spec.pantographs, found.shape.q, rest_force_N, failure), new_index);
   if (!failure.empty()) {
     result.message = failure;
     return result;
@@ -174,8 +190,8 @@ RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
   linalg::SparseMatrix damping;
   ANCAT_ASSERT(spec.damping);
   spec.damping->assemble(system, shaped.shape.q, damping);
-  std::vector<Index> also_held;  // the messenger's device end, lengthwise
-  if (spec.fixed_messenger_end) also_held.push_back(system.dofs().dof(shaped.catenary.messenger_nodes.back(), 0));
+  std::vector<Index> also_held;
+  for (const Index dof : found_held) also_held.push_back(new_index[static_cast<std::size_t>(dof)]);
   InteractionProblem problem(system, wire, list, std::move(damping), speed, spec.formulation, shaped.shape.q,
                              spec.planar, q_static, spec.precision, also_held);
   problem.share_iteration_matrix(member);
@@ -185,11 +201,20 @@ RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
   const double end_time = spec.distance_m / speed;
   RunRecorder recorder(shaped, wire, problem, spec.uplift_points_m, result);
   recorder.record(state);
-  if (observe) observe(state, result);
+  // An observer sees the state in the numbering of `found` (its system and configuration).
+  dynamics::State observed;
+  const auto show = [&](const dynamics::State& s) {
+    observed.t = s.t;
+    numbered_back(s.q, new_index, observed.q);
+    numbered_back(s.v, new_index, observed.v);
+    numbered_back(s.a, new_index, observed.a);
+    observe(observed, result);
+  };
+  if (observe) show(state);
   result.static_contact_force_N = result.force_N.empty() ? 0.0 : result.force_N[0].front();
 
   EventStepper stepper(problem, integrator, spec.step.max_iterations, spec.contact_tolerance_m, state);
-  const RunawayGuard guard(q0, system.dof_count(), runaway_limit(shaped));
+  const RunawayGuard guard(q0, system.dof_count(), runaway_limit(shaped), new_index);
   dynamics::State next;
   double reported = 0.0;
   while (state.t < end_time - 1e-12) {
@@ -211,7 +236,7 @@ RunResult run_interaction(const ShapedCatenary& shaped, const RunSpec& spec,
     std::swap(state, next);  // next is overwritten by the next step
     ++result.steps;
     recorder.record(state);
-    if (observe) observe(state, result);
+    if (observe) show(state);
     if (progress && state.t - reported >= 0.001 * end_time) {  // every 0.1 %
       reported = state.t;
       progress(state.t / end_time);

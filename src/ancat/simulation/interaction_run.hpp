@@ -100,8 +100,11 @@ struct RunResult {
   double wall_time_s = 0.0;             ///< run time without shape finding (s)
 };
 
-/// Called after every accepted step (and at t = 0) with the state (catenary DOFs first, then the
-/// pantographs') and the result so far (its last entries belong to this state).
+/// Called after every accepted step (and at t = 0) with the state (catenary DOFs first, in the
+/// numbering of the shaped catenary's system, then the pantographs') and the result so far (its last
+/// entries belong to this state). The run works in a moving-first numbering (dynamic_numbering.hpp)
+/// and renumbers its state back for the observer: a copy of three vectors a step, so pass one
+/// only when it is needed.
 using RunObserver = std::function<void(const dynamics::State&, const RunResult&)>;
 
 /// Runs the interaction on a shape-found catenary (read only: runs may share it across threads).

@@ -25,8 +25,19 @@ bool InteractionProblem::factorize(double /*t*/, const VectorX& q, double c_K, d
   return true;
 }
 
+namespace {
+/// Zeroes dx where a solve does not write it: the held tail where the moving DOFs come first (the
+/// solve writes every entry before it and the pantograph blocks theirs), else all of it.
+void clear_unwritten(VectorX& dx, Index size, Index moving, Index catenary, bool moving_first) {
+  if (dx.size() == size && moving_first)
+    dx.segment(moving, catenary - moving).setZero();
+  else
+    dx.setZero(size);
+}
+}  // namespace
+
 void InteractionProblem::solve_blocks(const VectorX& r, VectorX& dx) const {
-  dx.setZero(size_);
+  clear_unwritten(dx, size_, matrix_.moving_size(), catenary_size_, matrix_.moving_first());
   if (member_ && member_->active())
     member_->shared().solve(r, dx);
   else
@@ -36,7 +47,7 @@ void InteractionProblem::solve_blocks(const VectorX& r, VectorX& dx) const {
 
 void InteractionProblem::solve_blocks_many(const std::vector<const VectorX*>& r,
                                            const std::vector<VectorX*>& dx) const {
-  for (VectorX* x : dx) x->setZero(size_);
+  for (VectorX* x : dx) clear_unwritten(*x, size_, matrix_.moving_size(), catenary_size_, matrix_.moving_first());
   if (member_ && member_->active())
     member_->shared().solve_many_now(r, dx, block_);
   else

@@ -13,6 +13,7 @@ CatenaryIterationMatrix::CatenaryIterationMatrix(const linalg::SparseMatrix& pat
       position_[static_cast<std::size_t>(i)] = static_cast<Index>(moving_.size());
       moving_.push_back(i);
     }
+  moving_first_ = moving_.empty() || moving_.back() == static_cast<Index>(moving_.size()) - 1;
   // The pattern restricted to the moving DOFs; rows stay sorted since the map is monotone.
   const int* outer = pattern.outerIndexPtr();
   const int* inner = pattern.innerIndexPtr();
@@ -84,6 +85,11 @@ bool CatenaryIterationMatrix::solve_local(const std::vector<std::pair<Index, dou
 
 void CatenaryIterationMatrix::solve(const VectorX& r, VectorX& dx) const {
   const auto m = static_cast<Index>(moving_.size());
+  if (moving_first_) {  // the same kernel on the same values, in dx itself
+    dx.head(m) = r.head(m);
+    solver_->solve_block(dx.data(), m, 1);
+    return;
+  }
   rhs_.resize(m);
   for (Index i = 0; i < m; ++i) rhs_(i) = r(moving_[static_cast<std::size_t>(i)]);
   solver_->solve_block(rhs_.data(), m, 1);  // in place: one column is the single solve's kernel

@@ -36,6 +36,9 @@ class CatenaryIterationMatrix {
   bool solve_local(const std::vector<std::pair<Index, double>>& b, linalg::WindowedVector& column) const;
   /// Number of moving DOFs.
   Index moving_size() const { return static_cast<Index>(moving_.size()); }
+  /// True when the moving DOFs are the first moving_size() ones (a moving-first numbering,
+  /// dynamic_numbering.hpp): the single solve then works in place on dx.
+  bool moving_first() const { return moving_first_; }
 
  private:
   std::vector<Index> moving_;           // the solver's unknowns, ascending
@@ -44,6 +47,7 @@ class CatenaryIterationMatrix {
   std::vector<int> to_moving_value_;    // value index in matrix_ of each pattern entry, or −1
   std::unique_ptr<linalg::LinearSolver> solver_;
   bool analyzed_ = false;
+  bool moving_first_ = false;
   mutable VectorX rhs_, solution_;
 };
 
