@@ -97,7 +97,7 @@ TEST(BatchedRuns, SpatialDampingGivesBitwiseTheRunsAlone) {
 
 TEST(MemoryEstimate, ElementWiseDampingCountsItsLargerMatrices) {
   // Non-symmetric C: every entry of M, C, K in the pass and an LU factor (peak RSS measured
-  // 4.8 kB per DOF against 4.2 kB for constant Rayleigh damping, memory_estimate.cpp).
+  // 5.6 kB per DOF against 5.0 kB for constant Rayleigh damping, memory_estimate.cpp).
   const io::CatenaryCase input = io::read_catenary_case(
       io::ConfigDocument::load(std::string(ANCAT_SOURCE_DIR) + "/examples/en50318-2002.toml", {}));
   const auto constant = std::make_shared<const damping::RayleighDamping>(0.0125, 1.0e-4);

@@ -282,20 +282,51 @@ TEST(FusedPassColumnPanels, EqualTheAssembledProductsToRoundOff) {
   const VectorX expected = mk.mass * a + damping * v;
   const VectorX magnitude = mk.mass.cwiseAbs() * a.cwiseAbs() + damping.cwiseAbs() * v.cwiseAbs();
   EXPECT_LT(worst_relative(out, expected, magnitude), 1e-14);
-  // Mixed precision rounds the pass by columns' values: no panels.
+  // Mixed precision: panels of M and C rounded to float (the diagonal too), K in double; by
+  // columns (the diagonal in double) alike. No way back to double: its values are gone.
   simulation::FusedMatrices mixed(mk.mass, damping, &mk.stiffness, true, false);
   mixed.use_single_precision(true);
-  EXPECT_FALSE(mixed.panels());
+  EXPECT_TRUE(mixed.panels());
+  EXPECT_TRUE(mixed.single_precision());
   const double mixed_error = pass_error(mixed, mk, damping, 22);  // M and C rounded to float
   EXPECT_GT(mixed_error, 1e-12);
   EXPECT_LT(mixed_error, 1e-6);
+  mixed.use_panels(false);  // the rounded values by columns, restored from the panels
+  EXPECT_FALSE(mixed.panels());
+  const double columns_error = pass_error(mixed, mk, damping, 22);
+  EXPECT_GT(columns_error, 1e-12);
+  EXPECT_LT(columns_error, 1e-6);
+  mixed.use_panels(true);
+  EXPECT_EQ(pass_error(mixed, mk, damping, 22), mixed_error);
+  EXPECT_THROW(mixed.use_single_precision(false), std::logic_error);
+  // K rounded too would be ~1e-7 of the largest bending term: the stiffness stays exact, so the
+  // pass with M = C = 0 is K·d to round-off.
+  const SparseMatrix zero = 0.0 * mk.mass;
+  simulation::FusedMatrices stiffness_only(zero, zero, &mk.stiffness, false, false);
+  stiffness_only.use_single_precision(true);
+  ASSERT_TRUE(stiffness_only.panels());
+  const Index m = mk.mass.cols();
+  const VectorX d = random_vector(m, 1e-3, 25), none = VectorX::Zero(m);
+  VectorX kd = VectorX::Zero(m);
+  stiffness_only.multiply_add(none, none, d, kd);
+  EXPECT_LT(worst_relative(kd, mk.stiffness * d, mk.stiffness.cwiseAbs() * d.cwiseAbs()), 1e-14);
 }
+
+void expect_predicted_and_batched_passes_bitwise(const simulation::FusedMatrices& fused, const Matrices& mk);
 
 TEST(FusedPassColumnPanels, PredictedAndBatchedPassesAreBitwiseTheSinglePass) {
   const Matrices mk = node_blocks(500, 31);  // 2000 moving columns: several blocks
   const SparseMatrix damping = row_scaled_damping(mk);
   const simulation::FusedMatrices fused(mk.mass, damping, &mk.stiffness);
   ASSERT_TRUE(fused.panels());
+  expect_predicted_and_batched_passes_bitwise(fused, mk);
+  simulation::FusedMatrices mixed(mk.mass, damping, &mk.stiffness, true, false);  // the mixed panels' kernels
+  mixed.use_single_precision(true);
+  ASSERT_TRUE(mixed.panels());
+  expect_predicted_and_batched_passes_bitwise(mixed, mk);
+}
+
+void expect_predicted_and_batched_passes_bitwise(const simulation::FusedMatrices& fused, const Matrices& mk) {
   const Index n = mk.mass.cols();
   const Blends b = expect_predicted_pass_is_single(fused, n, 32, 0.1);
   const VectorX &a = b.a, &v = b.v, &d = b.d, &single = b.single;

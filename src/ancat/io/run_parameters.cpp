@@ -60,7 +60,8 @@ const ParameterTable& run_parameters() {
           key("precision", T::string, "\"double\"", "",
            "storage of the fast path's matrices: \"double\", or \"mixed\" (the factor of the iteration "
            "matrix and the packed M and C rounded to float, K and every product and sum in double: statistics "
-           "within about 1e-6 relative of double, 6-8 % faster on the seed case at 0-200 Hz; ADR 0006); "
+           "within about 1e-6 relative of double; on the seed case at 0-200 Hz 6-8 % faster with constant damping, "
+           "12-18 % with element-wise (spatial) damping; ADR 0006); "
            "\"mixed\" needs run.formulation = \"linearised\"",
            {}, {}, {"double", "mixed"}),
           key("planar", T::boolean, "false", "",

@@ -69,6 +69,35 @@ inline void panel_rows(const double* __restrict e, const int* rows, int count, c
   }
 }
 
+/// panel_rows under mixed precision (with K): each lane pair's M and C widened from float, then
+/// the same expression in the same order.
+template <int Pairs, int K, class Pair>
+inline void mixed_panel_rows(const Pair* __restrict e, const int* rows, int count, const Lanes (*pa)[2],
+                             const Lanes (*pv)[2], const Lanes (*pd)[2], double* const* o) {
+  const auto widened = [](const float* f) { return Lanes{static_cast<double>(f[0]), static_cast<double>(f[1])}; };
+  Lanes a[K][2], v[K][2], d[K][2];
+  for (int r = 0; r < K; ++r)
+    for (int p = 0; p < 2; ++p) {
+      a[r][p] = pa[r][p];
+      v[r][p] = pv[r][p];
+      d[r][p] = pd[r][p];
+    }
+  for (int row = 0; row < count; ++row, e += Pairs) {
+    const auto i = static_cast<std::size_t>(rows[row]);
+    const Lanes m0 = widened(e[0].m), c0 = widened(e[0].c), k0 = load_lanes(e[0].k);
+    for (int r = 0; r < K; ++r) {
+      Lanes acc = m0 * a[r][0] + c0 * v[r][0];
+      acc = acc + k0 * d[r][0];
+      if constexpr (Pairs == 2) {
+        Lanes t = widened(e[1].m) * a[r][1] + widened(e[1].c) * v[r][1];
+        t = t + load_lanes(e[1].k) * d[r][1];
+        acc = acc + t;
+      }
+      o[r][i] += acc[0] + acc[1];
+    }
+  }
+}
+
 }  // namespace
 
 FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::SparseMatrix& damping,
@@ -129,7 +158,24 @@ void FusedMatrices::use_panels(bool panels) {
 }
 
 void FusedMatrices::release_panels() {
-  if (!panels_.empty() && values_.empty()) {  // the (m, c, k) by columns back from the panels
+  if (!panels_.empty() && single_ && mixed_values_.empty()) {  // the rounded off-diagonal entries back
+    mixed_values_.resize(inner_.size());
+    for (const Panel& panel : panels_) {
+      const int* rows = panel_rows_.data() + panel.row_begin;
+      const int* rows_end = panel_rows_.data() + panel.row_end;
+      for (int member = 0; member < panel.width; ++member) {
+        const auto col = static_cast<std::size_t>(columns_[static_cast<std::size_t>(panel.slot + member)]);
+        const int lane = member % 2;
+        for (int idx = outer_[col]; idx < outer_[col + 1]; ++idx) {
+          const auto position = static_cast<std::size_t>(std::lower_bound(rows, rows_end, inner_[static_cast<std::size_t>(idx)]) - rows);
+          const MixedPair& e = panel_mixed_[panel.value_begin + position * static_cast<std::size_t>(panel.pairs) +
+                                            static_cast<std::size_t>(member / 2)];
+          mixed_values_[static_cast<std::size_t>(idx)] = {e.m[lane], e.c[lane], e.k[lane]};
+        }
+      }
+    }
+  }
+  if (!panels_.empty() && !single_ && values_.empty()) {  // the (m, c, k) by columns back from the panels
     const std::size_t pair_stride = has_stiffness_ ? 6 : 4;
     values_.assign(3 * inner_.size(), 0.0);
     for (const Panel& panel : panels_) {
@@ -153,6 +199,7 @@ void FusedMatrices::release_panels() {
   std::vector<Panel>().swap(panels_);
   std::vector<int>().swap(panel_rows_);
   std::vector<double>().swap(panel_values_);
+  std::vector<MixedPair>().swap(panel_mixed_);
   std::vector<std::size_t>().swap(panel_block_);
   std::vector<int>().swap(panel_block_end_);
 }
@@ -160,9 +207,9 @@ void FusedMatrices::release_panels() {
 void FusedMatrices::build_panels(const linalg::SparseMatrix* mass, const linalg::SparseMatrix* damping,
                                  const linalg::SparseMatrix* stiffness) {
   release_panels();
-  // Panels for all entries in double precision only: on the lower triangle (the Rayleigh form
-  // included) they measured no faster than the pass by columns (ADR 0006).
-  if (lower_ || !mixed_values_.empty() || columns_.empty()) return;
+  // Panels for all entries only: on the lower triangle (the Rayleigh form included) they measured
+  // no faster than the pass by columns (ADR 0006). Under mixed precision, with K only (linearised).
+  if (lower_ || columns_.empty() || (single_ && !has_stiffness_)) return;
   const int pair_stride = has_stiffness_ ? 6 : 4;
   const auto full_rows = [&](int col, std::vector<int>& out) {  // the diagonal and the stored rows
     out.assign(1, col);
@@ -193,14 +240,35 @@ void FusedMatrices::build_panels(const linalg::SparseMatrix* mass, const linalg:
     panel.pairs = (width + 1) / 2;
     panel.row_begin = static_cast<int>(panel_rows_.size());
     panel.row_end = panel.row_begin + static_cast<int>(rows.size());
-    panel.value_begin = panel_values_.size();
+    panel.value_begin = single_ ? panel_mixed_.size() : panel_values_.size();
     const std::size_t row_stride = static_cast<std::size_t>(panel.pairs * pair_stride);
     panel_rows_.insert(panel_rows_.end(), rows.begin(), rows.end());
-    panel_values_.resize(panel_values_.size() + rows.size() * row_stride, 0.0);
+    if (single_)
+      panel_mixed_.resize(panel_mixed_.size() + rows.size() * static_cast<std::size_t>(panel.pairs), MixedPair{});
+    else
+      panel_values_.resize(panel_values_.size() + rows.size() * row_stride, 0.0);
     for (std::size_t r = 0; r < rows.size(); ++r) position[static_cast<std::size_t>(rows[r])] = static_cast<int>(r);
     for (int member = 0; member < width; ++member) {
       const int col = columns_[slot + static_cast<std::size_t>(member)];
       const std::size_t lane = static_cast<std::size_t>((member / 2) * pair_stride + member % 2);
+      const auto put_rounded = [&](int row, float m, float c, double k) {  // one lane of a mixed pair
+        MixedPair& e = panel_mixed_[panel.value_begin +
+                                    static_cast<std::size_t>(position[static_cast<std::size_t>(row)]) *
+                                        static_cast<std::size_t>(panel.pairs) +
+                                    static_cast<std::size_t>(member / 2)];
+        e.m[member % 2] = m;
+        e.c[member % 2] = c;
+        e.k[member % 2] = k;
+      };
+      if (single_) {  // the diagonal rounded here, the other entries as mixed_values_ holds them
+        const double* diagonal = diagonal_.data() + 3 * static_cast<std::size_t>(col);
+        put_rounded(col, static_cast<float>(diagonal[0]), static_cast<float>(diagonal[1]), diagonal[2]);
+        for (int idx = outer_[static_cast<std::size_t>(col)]; idx < outer_[static_cast<std::size_t>(col) + 1]; ++idx) {
+          const MixedEntry& e = mixed_values_[static_cast<std::size_t>(idx)];
+          put_rounded(inner_[static_cast<std::size_t>(idx)], e.m, e.c, e.k);
+        }
+        continue;
+      }
       const auto put = [&](int row, const double* mck) {  // lanes (m, m), (c, c)[, (k, k)]
         double* e = panel_values_.data() + panel.value_begin +
                     static_cast<std::size_t>(position[static_cast<std::size_t>(row)]) * row_stride + lane;
@@ -240,7 +308,11 @@ void FusedMatrices::build_panels(const linalg::SparseMatrix* mass, const linalg:
       block_end = 0;
     }
   }
-  std::vector<double>().swap(values_);  // the panels hold every value (release_panels restores them)
+  // The panels hold every value (release_panels restores them).
+  if (single_)
+    std::vector<MixedEntry>().swap(mixed_values_);
+  else
+    std::vector<double>().swap(values_);
 }
 
 template <int K>
@@ -265,9 +337,17 @@ void FusedMatrices::multiply_add_panels(std::size_t first, std::size_t last, con
         d[r][pair] = Lanes{sd[2 * pair], sd[2 * pair + 1]};
       }
     }
-    const double* e = panel_values_.data() + panel.value_begin;
     const int* rows = panel_rows_.data() + panel.row_begin;
     const int count = panel.row_end - panel.row_begin;
+    if (single_) {  // with K (build_panels)
+      const MixedPair* pairs = panel_mixed_.data() + panel.value_begin;
+      if (panel.pairs == 2)
+        mixed_panel_rows<2, K>(pairs, rows, count, a, v, d, o);
+      else
+        mixed_panel_rows<1, K>(pairs, rows, count, a, v, d, o);
+      continue;
+    }
+    const double* e = panel_values_.data() + panel.value_begin;
     if (has_stiffness_) {
       if (panel.pairs == 2)
         panel_rows<2, true, K>(e, rows, count, a, v, d, o);
@@ -358,14 +438,16 @@ bool FusedMatrices::fit_rayleigh_form(const linalg::SparseMatrix& mass, const li
 void FusedMatrices::use_single_precision(bool single) {
   if (single && rayleigh_)
     throw std::logic_error("FusedMatrices: mixed precision needs the plain form (allow_rayleigh_form = false)");
+  if (single == single_) return;
+  if (!single)
+    throw std::logic_error("FusedMatrices: the double values of M and C were released when they were rounded");
   release_panels();  // values_ by columns, for the rounding
-  std::vector<MixedEntry>().swap(mixed_values_);
-  if (single) {
-    mixed_values_.resize(values_.size() / 3);
-    for (std::size_t i = 0; i < mixed_values_.size(); ++i)
-      mixed_values_[i] = {static_cast<float>(values_[3 * i]), static_cast<float>(values_[3 * i + 1]), values_[3 * i + 2]};
-  }
-  build_panels();  // the panels hold double values: none under mixed precision
+  mixed_values_.resize(values_.size() / 3);
+  for (std::size_t i = 0; i < mixed_values_.size(); ++i)
+    mixed_values_[i] = {static_cast<float>(values_[3 * i]), static_cast<float>(values_[3 * i + 1]), values_[3 * i + 2]};
+  std::vector<double>().swap(values_);
+  single_ = true;
+  build_panels();  // M and C rounded in the panels (the diagonal too), K in double
 }
 
 void FusedMatrices::multiply_add(const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const {

@@ -12,10 +12,11 @@
 /// instead of three, four products per entry instead of six (the pass is bound by its instructions,
 /// not its bytes: ADR 0006). C·v then differs from the assembled product by round-off only.
 ///
-/// Column panels (all entries stored, double precision: the non-symmetric damping of the seed's
-/// spatial model): consecutive columns with (nearly) the same rows — a node's DOFs — are stored
-/// as one dense panel, row by row, and each row of a panel is one product of short vectors (two
-/// lanes at a time) instead of one gathered product per entry (ADR 0006).
+/// Column panels (all entries stored: the non-symmetric damping of the seed's spatial model):
+/// consecutive columns with (nearly) the same rows — a node's DOFs — are stored as one dense panel,
+/// row by row, and each row of a panel is one product of short vectors (two lanes at a time)
+/// instead of one gathered product per entry (ADR 0006). Under mixed precision the panels hold M
+/// and C rounded to float and K in double (32 instead of 48 bytes per lane pair and row).
 
 #include <vector>
 
@@ -73,9 +74,10 @@ class FusedMatrices {
     /// Entry for entry equality.
     bool operator==(const MixedEntry& other) const = default;
   };
-  /// Stores the off-diagonal M and C values rounded to float (mixed precision: the products and
-  /// sums stay in double; the pass reads 20 instead of 28 bytes per stored entry), or back in double.
-  /// Not for the Rayleigh form (std::logic_error): build with allow_rayleigh_form = false.
+  /// Stores the M and C values rounded to float (mixed precision: the products and sums stay in
+  /// double; the pass by columns reads 20 instead of 28 bytes per stored entry and keeps the
+  /// diagonal in double, the panels round the diagonal too). Not for the Rayleigh form, and once
+  /// rounded there is no way back to double (std::logic_error): build with allow_rayleigh_form = false.
   void use_single_precision(bool single);
   /// True when the damping is applied in the Rayleigh form (above).
   bool rayleigh_form() const { return rayleigh_; }
@@ -87,7 +89,7 @@ class FusedMatrices {
   /// True when the pass runs on column panels.
   bool panels() const { return !panels_.empty(); }
   /// True when the off-diagonal M and C values are read in single precision.
-  bool single_precision() const { return !mixed_values_.empty(); }
+  bool single_precision() const { return single_; }
   /// True when M, C and K are all symmetric (the iteration matrix is: a Cholesky factor serves).
   bool symmetric() const { return symmetric_; }
   /// True when both hold the same matrices (entry for entry).
@@ -98,6 +100,7 @@ class FusedMatrices {
   bool lower_ = true;      // only the lower triangle is stored (symmetric_, or the Rayleigh form)
   bool rayleigh_ = false;  // values_ hold (m, k) pairs; C = α·M + β·K + E
   bool has_stiffness_ = false;
+  bool single_ = false;  // M and C rounded to float (mixed_values_, or panel_mixed_)
   Index size_ = 0;
   std::vector<double> diagonal_;  // (m, c, k) of each diagonal entry
   std::vector<int> columns_;      // the columns with a stored entry (held DOFs' are empty: skipped)
@@ -107,7 +110,8 @@ class FusedMatrices {
   std::vector<int> inner_;        // their rows
   std::vector<double> values_;    // (m, c, k) of each stored off-diagonal entry; (m, k) in the Rayleigh form
                                   // (empty while the column panels hold them)
-  std::vector<MixedEntry> mixed_values_;  // the same with M, C rounded, when single precision
+  std::vector<MixedEntry> mixed_values_;  // the same with M, C rounded, when single precision (empty while
+                                          // the panels hold them)
   /// A column panel: `width` (1–4) consecutive entries of columns_ from `slot`, their rows
   /// panel_rows_[row_begin, row_end) (diagonal included), and per row `pairs` (1 or 2) lane pairs
   /// of (m, m), (c, c)[, (k, k)] from panel_values_[value_begin] (missing entries and lanes: 0).
@@ -119,6 +123,14 @@ class FusedMatrices {
   std::vector<Panel> panels_;
   std::vector<int> panel_rows_;
   std::vector<double> panel_values_;
+  /// A lane pair of one panel row under mixed precision: (m, m) and (c, c) rounded, (k, k) exact.
+  struct MixedPair {
+    float m[2];
+    float c[2];
+    double k[2];
+    bool operator==(const MixedPair& other) const = default;
+  };
+  std::vector<MixedPair> panel_mixed_;  // in place of panel_values_ under single_ (value_begin counts pairs)
   std::vector<std::size_t> panel_block_;  // per block of about kBlockColumns columns: its first panel (+ the end)
   std::vector<int> panel_block_end_;      // per such block: 1 + the last vector entry it reads
   double alpha_ = 0.0, beta_ = 0.0;              // Rayleigh form: C = α·M + β·K + E

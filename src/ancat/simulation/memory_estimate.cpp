@@ -21,13 +21,16 @@ namespace {
 // (5 484 DOF) 40 MB — about 30 MB of program and 4.1-4.6 kB per DOF (matrices, the factor's
 // envelope, the shape-finding system). 120 000 steps of one pantograph took 12.8 MB more, 1.2 times
 // the recorded doubles: the estimate counts them twice.
+// The dynamic phase's moving-first copy of the system (dynamic_numbering.hpp: its pattern, mass,
+// scatter maps) added about 0.7 kB per DOF: Gardermoen, 200 Hz settings, 93 570 DOF, linearised,
+// constant damping, 3D 423 → 493 MB, planar 391 → 460 MB (December 2026).
 constexpr double program_bytes = 30e6;
-constexpr double bytes_per_dof = 4.2e3;  // per DOF of the upper bound, a little above the true count
+constexpr double bytes_per_dof = 5.0e3;  // per DOF of the upper bound, a little above the true count
 // Element-wise (spatial) damping: C is not symmetric, so the residual pass keeps every entry of M, C
 // and K (column panels, ADR 0006) and the factor is an LU. Peak RSS on the Gardermoen line, 200 Hz
 // settings, 93 570 DOF, linearised: 3D 481 MB spatial against 423 MB constant, planar 417 against
-// 391 MB (December 2026): 4.8 kB per DOF.
-constexpr double bytes_per_dof_element_wise = 4.9e3;
+// 391 MB (December 2026): 4.8 kB per DOF; with the moving-first copy 3D 550 MB, planar 469 MB: 5.6 kB.
+constexpr double bytes_per_dof_element_wise = 5.7e3;
 constexpr double series_copies = 2.0;
 
 }  // namespace
