@@ -391,11 +391,23 @@ TEST(Interaction, MovingFirstNumberingStepsBitwiseAsTheShapeFindingOne) {
     if (const Index dof = system.dofs().dof(node, 1); dof >= 0 && !system.fixed_mask()[static_cast<std::size_t>(dof)])
       held_state(dof) = 0.01 * std::sin(system.mesh().nodes[static_cast<std::size_t>(node)].position.x() / 30.0);
   const VectorX moved_held_state = simulation::renumbered(held_state, new_index);
-  for (const auto formulation : {simulation::Formulation::linearised, simulation::Formulation::nonlinear}) {
+  // HHT-α (αm = 0) and generalized-α (αm ≠ 0: the blended accelerations), double and mixed precision.
+  struct Case {
+    simulation::Formulation formulation;
+    simulation::Precision precision;
+    dynamics::AlphaParameters scheme;
+  };
+  using F = simulation::Formulation;
+  using P = simulation::Precision;
+  for (const Case& c : {Case{F::linearised, P::double_precision, dynamics::AlphaParameters::hht(-0.05)},
+                        Case{F::linearised, P::mixed, dynamics::AlphaParameters::generalized_alpha(0.8)},
+                        Case{F::nonlinear, P::double_precision, dynamics::AlphaParameters::hht(-0.05)}}) {
+    const F formulation = c.formulation;
     simulation::InteractionProblem original(system, wire, pantograph_at(wire, shaped.shape.q), damping, 60.0,
-                                            formulation, shaped.shape.q, true, held_state);
+                                            formulation, shaped.shape.q, true, held_state, c.precision);
     simulation::InteractionProblem renumbered(moved.system, moved_wire, pantograph_at(moved_wire, moved.shape.q),
-                                              moved_damping, 60.0, formulation, moved.shape.q, true, moved_held_state);
+                                              moved_damping, 60.0, formulation, moved.shape.q, true, moved_held_state,
+                                              c.precision);
     const auto [begin, end] = renumbered.held_block();
     EXPECT_EQ(begin, renumbered.moving_size());
     EXPECT_EQ(end, n);
@@ -413,7 +425,7 @@ TEST(Interaction, MovingFirstNumberingStepsBitwiseAsTheShapeFindingOne) {
     a.a.tail(size - n).setZero();
     dynamics::State b{0.0, simulation::renumbered(a.q, new_index), simulation::renumbered(a.v, new_index),
                       simulation::renumbered(a.a, new_index)};
-    dynamics::GeneralizedAlpha first(dynamics::AlphaParameters::hht(-0.05)), second(dynamics::AlphaParameters::hht(-0.05));
+    dynamics::GeneralizedAlpha first(c.scheme), second(c.scheme);
     dynamics::State next_a, next_b;
     VectorX back;
     const int steps = formulation == simulation::Formulation::linearised ? 60 : 8;
@@ -431,7 +443,11 @@ TEST(Interaction, MovingFirstNumberingStepsBitwiseAsTheShapeFindingOne) {
       contact = contact || original.contact_force(0, a.t, a.q) > 0.0;
     }
     EXPECT_TRUE(contact);
-    EXPECT_GT(b.q.segment(begin, end - begin).cwiseAbs().maxCoeff(), 0.005);  // the stagger, carried
+    double stagger = 0.0;  // the held lateral values, carried (the fixed DOFs' are positions anyway)
+    for (Index node = 0; node < moved.system.dofs().node_count(); ++node)
+      if (const Index dof = moved.system.dofs().dof(node, 1); dof >= 0 && !moved.system.fixed_mask()[static_cast<std::size_t>(dof)])
+        stagger = std::max(stagger, std::abs(b.q(dof)));
+    EXPECT_GT(stagger, 0.005);
     if (formulation == simulation::Formulation::linearised) {
       const simulation::LinearDroppers droppers(system, shaped.shape.q);
       int slack = 0;

@@ -83,9 +83,10 @@ class SecondOrderProblem {
   virtual bool solve_keeps_constraints() const { return false; }
   /// The unknowns [first, second) that the problem holds at their initial values, with zero velocity
   /// and acceleration, all along (a block of constrained DOFs: the held ones of a moving-first
-  /// numbering). Its residuals neither read nor write them and its solve writes zero there, so the
-  /// integrator leaves them alone: it copies them into a state whose vectors it sizes, and never
-  /// touches them again. Empty by default.
+  /// numbering). The integrator reads none of their rows of the residual (the problem need not
+  /// write them: they may hold anything), its solve writes zero there, and it may read their
+  /// values in a state, which must stay the initial ones: so the integrator copies them into a
+  /// state whose vectors it sizes and never touches them again. Empty by default.
   virtual std::pair<Index, Index> held_block() const { return {size(), size()}; }
 
   /// Optional fused residual of the family's step equation between s0 and s1 in one pass:

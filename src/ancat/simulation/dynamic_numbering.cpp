@@ -30,12 +30,6 @@ Index held_tail_begin(const std::vector<char>& held) {
   return static_cast<Index>(begin);
 }
 
-bool is_identity(const std::vector<Index>& new_index) {
-  for (std::size_t i = 0; i < new_index.size(); ++i)
-    if (new_index[i] != static_cast<Index>(i)) return false;
-  return true;
-}
-
 VectorX renumbered(const VectorX& x, const std::vector<Index>& new_index) {
   ANCAT_ASSERT(x.size() >= static_cast<Index>(new_index.size()));
   VectorX out = x;

@@ -28,9 +28,6 @@ std::vector<Index> moving_first_numbering(const std::vector<char>& held);
 /// the sweeps of a run need not go past it.
 Index held_tail_begin(const std::vector<char>& held);
 
-/// True when `new_index` leaves every DOF where it is.
-bool is_identity(const std::vector<Index>& new_index);
-
 /// `shaped` under the numbering `new_index` (DOF i becomes new_index[i]): the system rebuilt from
 /// its mesh (the found lengths) on the renumbered map, the configuration permuted alike.
 ShapedCatenary renumbered(const ShapedCatenary& shaped, const std::vector<Index>& new_index);

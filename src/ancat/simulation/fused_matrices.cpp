@@ -151,6 +151,7 @@ FusedMatrices::FusedMatrices(const linalg::SparseMatrix& mass, const linalg::Spa
 }
 
 void FusedMatrices::use_panels(bool panels) {
+  panels_off_ = !panels;
   if (panels)
     build_panels();
   else
@@ -447,7 +448,7 @@ void FusedMatrices::use_single_precision(bool single) {
     mixed_values_[i] = {static_cast<float>(values_[3 * i]), static_cast<float>(values_[3 * i + 1]), values_[3 * i + 2]};
   std::vector<double>().swap(values_);
   single_ = true;
-  build_panels();  // M and C rounded in the panels (the diagonal too), K in double
+  if (!panels_off_) build_panels();  // M and C rounded in the panels (the diagonal too), K in double
 }
 
 void FusedMatrices::multiply_add(const VectorX& a, const VectorX& v, const VectorX& d, VectorX& out) const {

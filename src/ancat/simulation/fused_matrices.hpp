@@ -100,7 +100,8 @@ class FusedMatrices {
   bool lower_ = true;      // only the lower triangle is stored (symmetric_, or the Rayleigh form)
   bool rayleigh_ = false;  // values_ hold (m, k) pairs; C = α·M + β·K + E
   bool has_stiffness_ = false;
-  bool single_ = false;  // M and C rounded to float (mixed_values_, or panel_mixed_)
+  bool single_ = false;      // M and C rounded to float (mixed_values_, or panel_mixed_)
+  bool panels_off_ = false;  // use_panels(false): the pass by columns, whatever the precision
   Index size_ = 0;
   std::vector<double> diagonal_;  // (m, c, k) of each diagonal entry
   std::vector<int> columns_;      // the columns with a stored entry (held DOFs' are empty: skipped)

@@ -69,8 +69,9 @@ class InteractionProblem final : public dynamics::SecondOrderProblem {
   bool factorize(double t, const VectorX& q, double c_K, double c_C, double c_M) override;
   void solve(const VectorX& r, VectorX& dx) const override;
   void constrain(VectorX& x) const override;
-  /// True: the catenary solve gathers the moving DOFs only and scatters into a zeroed dx, the
-  /// pantograph blocks and the Woodbury columns have no held entries (interaction_solve.cpp).
+  /// True: the catenary solve reads the moving rows of r only and leaves zero in the held rows of dx
+  /// (all of them zeroed, or the held tail under a moving-first numbering); the pantograph blocks and
+  /// the Woodbury columns have no held entries (interaction_solve.cpp).
   bool solve_keeps_constraints() const override { return true; }
   /// The held catenary DOFs that end the catenary's unknowns (all of the held ones under a
   /// moving-first numbering, dynamic_numbering.hpp).
