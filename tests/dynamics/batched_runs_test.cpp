@@ -128,6 +128,15 @@ TEST(BatchedRuns, OnlyRunsWithTheSameIterationMatrixShare) {
   b = a;
   b.formulation = simulation::Formulation::nonlinear;
   EXPECT_FALSE(simulation::share_iteration_matrix(a, b));
+  b = a;
+  b.planar = !a.planar;
+  EXPECT_FALSE(simulation::share_iteration_matrix(a, b));
+  b = a;
+  b.precision = simulation::Precision::mixed;
+  EXPECT_FALSE(simulation::share_iteration_matrix(a, b));
+  b = a;
+  b.fixed_messenger_end = !a.fixed_messenger_end;  // holds the device's DOFs: another matrix
+  EXPECT_FALSE(simulation::share_iteration_matrix(a, b));
 }
 
 }  // namespace

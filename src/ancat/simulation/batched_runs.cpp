@@ -13,7 +13,7 @@ bool share_iteration_matrix(const RunSpec& a, const RunSpec& b) {
   const dynamics::AlphaParameters &x = a.integrator, &y = b.integrator;
   return a.formulation == Formulation::linearised && b.formulation == Formulation::linearised &&
          a.damping == b.damping && a.time_step_s == b.time_step_s && a.planar == b.planar &&
-         a.precision == b.precision &&
+         a.fixed_messenger_end == b.fixed_messenger_end && a.precision == b.precision &&
          x.alpha_m == y.alpha_m && x.alpha_f == y.alpha_f && x.beta == y.beta && x.gamma == y.gamma;
 }
 

@@ -17,7 +17,8 @@
 namespace ancat::simulation {
 
 /// True when runs a and b have the same catenary iteration matrix (on the same catenary) and may
-/// share it: both linearised, the same damping model object, time step, scheme and reduction.
+/// share it: both linearised, the same damping model object, time step, scheme, reduction, precision
+/// and tensioning-device termination (a fixed device end holds DOFs the other run moves).
 bool share_iteration_matrix(const RunSpec& a, const RunSpec& b);
 
 /// What the shared factors served (for tests and benchmarks).
