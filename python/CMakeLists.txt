@@ -21,4 +21,4 @@ add_test(NAME python.pytest
          COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python ANCAT=$<TARGET_FILE:ancat>
                  ANCAT_SOURCE_DIR=${PROJECT_SOURCE_DIR} MPLBACKEND=Agg
                  /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-set_tests_properties(python.pytest PROPERTIES LABELS integration TIMEOUT 900)
+set_tests_properties(python.pytest PROPERTIES LABELS integration TIMEOUT 900 COST 40)

@@ -14,6 +14,9 @@ using Vec3 = Eigen::Vector3d;
 /// Dynamically sized vector (global DOF vectors).
 using VectorX = Eigen::VectorXd;
 
+/// Largest absolute entry of v (the ∞-norm); 0 for an empty vector (units of v).
+inline double infinity_norm(const VectorX& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+
 /// Standard gravity (m/s²), ISO 80000-3.
 inline constexpr double standard_gravity = 9.80665;
 

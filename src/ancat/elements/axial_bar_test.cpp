@@ -10,7 +10,7 @@ namespace {
 using testing::central_jacobian;
 using testing::relative_error;
 
-constexpr double kLength = 1.3;          // m
+constexpr double kBarLength = 1.3;          // m
 const BarSection kDropper{1.3e5, 0.11};  // EA (N), ρA (kg/m): 10 mm² bronze-like dropper
 
 /// Bar state along a skew axis with strain `strain` and a small lateral offset.
@@ -18,12 +18,12 @@ AxialBar::Vector state_with_strain(double strain) {
   const Vec3 a(0.3, -0.1, 5.0);
   const Vec3 axis = Vec3(0.05, 0.02, -1.0).normalized();
   AxialBar::Vector e;
-  e << a, a + (1.0 + strain) * kLength * axis;
+  e << a, a + (1.0 + strain) * kBarLength * axis;
   return e;
 }
 
 TEST(Truss, TangentMatchesCentralDifferencesInTensionAndCompression) {
-  const Truss truss(kDropper, kLength);
+  const Truss truss(kDropper, kBarLength);
   for (double strain : {2e-3, -1.5e-3}) {
     const AxialBar::Vector e = state_with_strain(strain);
     const auto fd =
@@ -37,25 +37,25 @@ TEST(Truss, LengthDerivativeMatchesCentralDifferences) {
   const AxialBar::Vector e = state_with_strain(1e-3);
   const double h = 1e-7;
   const AxialBar::Vector fd =
-      (Truss(kDropper, kLength + h).internal_force(e) - Truss(kDropper, kLength - h).internal_force(e)) /
+      (Truss(kDropper, kBarLength + h).internal_force(e) - Truss(kDropper, kBarLength - h).internal_force(e)) /
       (2 * h);
-  EXPECT_LT(relative_error(Truss(kDropper, kLength).internal_force_length_derivative(e), fd), 1e-6);
+  EXPECT_LT(relative_error(Truss(kDropper, kBarLength).internal_force_length_derivative(e), fd), 1e-6);
 }
 
 TEST(TensionOnlyCable, TautCableTangentAndLengthDerivativeMatchCentralDifferences) {
-  const TensionOnlyCable cable(kDropper, kLength);
+  const TensionOnlyCable cable(kDropper, kBarLength);
   const AxialBar::Vector e = state_with_strain(1e-3);
   const auto fd = central_jacobian<6>([&](const AxialBar::Vector& x) { return cable.internal_force(x); }, e);
   EXPECT_LT(relative_error(cable.tangent(e), fd), 1e-6);
   const double h = 1e-7;
-  const AxialBar::Vector fd_length = (TensionOnlyCable(kDropper, kLength + h).internal_force(e) -
-                                      TensionOnlyCable(kDropper, kLength - h).internal_force(e)) /
+  const AxialBar::Vector fd_length = (TensionOnlyCable(kDropper, kBarLength + h).internal_force(e) -
+                                      TensionOnlyCable(kDropper, kBarLength - h).internal_force(e)) /
                                      (2 * h);
   EXPECT_LT(relative_error(cable.internal_force_length_derivative(e), fd_length), 1e-6);
 }
 
 TEST(TensionOnlyCable, SlackCableCarriesNoCompression) {
-  const TensionOnlyCable cable(kDropper, kLength);
+  const TensionOnlyCable cable(kDropper, kBarLength);
   for (double strain : {-1e-6, -1e-3, -0.2}) {
     const AxialBar::Vector e = state_with_strain(strain);
     EXPECT_TRUE(cable.is_slack(e));
@@ -68,7 +68,7 @@ TEST(TensionOnlyCable, SlackCableCarriesNoCompression) {
 
 TEST(TensionOnlyCable, TangentIsContinuousAwayFromZeroStrain) {
   for (double ratio : {0.0, 1e-3}) {
-    const TensionOnlyCable cable(kDropper, kLength, ratio);
+    const TensionOnlyCable cable(kDropper, kBarLength, ratio);
     for (double strain : {1e-4, -1e-4, 5e-3, -5e-3}) {
       const AxialBar::Vector e = state_with_strain(strain);
       // The analytic tangent equals the difference quotient of the force on either side, ...
@@ -90,19 +90,19 @@ TEST(TensionOnlyCable, TangentIsContinuousAwayFromZeroStrain) {
 }
 
 TEST(TensionOnlyCable, SlackStiffnessRatioGivesReducedCompressiveStiffness) {
-  const TensionOnlyCable cable(kDropper, kLength, 1e-3);
+  const TensionOnlyCable cable(kDropper, kBarLength, 1e-3);
   EXPECT_NEAR(cable.axial_force(state_with_strain(-1e-2)), -1e-3 * kDropper.axial_stiffness * 1e-2, 1e-12);
 }
 
 TEST(AxialBar, LumpedMassAndGravity) {
-  const Truss truss(kDropper, kLength);
-  const double total = kDropper.mass_per_length * kLength;
+  const Truss truss(kDropper, kBarLength);
+  const double total = kDropper.mass_per_length * kBarLength;
   EXPECT_NEAR(truss.mass().trace(), 3.0 * total, 1e-14);
   const AxialBar::Vector g = truss.gravity_force(Vec3(0, 0, -9.81));
   EXPECT_NEAR(g(2) + g(5), -9.81 * total, 1e-14);
   const double h = 1e-6;
-  const AxialBar::Vector fd = (Truss(kDropper, kLength + h).gravity_force(Vec3(0, 0, -9.81)) -
-                               Truss(kDropper, kLength - h).gravity_force(Vec3(0, 0, -9.81))) /
+  const AxialBar::Vector fd = (Truss(kDropper, kBarLength + h).gravity_force(Vec3(0, 0, -9.81)) -
+                               Truss(kDropper, kBarLength - h).gravity_force(Vec3(0, 0, -9.81))) /
                               (2 * h);
   EXPECT_LT(relative_error(truss.gravity_force_length_derivative(Vec3(0, 0, -9.81)), fd), 1e-8);
 }

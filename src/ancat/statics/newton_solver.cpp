@@ -9,10 +9,6 @@ namespace ancat::statics {
 
 namespace {
 
-double infinity_norm(const VectorX& v) {
-  return v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
-}
-
 /// Factorises the tangent; a symmetric solver that meets an indefinite tangent (e.g. a slack,
 /// buckling state) is replaced by the general LU of the same family.
 class TangentSolver {

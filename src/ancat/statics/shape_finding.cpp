@@ -11,10 +11,6 @@ namespace {
 using linalg::SparseMatrix;
 using Triplet = Eigen::Triplet<double, int>;
 
-double infinity_norm(const VectorX& v) {
-  return v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
-}
-
 double parameter_value(const assembly::System& system, const DesignUnknown& u) {
   const auto k = static_cast<std::size_t>(u.element);
   switch (u.kind) {
