@@ -37,5 +37,8 @@ grep -q "| trailing | 200Hz | spatial |" "$work/s4/section4.md" ||
   { echo "FAIL paper-section4: table incomplete"; cat "$work/s4/section4.md"; failures=$((failures + 1)); }
 check paper-section5 env ANCAT_EXAMPLE_SET="$short" bash examples/paper/section5.sh "$work/s5" 1 220 2
 expect_file paper-section5 "$work/s5/campaign.json"
+check paper-section5-table /usr/bin/python3 examples/paper/section5_table.py "$work/s5/campaign.json"
+check paper-section5-publish /usr/bin/python3 examples/paper/section5_publish.py "$work/s5/campaign.json" "$work/s5-docs"
+expect_file paper-section5-publish "$work/s5-docs/campaign-220kmh.json"
 [ "$failures" -eq 0 ] && echo "all examples ran" || echo "$failures example(s) failed"
 exit $((failures > 0))
