@@ -17,6 +17,7 @@
 #include "ancat/io/catenary_config.hpp"
 #include "ancat/simulation/memory_estimate.hpp"
 #include "command.hpp"
+#include "progress.hpp"
 
 namespace ancat::app {
 
@@ -43,9 +44,9 @@ void print_progress(const campaign::CampaignStarted& s, const std::string& name,
 }
 
 void print_run(const campaign::RunFinished& r) {
-  fmt::print("{}[{}/{}] {:g} km/h {} #{}: {} ({:.1f} s), about {:.0f} s left\n",
+  fmt::print("{}[{}/{}] {:g} km/h {} #{}: {} ({:.1f} s), about {} left\n",
              r.ranks > 1 ? fmt::format("rank {} ", r.rank) : "", r.finished, r.mine, r.speed_kmh, r.kind, r.index,
-             r.status, r.wall_time_s, r.seconds_left);
+             r.status, r.wall_time_s, clock_text(r.seconds_left));
   std::fflush(stdout);
 }
 

@@ -9,13 +9,11 @@
 
 namespace ancat::app {
 
-namespace {
 std::string clock_text(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
   return s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60)
                    : fmt::format("{}:{:02d}", s / 60, s % 60);
 }
-}  // namespace
 
 Progress::Progress(std::string what)
     : what_(std::move(what)),

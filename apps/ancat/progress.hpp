@@ -27,6 +27,9 @@ class Progress {
   int last_percent_ = -1;
 };
 
+/// A duration as a clock reads it: "m:ss", or "h:mm:ss" from an hour on (a campaign's days as hours).
+std::string clock_text(double seconds);
+
 /// Flushes stdout (a header printed before long work must reach a log file at once).
 void flush_output();
 
