@@ -12,8 +12,8 @@ import json
 import os
 import sys
 
-# The seed's Figure 16 (variance of the maximum, N²), read off the figure: leading 200 Hz and
-# trailing 200 Hz at 250 and 280 km/h (docs/damping-study.md's 12-sample table).
+# The seed's Figure 16 (variance of the maximum, N²), read off the figure, by (pantograph, band,
+# speed in km/h): the values docs/damping-study.md's 12-sample table compares with.
 SEED_MAX_VARIANCE = {("1", "200Hz", 250): 19.46, ("1", "200Hz", 280): 26.57, ("0", "200Hz", 280): 4.44,
                      ("0", "20Hz", 280): 1.08}
 
@@ -44,26 +44,38 @@ def main():
         path = os.path.join(sys.argv[2], f"campaign-{speed:g}kmh.json")
         write_atomically(path, per_speed(campaign, speed))
         print(f"wrote {path}", file=sys.stderr)
-    print("| speed (km/h) | samples | leading 20 Hz | leading 200 Hz | trailing 20 Hz | trailing 200 Hz | seed (leading 200 Hz / trailing 200 Hz) |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
-    for speed in campaign["speeds_kmh"]:
+    speeds = campaign["speeds_kmh"]
+    columns = [(p, band) for p in ("0", "1") for band in ("20Hz", "200Hz")]
+    print("| speed (km/h) | samples | leading 20 Hz | leading 200 Hz | trailing 20 Hz | trailing 200 Hz |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    for speed in speeds:
         entry = campaign["speeds"][f"{speed:g}"]["stochastic"]
         cells = []
-        for p in ("0", "1"):
-            for band in ("20Hz", "200Hz"):
-                s = entry["pantographs"][p][band]["max_N"]
+        for p, band in columns:
+            s = entry["pantographs"].get(p, {}).get(band, {}).get("max_N")
+            if not s or not s.get("count"):
+                cells.append("–")
+            elif s.get("count", 0) < 4:  # n < 4: the variance's error is not given (sample_statistics)
+                cells.append(f"{s['variance']:.2f}")
+            else:
                 cells.append(f"{s['variance']:.2f} ± {s['variance_standard_error']:.2f}")
-        seed = [SEED_MAX_VARIANCE.get((p, "200Hz", int(speed))) for p in ("0", "1")]
-        seed_text = " / ".join("–" if v is None else f"{v:g}" for v in seed)
-        print(f"| {speed:g} | {entry['samples_ok']} | " + " | ".join(cells) + f" | {seed_text} |")
+        print(f"| {speed:g} | {entry['samples_ok']} | " + " | ".join(cells) + " |")
+    seed = [" / ".join(f"{SEED_MAX_VARIANCE[(p, band, round(s))]:g}" if (p, band, round(s)) in SEED_MAX_VARIANCE
+                       else "–" for s in speeds) for p, band in columns]
+    print(f"| seed, {' / '.join(f'{s:g}' for s in speeds)} | | " + " | ".join(seed) + " |")
     print()
-    for speed in campaign["speeds_kmh"]:
+    for speed in speeds:
         entry = campaign["speeds"][f"{speed:g}"]
-        s = entry["stochastic"]["pantographs"]["1"]["200Hz"]["contact_loss_percent"]
-        refs = [entry[k]["pantographs"][1]["stats"]["200Hz"]["contact_loss_percent"] if entry.get(k, {}).get("status") == "ok"
-                else float("nan") for k in ("constant", "mean_spatial")]
-        print(f"- {speed:g} km/h, trailing pantograph, contact loss: constant damping {refs[0]:.3f} %, mean-spatial "
-              f"{refs[1]:.3f} %, the {s['count']} stochastic samples {s['min']:.3f}–{s['max']:.3f} % (mean "
+        s = entry["stochastic"]["pantographs"].get("1", {}).get("200Hz", {}).get("contact_loss_percent")
+        if not s or not s.get("count"):
+            continue
+        refs = []
+        for kind in ("constant", "mean_spatial"):
+            run = entry.get(kind) or {}  # null where the reference was not run
+            refs.append(f"{run['pantographs'][1]['stats']['200Hz']['contact_loss_percent']:.3f} %"
+                        if run.get("status") == "ok" else "–")
+        print(f"- {speed:g} km/h, trailing pantograph, contact loss: constant damping {refs[0]}, mean-spatial "
+              f"{refs[1]}, the {s['count']} stochastic samples {s['min']:.3f}–{s['max']:.3f} % (mean "
               f"{s['mean']:.3f} ± {s['standard_error']:.3f} %)")
 
 

@@ -28,7 +28,7 @@ def main():
                                       else "")
                     refs = []
                     for kind in ("constant", "mean_spatial"):
-                        run = entry.get(kind, {})
+                        run = entry.get(kind) or {}  # null where the reference was not run
                         refs.append(f"{run['pantographs'][int(p)]['stats'][band][stat]:.3f}"
                                     if run.get("status") == "ok" else "")
                     print(f"| {speed:g} | {NAMES.get(p, p)} | {band} | {label} | {refs[0]} | {refs[1]} | {s['count']} | "

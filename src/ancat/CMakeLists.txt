@@ -14,12 +14,12 @@ ancat_module(linalg
 # the pantographs' in interaction_problem.cpp: all four round alike, on builds with FMA too.
 set_source_files_properties(linalg/skyline_cholesky.cpp linalg/skyline_lu.cpp linalg/envelope_block_baseline.cpp
   simulation/fused_matrices.cpp simulation/catenary_formulation.cpp simulation/interaction_problem.cpp
-  dynamics/generalized_alpha.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  dynamics/generalized_alpha.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off" SKIP_UNITY_BUILD_INCLUSION ON)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx2 -mno-fma" ANCAT_COMPILER_HAS_AVX2)
 if(ANCAT_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(linalg/envelope_block_avx2.cpp
-    PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+    PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off" SKIP_UNITY_BUILD_INCLUSION ON)
   target_compile_definitions(ancat_linalg PRIVATE ANCAT_HAVE_AVX2_KERNELS=1)
 else()
   target_compile_definitions(ancat_linalg PRIVATE ANCAT_HAVE_AVX2_KERNELS=0)

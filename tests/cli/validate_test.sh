@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ancat validate from the command line: the EN 50318:2002 case at full settings (part "en50318", about
-# 2.5 min) or the start-point spread at coarse settings (part "spread", about 1.5 min) — two parts so
+# 2.5 min) or the start-point spread at coarse settings (part "spread", about 2 min) — two parts so
 # that ctest runs them beside each other and beside cli_test.sh.
 # Usage: ANCAT=path/to/ancat validate_test.sh SOURCE_DIR en50318|spread
 set -u
@@ -9,7 +9,7 @@ part=$2
 source "$(dirname "$0")/checks.sh"
 case "$part" in
 en50318)
-# EN 50318:2002 validation at full settings (about 2 min). Every quantity must pass except the two
+# EN 50318:2002 validation at full settings (about 2.5 min). Every quantity must pass except the two
 # known deviations at 250 km/h (σ and Fm − 3σ; docs/validation.md, issue #5): the check fails if
 # another quantity leaves its range or if these come back into range (then update this list).
 check validate-en50318 1 "$ANCAT" validate --out "$work/val-full"
