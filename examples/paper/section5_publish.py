@@ -12,6 +12,9 @@ import json
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from section5_table import reference_texts  # noqa: E402  (the sibling script)
+
 # The seed's Figure 16 (variance of the maximum, N²), read off the figure, by (pantograph, band,
 # speed in km/h): the values docs/damping-study.md's 12-sample table compares with.
 SEED_MAX_VARIANCE = {("1", "200Hz", 250): 19.46, ("1", "200Hz", 280): 26.57, ("0", "200Hz", 280): 4.44,
@@ -69,11 +72,7 @@ def main():
         s = entry["stochastic"]["pantographs"].get("1", {}).get("200Hz", {}).get("contact_loss_percent")
         if not s or not s.get("count"):
             continue
-        refs = []
-        for kind in ("constant", "mean_spatial"):
-            run = entry.get(kind) or {}  # null where the reference was not run
-            refs.append(f"{run['pantographs'][1]['stats']['200Hz']['contact_loss_percent']:.3f} %"
-                        if run.get("status") == "ok" else "–")
+        refs = reference_texts(entry, "1", "200Hz", "contact_loss_percent", missing="–", unit=" %")
         print(f"- {speed:g} km/h, trailing pantograph, contact loss: constant damping {refs[0]}, mean-spatial "
               f"{refs[1]}, the {s['count']} stochastic samples {s['min']:.3f}–{s['max']:.3f} % (mean "
               f"{s['mean']:.3f} ± {s['standard_error']:.3f} %)")

@@ -11,6 +11,19 @@ import sys
 NAMES = {"0": "leading", "1": "trailing"}
 
 
+def reference_value(entry, kind, pantograph, band, stat):
+    """A reference run's statistic (kind "constant" or "mean_spatial"), None where it was not run
+    (null in campaign.json) or failed."""
+    run = entry.get(kind) or {}
+    return run["pantographs"][int(pantograph)]["stats"][band][stat] if run.get("status") == "ok" else None
+
+
+def reference_texts(entry, pantograph, band, stat, missing="", unit=""):
+    """The constant and mean-spatial references' statistic as text, `missing` where there is none."""
+    values = (reference_value(entry, kind, pantograph, band, stat) for kind in ("constant", "mean_spatial"))
+    return [missing if v is None else f"{v:.3f}{unit}" for v in values]
+
+
 def main():
     campaign = json.load(open(sys.argv[1]))
     print("| speed | pantograph | band | statistic | constant | mean spatial | samples | mean | std | variance "
@@ -26,11 +39,7 @@ def main():
                     # campaign.json from before the variance's error was recorded: not given
                     variance_error = (f"{s['variance_standard_error']:.4f}" if "variance_standard_error" in s
                                       else "")
-                    refs = []
-                    for kind in ("constant", "mean_spatial"):
-                        run = entry.get(kind) or {}  # null where the reference was not run
-                        refs.append(f"{run['pantographs'][int(p)]['stats'][band][stat]:.3f}"
-                                    if run.get("status") == "ok" else "")
+                    refs = reference_texts(entry, p, band, stat)
                     print(f"| {speed:g} | {NAMES.get(p, p)} | {band} | {label} | {refs[0]} | {refs[1]} | {s['count']} | "
                           f"{s['mean']:.3f} | {s['std']:.3f} | {s['variance']:.4f} | {variance_error} | {s['min']:.3f} | "
                           f"{s['median']:.3f} | {s['max']:.3f} | {s['standard_error']:.3f} |")
