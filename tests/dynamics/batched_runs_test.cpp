@@ -12,6 +12,7 @@
 #include "support/short_line.hpp"
 #include "ancat/simulation/batched_runs.hpp"
 #include "ancat/simulation/memory_estimate.hpp"
+#include "ancat/simulation/shared_iteration_matrix.hpp"
 
 namespace ancat {
 namespace {
@@ -137,6 +138,48 @@ TEST(BatchedRuns, OnlyRunsWithTheSameIterationMatrixShare) {
   b = a;
   b.fixed_messenger_end = !a.fixed_messenger_end;  // holds the device's DOFs: another matrix
   EXPECT_FALSE(simulation::share_iteration_matrix(a, b));
+}
+
+// The shared factor's safety net behind share_iteration_matrix: a later member whose iteration
+// matrix is built on another pattern, holds other DOFs, asks for the other factor kind or brings
+// other values is refused loudly instead of solving with a factor that is not its own.
+TEST(BatchedRuns, SharedFactorRefusesAMemberWithAnotherMatrix) {
+  auto tridiagonal = [](Index n, bool skip_last_coupling) {
+    std::vector<Eigen::Triplet<double>> entries;
+    for (Index i = 0; i < n; ++i) {
+      entries.emplace_back(i, i, 4.0);
+      if (i + 1 < n && !(skip_last_coupling && i + 2 == n)) {
+        entries.emplace_back(i, i + 1, -1.0);
+        entries.emplace_back(i + 1, i, -1.0);
+      }
+    }
+    if (skip_last_coupling) {  // as many entries, elsewhere
+      entries.emplace_back(0, n - 1, -1.0);
+      entries.emplace_back(n - 1, 0, -1.0);
+    }
+    linalg::SparseMatrix m(n, n);
+    m.setFromTriplets(entries.begin(), entries.end());
+    return m;
+  };
+  const linalg::SparseMatrix pattern = tridiagonal(4, false), other_pattern = tridiagonal(4, true);
+  ASSERT_EQ(pattern.nonZeros(), other_pattern.nonZeros());
+  const std::vector<double> values(pattern.valuePtr(), pattern.valuePtr() + pattern.nonZeros());
+  const linalg::SparseMatrix damping = 0.01 * pattern;
+  const std::vector<char> held(4, 0);
+  simulation::SharedIterationMatrix shared(2);
+  ASSERT_TRUE(shared.adopt(pattern, held, true, values, damping, 1.0, 2.0, 3.0));
+  EXPECT_TRUE(shared.adopt(pattern, held, true, values, damping, 1.0, 2.0, 3.0));   // the same: accepted
+  EXPECT_FALSE(shared.adopt(pattern, held, true, values, damping, 1.0, 2.0, 6.0));  // another step: own factor
+  std::vector<char> other_held = held;
+  other_held[3] = 1;
+  EXPECT_THROW(shared.adopt(pattern, other_held, true, values, damping, 1.0, 2.0, 3.0), std::logic_error);
+  EXPECT_THROW(shared.adopt(pattern, held, false, values, damping, 1.0, 2.0, 3.0), std::logic_error);
+  EXPECT_THROW(shared.adopt(other_pattern, held, true, values, damping, 1.0, 2.0, 3.0), std::logic_error);
+  std::vector<double> other_values = values;
+  other_values[0] = 5.0;
+  EXPECT_THROW(shared.adopt(pattern, held, true, other_values, damping, 1.0, 2.0, 3.0), std::logic_error);
+  EXPECT_THROW(shared.adopt(pattern, held, true, values, damping, 1.0, 2.0, 3.0, linalg::FactorPrecision::single_precision),
+               std::logic_error);
 }
 
 }  // namespace

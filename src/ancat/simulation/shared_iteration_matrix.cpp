@@ -12,9 +12,15 @@ bool SharedIterationMatrix::adopt(const linalg::SparseMatrix& pattern, const std
                                   double c_K, double c_C, double c_M, linalg::FactorPrecision precision) {
   const std::lock_guard<std::mutex> guard(mutex_);
   const double* c = damping.valuePtr();
+  const int* outer = pattern.outerIndexPtr();
+  const int* inner = pattern.innerIndexPtr();
   if (!matrix_) {
     matrix_ = std::make_unique<CatenaryIterationMatrix>(pattern, held, symmetric, precision);
     precision_ = precision;
+    outer_.assign(outer, outer + pattern.outerSize() + 1);
+    inner_.assign(inner, inner + pattern.nonZeros());
+    held_ = held;
+    symmetric_ = symmetric;
     factorized_ = matrix_->factorize(stiffness_and_mass, damping, c_C);
     c_K_ = c_K;
     c_C_ = c_C;
@@ -23,7 +29,10 @@ bool SharedIterationMatrix::adopt(const linalg::SparseMatrix& pattern, const std
     damping_.assign(c, c + damping.nonZeros());
   } else if (c_K != c_K_ || c_C != c_C_ || c_M != c_M_) {
     return false;
-  } else if (precision != precision_ || stiffness_and_mass != stiffness_and_mass_ ||
+  } else if (precision != precision_ || symmetric != symmetric_ || held != held_ ||
+             !std::equal(outer_.begin(), outer_.end(), outer, outer + pattern.outerSize() + 1) ||
+             !std::equal(inner_.begin(), inner_.end(), inner, inner + pattern.nonZeros()) ||
+             stiffness_and_mass != stiffness_and_mass_ ||
              !std::equal(damping_.begin(), damping_.end(), c, c + damping.nonZeros())) {
     throw std::logic_error("SharedIterationMatrix: a member's iteration matrix differs from the shared one");
   }

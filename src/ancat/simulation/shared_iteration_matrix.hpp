@@ -34,7 +34,8 @@ class SharedIterationMatrix {
   /// Offers a member's iteration matrix (c_K·K + c_M·M values and C on the system's pattern, the
   /// moving DOFs of `held`, the coefficients c_K, c_C, c_M). The first offer is factorised and
   /// becomes the shared A₀; a later offer with the same coefficients is accepted without work
-  /// (its values must be the same: std::logic_error otherwise). Returns false for other
+  /// (its pattern, held DOFs, symmetry, precision and values must be the same: std::logic_error
+  /// otherwise). Returns false for other
   /// coefficients or a singular A₀: the member then factorises its own and stands aside.
   bool adopt(const linalg::SparseMatrix& pattern, const std::vector<char>& held, bool symmetric,
              const std::vector<double>& stiffness_and_mass, const linalg::SparseMatrix& damping, double c_K,
@@ -112,6 +113,9 @@ class SharedIterationMatrix {
   bool factorized_ = false;
   double c_K_ = 0.0, c_C_ = 0.0, c_M_ = 0.0;
   std::vector<double> stiffness_and_mass_, damping_;  // the adopted values (offers are checked)
+  std::vector<int> outer_, inner_;                    // the adopted pattern (CSC indices)
+  std::vector<char> held_;                            // the adopted held DOFs
+  bool symmetric_ = false;                            // the adopted factor's kind (Cholesky / LU)
   linalg::FactorPrecision precision_ = linalg::FactorPrecision::double_precision;  // the adopted factor's
   std::vector<double> block_;                         // the pending right-hand sides, interleaved
   long solves_ = 0, passes_ = 0;
