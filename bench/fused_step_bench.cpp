@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -176,7 +177,6 @@ Line& fused_line() {
   return l;
 }
 
-/// The state of a run and the coefficients of the step.
 /// A vector in the run's pool.
 struct Array {
   double* p = nullptr;
@@ -275,8 +275,8 @@ inline void backward_lower(const EnvelopeFactor& f, double* y, Index i) {
   y[i] = x;
   axpy(y + fi, f.row(i) + fi, x, i - fi);
 }
-// U(i, j) = R(n−1−i, n−1−j): row i of U is row n−1−i of R read backwards. Stored reversed on
-// construction would be faster; here the reversed matrix's rows are read through a reversed copy.
+/// U with U(i, j) = R(n−1−i, n−1−j), R the envelope factor of the reversed matrix: row i of U is
+/// row n−1−i of R, stored reversed (U(i, i), U(i, i+1), ...) so that both substitutions read it forward.
 struct UpperFactor {
   std::vector<Index> last, start;  // row i holds U(i, i..last[i]); start[i]: storage of U(i, i)
   std::vector<double> values, inverse_diagonal;
@@ -354,11 +354,12 @@ void two_sweep_steps(const Line& l, Run& run, int steps) {
   double* y2 = run.y2.data();
   descending_pass(l, run, y);
   for (int step = 0; step < steps; ++step) {
+    const bool last = step + 1 == steps;  // no next step: its pass is not made
     for (Index i = 0; i < n; ++i) forward_lower(l.lower, y, i);
     for (Index i = n - 1; i >= 0; --i) {
       backward_lower(l.lower, y, i);
       run.advance(i, y[i]);
-      pass_column(l, run, i, y2);
+      if (!last) pass_column(l, run, i, y2);
     }
     run.swap();
     std::swap(y, y2);
@@ -481,6 +482,8 @@ void ascending_sweep(const Line& l, const UpperFactor& u, Run& run, double* y, d
 /// own, then alternating descending (backward Lᵀ; pass; forward U) and ascending (backward Uᵀ; pass;
 /// forward L) sweeps; the last step's backward substitution and update in a sweep of their own.
 void fused_steps(const Line& l, const UpperFactor& u, Run& run, int steps, Index block, bool prefetching) {
+  if (steps % 2 != 0) throw std::invalid_argument("fused_step_bench: the fused steps come in pairs (L, U)");
+  if (block + l.reach + 1 > kRing) throw std::invalid_argument("fused_step_bench: block too long for the ring");
   double* y = run.y.data();
   double* y2 = run.y2.data();
   first_right_hand_side(l, run, y);
@@ -528,20 +531,31 @@ std::string label(Way way, Index block) {
   return "";
 }
 
-/// Largest difference of the positions after kSteps steps between `way` and the sequential way,
-/// relative to the largest position (round-off: the ways sum in other orders, some with U).
+/// Largest difference of the state (positions, velocities, accelerations) after kSteps steps between
+/// `way` and the sequential way, each relative to its largest entry on the coupled rows (the
+/// supports' fixed DOFs are uncoupled rows, computed alike by every way, whose displacement under the
+/// load is far larger than the line's in 2 ms).
 double largest_difference(Way way, Index block) {
   const Line& l = fused_line();
   Run reference(l.n), run(l.n);
   work(Way::sequential, l, upper(), reference, 0);
   work(way, l, upper(), run, block);
-  double diff = 0.0, scale = 0.0;
-  for (Index i = 0; i < l.n; ++i) {
-    const auto s = static_cast<std::size_t>(i);
-    diff = std::max(diff, std::abs(reference.d[s] - run.d[s]));
-    scale = std::max(scale, std::abs(reference.d[s]));
+  std::vector<char> coupled(static_cast<std::size_t>(l.n), 0);
+  for (Index col = 0; col < l.n; ++col)
+    for (Index k = l.col_start[static_cast<std::size_t>(col)] + 1; k < l.col_start[static_cast<std::size_t>(col) + 1]; ++k)
+      coupled[static_cast<std::size_t>(col)] = coupled[static_cast<std::size_t>(l.col_row[static_cast<std::size_t>(k)])] = 1;
+  double worst = 0.0;
+  for (auto member : {&Run::d, &Run::v, &Run::a}) {
+    double diff = 0.0, scale = 0.0;
+    for (Index i = 0; i < l.n; ++i) {
+      const auto s = static_cast<std::size_t>(i);
+      diff = std::max(diff, std::abs((reference.*member)[s] - (run.*member)[s]));
+      if (coupled[s]) scale = std::max(scale, std::abs((reference.*member)[s]));
+    }
+    if (!(scale > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    worst = std::max(worst, diff / scale);
   }
-  return scale > 0.0 ? diff / scale : diff;
+  return worst;
 }
 
 void BM_LineStepSequentialOrFused(benchmark::State& state) {
@@ -550,7 +564,7 @@ void BM_LineStepSequentialOrFused(benchmark::State& state) {
   const auto way = static_cast<Way>(state.range(0));
   const Index block = state.range(1);
   const double difference = largest_difference(way, block);
-  if (!(difference < 1e-9)) {
+  if (!(difference < 1e-11)) {
     state.SkipWithError("the steps do not match the sequential ones");
     return;
   }
