@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include "ancat/campaign/campaign_summary.hpp"
 #include "ancat/core/sha256.hpp"
 #include "ancat/io/catenary_config.hpp"
 
@@ -87,6 +90,34 @@ TEST_F(CampaignIdentityTest, EveryDifferenceIsNamed) {
   nlohmann::json other_format = a;
   other_format["format"] = 99;
   EXPECT_TRUE(campaign_difference(other_format, a).has_value());
+}
+
+// mesh.contact_fine_range_m belongs to the campaign (a resume with another range is refused), and
+// campaign.json's band_adequacy judges it against the analysis section as summary.json's does.
+TEST_F(CampaignIdentityTest, AContactFineRangeIsPartOfTheCampaignAndOfItsAdequacy) {
+  const std::vector<std::string> fine{"layout.span_count=3", "run.distance_m=4", "mesh.contact_element_length_m=0.1",
+                                      "mesh.element_length_m=0.25", "run.time_step_s=1e-4", "analysis.spans=[2, 2]"};
+  const nlohmann::json whole = identity_of(line_, fine);
+  EXPECT_FALSE(whole["settings"].contains("contact_fine_range_m"));
+  const double length = identity_of(line_, short_and("mesh.contact_fine_range_m=[0.0, 10.0]"))["settings"]["line_length_m"];
+  const auto ranged = [&](double x1) {
+    std::vector<std::string> overrides = fine;
+    overrides.push_back(fmt::format("mesh.contact_fine_range_m=[0.0, {}]", x1));
+    return identity_of(line_, overrides);
+  };
+  const nlohmann::json covering = ranged(length), short_of_the_end = ranged(length - 5.0);
+  EXPECT_EQ(covering["settings"]["contact_fine_range_m"], nlohmann::json::array({0.0, length}));
+  EXPECT_TRUE(campaign_difference(covering, short_of_the_end).has_value());
+  EXPECT_TRUE(campaign_difference(whole, covering).has_value());
+  const auto adequacy = [](const nlohmann::json& identity) {
+    return summarise_campaign({}, SummaryHeader{"line", 0, 1, {}}, damping::DampingSpec{}, identity)["band_adequacy"];
+  };
+  EXPECT_EQ(adequacy(whole)["200Hz"]["adequate"], true);
+  EXPECT_EQ(adequacy(covering)["200Hz"]["adequate"], true);
+  const nlohmann::json short_one = adequacy(short_of_the_end)["200Hz"];
+  EXPECT_EQ(short_one["adequate"], false);
+  EXPECT_NE(short_one["reason"].get<std::string>().find("does not reach"), std::string::npos) << short_one;
+  EXPECT_EQ(adequacy(short_of_the_end)["20Hz"]["adequate"], true);  // 0.25 m is enough at 20 Hz
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 #include "ancat/campaign/campaign_summary.hpp"
 
+#include <array>
 #include <map>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -66,10 +68,18 @@ nlohmann::json speed_entry(const std::vector<nlohmann::json>& runs, double speed
 nlohmann::json band_adequacy_of(const nlohmann::json& settings) {
   nlohmann::json out = nlohmann::json::object();
   if (!settings.contains("cutoffs_Hz") || !settings.contains("time_step_s")) return out;
+  model::MeshSpec mesh;
+  mesh.element_length_m = settings.value("element_length_m", 0.0);
+  mesh.contact_element_length_m = settings.value("contact_element_length_m", 0.0);
+  std::vector<double> analysis{0.0, 0.0};
+  if (settings.contains("contact_fine_range_m") && settings.contains("analysis_range_m")) {
+    mesh.contact_fine_range_m = settings["contact_fine_range_m"].get<std::array<double, 2>>();
+    analysis = settings["analysis_range_m"].get<std::vector<double>>();
+  }
+  const double line = settings.value("line_length_m", 0.0);
   for (const auto& cutoff : settings["cutoffs_Hz"]) {
-    const io::BandAdequacy a =
-        io::band_adequacy(cutoff.get<double>(), settings.value("element_length_m", 0.0),
-                          settings.value("contact_element_length_m", 0.0), settings["time_step_s"].get<double>());
+    const io::BandAdequacy a = io::band_adequacy(cutoff.get<double>(), mesh, line, analysis.at(0), analysis.at(1),
+                                                 settings["time_step_s"].get<double>());
     out[fmt::format("{:g}Hz", cutoff.get<double>())] =
         a.adequate ? nlohmann::json{{"adequate", true}} : nlohmann::json{{"adequate", false}, {"reason", a.reason}};
   }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ancat/io/toml_config.hpp"
+#include "ancat/model/catenary_spec.hpp"
 
 namespace ancat::io {
 
@@ -30,6 +31,19 @@ struct BandAdequacy {
 /// the "20Hz" preset's settings or finer, up to 200 Hz the "200Hz" preset's; above 200 Hz no study.
 BandAdequacy band_adequacy(double cutoff_hz, double element_length_m, double contact_element_length_m,
                            double time_step_s);
+
+/// Margin (m) on either side of the analysis section that a contact-wire fine range
+/// (model::MeshSpec::contact_fine_range_m) must cover: with 0.1 m on spans 6–8 of the seed case
+/// ± 60 m and 0.25 m elsewhere, every 200 Hz statistic and the contact loss stayed within 0.22 % of
+/// the fine mesh everywhere; ± 10–30 m moved contact loss by 0.8–1.3 % (docs/validation.md §3.1).
+inline constexpr double contact_fine_margin_m = 60.0;
+
+/// Adequacy as above for a mesh whose contact wire may be fine only in `mesh.contact_fine_range_m`:
+/// the contact wire counts at `mesh.contact_element_length_m` when that range covers the analysis
+/// section [analysis_start_m, analysis_end_m] (m) with contact_fine_margin_m on either side (as far as
+/// the line of `line_length_m` reaches), else at the coarser of its two lengths.
+BandAdequacy band_adequacy(double cutoff_hz, const model::MeshSpec& mesh, double line_length_m,
+                           double analysis_start_m, double analysis_end_m, double time_step_s);
 
 /// The preset named by `run.band` of `document`, or none when the key is absent; a ConfigError
 /// (file, line, key) for an unknown band.

@@ -1,5 +1,7 @@
 #include "ancat/io/band_preset.hpp"
 
+#include <array>
+
 #include <gtest/gtest.h>
 
 #include "ancat/core/error.hpp"
@@ -70,6 +72,38 @@ TEST(BandAdequacy, CoarseSettingsAreFlaggedAbove20Hz) {
             "values)");
   EXPECT_FALSE(band_adequacy(20.0, 0.5, 0.25, 5e-4).adequate);
   EXPECT_FALSE(band_adequacy(400.0, 0.05, 0.05, 1e-5).adequate);
+}
+
+// A contact wire fine only in mesh.contact_fine_range_m counts as fine when the range covers the
+// analysis section with 60 m on either side (as far as the line reaches), else as coarse.
+TEST(BandAdequacy, AFineRangeMustCoverTheAnalysisSectionWithItsMargin) {
+  model::MeshSpec mesh;
+  mesh.element_length_m = 0.25;
+  mesh.contact_element_length_m = 0.1;
+  EXPECT_TRUE(band_adequacy(200.0, mesh, 1000.0, 300.0, 700.0, 1e-4).adequate);
+  mesh.contact_fine_range_m = std::array<double, 2>{240.0, 760.0};
+  EXPECT_TRUE(band_adequacy(200.0, mesh, 1000.0, 300.0, 700.0, 1e-4).adequate);
+  EXPECT_TRUE(band_adequacy(20.0, mesh, 1000.0, 0.0, 1000.0, 5e-4).adequate);  // 0.25 m is enough at 20 Hz
+  mesh.contact_fine_range_m = std::array<double, 2>{250.0, 760.0};
+  const BandAdequacy short_margin = band_adequacy(200.0, mesh, 1000.0, 300.0, 700.0, 1e-4);
+  EXPECT_FALSE(short_margin.adequate);
+  EXPECT_EQ(short_margin.reason,
+            "contact-wire elements within 60 m of the analysis section, [240, 760] m, where mesh.contact_fine_range_m "
+            "[250, 760] m does not reach, 0.25 m > 0.1 m (run.band = \"200Hz\" sets adequate values)");
+  // Near the line's ends the margin stops at the line.
+  mesh.contact_fine_range_m = std::array<double, 2>{0.0, 1000.0};
+  EXPECT_TRUE(band_adequacy(200.0, mesh, 1000.0, 20.0, 980.0, 1e-4).adequate);
+  mesh.contact_fine_range_m = std::array<double, 2>{0.0, 990.0};
+  EXPECT_FALSE(band_adequacy(200.0, mesh, 1000.0, 20.0, 980.0, 1e-4).adequate);
+}
+
+TEST(BandAdequacy, TheSettingsRecordAFineRangeOnlyWhenGiven) {
+  const Read plain = read_with({"run.band=\"200Hz\""});
+  EXPECT_FALSE(run_settings(plain.run, plain.catenary.spec).contains("contact_fine_range_m"));
+  const Read ranged = read_with({"run.band=\"200Hz\"", "mesh.contact_fine_range_m=[100.0, 300.0]"});
+  const nlohmann::json settings = run_settings(ranged.run, ranged.catenary.spec);
+  EXPECT_EQ(settings["contact_fine_range_m"], nlohmann::json::array({100.0, 300.0}));
+  EXPECT_EQ(settings["line_length_m"], ranged.catenary.spec.length());
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "ancat/io/run_config.hpp"
 #include "ancat/io/configuration_keys.hpp"
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -230,6 +231,11 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
   spec.mesh.contact_element_length_m = band && !mesh.contains("contact_element_length_m")
                                            ? band->contact_element_length_m
                                            : mesh_parameters().number(mesh, "contact_element_length_m");
+  if (mesh.contains("contact_fine_range_m")) {
+    const std::vector<double> range = mesh_parameters().numbers(mesh, "contact_fine_range_m");
+    if (range.size() != 2) mesh.fail("contact_fine_range_m", "must be [x0, x1] (m from the first support)");
+    spec.mesh.contact_fine_range_m = std::array<double, 2>{range[0], range[1]};
+  }
 
   const ConfigSection shape = root.section("shape");
   result.shape.force_tolerance = shape_parameters().number(shape, "force_tolerance");

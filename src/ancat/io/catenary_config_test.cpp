@@ -133,6 +133,43 @@ TEST(MeshSizeEstimate, BoundsTheMeshFromAboveWithinTenPercent) {
   }
 }
 
+// mesh.contact_fine_range_m: read, bounded by the line with file:line:key, counted by the estimate.
+TEST(CatenaryConfig, ContactFineRangeIsReadCheckedAndEstimated) {
+  const std::vector<std::string> fine{"mesh.contact_element_length_m=0.1", "mesh.element_length_m=0.5"};
+  std::vector<std::string> with_range = fine;
+  with_range.push_back("mesh.contact_fine_range_m=[55.0, 105.0]");
+  const model::CatenarySpec spec = read_catenary_case(ConfigDocument::parse(kMinimal, "minimal.toml", with_range)).spec;
+  ASSERT_TRUE(spec.mesh.contact_fine_range_m);
+  EXPECT_EQ((*spec.mesh.contact_fine_range_m)[0], 55.0);
+  EXPECT_EQ((*spec.mesh.contact_fine_range_m)[1], 105.0);
+  const mesh::CatenaryMesh ranged = mesh::discretize_catenary(spec);
+  const model::CatenarySpec whole = read_catenary_case(ConfigDocument::parse(kMinimal, "minimal.toml", fine)).spec;
+  const mesh::CatenaryMesh everywhere = mesh::discretize_catenary(whole);
+  // 50 m of the 160 m at 0.1 m, the rest at 0.5 m: about 500 + 220 elements instead of 1 600.
+  EXPECT_LT(ranged.contact_beams.size(), 800u);
+  EXPECT_GT(ranged.contact_beams.size(), 700u);
+  EXPECT_GE(everywhere.contact_beams.size(), 1600u);
+  const mesh::MeshSize bound = mesh::estimate_mesh_size(spec);
+  EXPECT_GE(bound.nodes, static_cast<double>(ranged.mesh.nodes.size()));
+  EXPECT_LE(bound.nodes, 1.10 * static_cast<double>(ranged.mesh.nodes.size()));
+
+  const auto expect_range_error = [&](const std::string& value, const std::string& reason) {
+    const std::string text = std::string(kMinimal) + "[mesh]\ncontact_fine_range_m = " + value + "\n";
+    try {
+      read_catenary_case(ConfigDocument::parse(text, "minimal.toml"));
+      FAIL() << value << " accepted";
+    } catch (const core::ConfigError& error) {
+      EXPECT_EQ(error.key(), "mesh.contact_fine_range_m") << error.what();
+      EXPECT_EQ(error.line(), 1 + std::count(text.begin(), text.end(), '\n') - 1) << error.what();
+      EXPECT_NE(std::string(error.what()).find(reason), std::string::npos) << error.what();
+    }
+  };
+  expect_range_error("[10.0]", "must be [x0, x1]");
+  expect_range_error("[90.0, 40.0]", "0 <= x0 < x1 <= 160 m");
+  expect_range_error("[10.0, 170.0]", "0 <= x0 < x1 <= 160 m");
+  expect_range_error("[-5.0, 40.0]", "must be");
+}
+
 TEST(MeshSizeEstimate, AMistypedElementLengthIsAConfigurationError) {
   // 1e-6 m instead of 0.1 m: 1.6e8 elements on 160 m, stopped by validate before any mesh exists.
   try {

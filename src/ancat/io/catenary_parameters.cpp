@@ -153,7 +153,13 @@ const ParameterTable& mesh_parameters() {
       {commented_out(parameter("element_length_m", T::number, "0.25", "m",
                                "target element length on messenger and stitch wires; default 0.25, or run.band's")),
        commented_out(parameter("contact_element_length_m", T::number, "0.25", "m",
-                               "target element length on the contact wire; default 0.25, or run.band's"))});
+                               "target element length on the contact wire (in contact_fine_range_m, if given); "
+                               "default 0.25, or run.band's")),
+       bounded(optional_parameter("contact_fine_range_m", T::numbers, "[250.0, 790.0]", "m",
+                                  "[x0, x1] from the first support: the contact wire takes contact_element_length_m "
+                                  "only there and element_length_m elsewhere (default: the whole line); cover the "
+                                  "analysis section with 60 m on either side (docs/validation.md §3.1)"),
+               closed_bound(0.0, "0"), std::nullopt)});
   return table;
 }
 

@@ -104,6 +104,10 @@ nlohmann::json run_settings(const RunCase& run_case, const model::CatenarySpec& 
   // Only when not the default, so that the settings of earlier runs and campaigns read the same.
   if (run.precision == simulation::Precision::mixed) settings["precision"] = "mixed";
   if (run.fixed_messenger_end) settings["messenger_end"] = "fixed";
+  if (catenary.mesh.contact_fine_range_m) {
+    settings["contact_fine_range_m"] = *catenary.mesh.contact_fine_range_m;
+    settings["line_length_m"] = catenary.length();
+  }
   return settings;
 }
 
@@ -113,8 +117,8 @@ namespace {
 nlohmann::json band_adequacy_of(const RunCase& run_case, const model::CatenarySpec& catenary) {
   nlohmann::json out = nlohmann::json::object();
   for (double cutoff : run_case.analysis.cutoffs_hz) {
-    const BandAdequacy a = band_adequacy(cutoff, catenary.mesh.element_length_m, catenary.mesh.contact_element_length_m,
-                                         run_case.run.time_step_s);
+    const BandAdequacy a = band_adequacy(cutoff, catenary.mesh, catenary.length(), run_case.analysis.start_m,
+                                         run_case.analysis.end_m, run_case.run.time_step_s);
     out[fmt::format("{:g}Hz", cutoff)] = a.adequate ? nlohmann::json{{"adequate", true}}
                                                     : nlohmann::json{{"adequate", false}, {"reason", a.reason}};
   }

@@ -136,7 +136,9 @@ MeshSize estimate_mesh_size(const model::CatenarySpec& spec) {
                       static_cast<double>(support.stitch_dropper_offsets_m.size()) + 2.0;
   const double supports = static_cast<double>(spec.supports.size());
   const double length = spec.length();
-  const double contact = length / spec.mesh.contact_element_length_m + supports + droppers + 2.0 * supports + 1.0;
+  const double fine = spec.mesh.contact_fine_length(length);
+  const double contact = fine / spec.mesh.contact_element_length_m + (length - fine) / spec.mesh.element_length_m +
+                         supports + droppers + 2.0 * supports + 1.0 + (spec.mesh.contact_fine_range_m ? 2.0 : 0.0);
   const double messenger = length / spec.mesh.element_length_m + supports + droppers + 2.0 * supports + 1.0;
   MeshSize size;
   size.nodes = std::ceil(contact + messenger + stitch_nodes);
@@ -153,6 +155,24 @@ std::vector<double> subdivide(const std::vector<double>& keys, double target) {
     for (int p = 0; p < pieces; ++p) out.push_back(keys[k] + gap * p / pieces);
   }
   if (!keys.empty()) out.push_back(keys.back());
+  return out;
+}
+
+std::vector<double> subdivide_contact_wire(std::vector<double> keys, const model::MeshSpec& mesh) {
+  if (!mesh.contact_fine_range_m) return subdivide(sorted_unique(std::move(keys)), mesh.contact_element_length_m);
+  const double first = *std::min_element(keys.begin(), keys.end());
+  const double last = *std::max_element(keys.begin(), keys.end());
+  for (double edge : *mesh.contact_fine_range_m)
+    if (edge > first && edge < last) keys.push_back(edge);  // a node where the element length changes
+  const std::vector<double> breakpoints = sorted_unique(std::move(keys));
+  std::vector<double> out;
+  for (std::size_t k = 0; k + 1 < breakpoints.size(); ++k) {
+    const double middle = 0.5 * (breakpoints[k] + breakpoints[k + 1]);
+    const double target = mesh.in_contact_fine_range(middle) ? mesh.contact_element_length_m : mesh.element_length_m;
+    const std::vector<double> piece = subdivide({breakpoints[k], breakpoints[k + 1]}, target);
+    out.insert(out.end(), piece.begin(), piece.end() - 1);
+  }
+  out.push_back(breakpoints.back());
   return out;
 }
 
@@ -195,8 +215,7 @@ CatenaryMesh discretize_catenary(const model::CatenarySpec& spec) {
   std::vector<double> contact_keys;
   for (std::size_t i = 0; i < support_count; ++i) contact_keys.push_back(spec.support_x(i));
   for (const Planned& p : planned) contact_keys.push_back(p.x);
-  const std::vector<double> contact_x =
-      subdivide(sorted_unique(contact_keys), spec.mesh.contact_element_length_m);
+  const std::vector<double> contact_x = subdivide_contact_wire(contact_keys, spec.mesh);
   std::vector<Vec3> contact_points;
   for (double x : contact_x) {
     const auto [span, local] = locate(spec, x);

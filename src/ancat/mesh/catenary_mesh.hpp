@@ -64,6 +64,12 @@ struct CatenaryMesh {
   double stitch_stretch = 1.0;          ///< λ of the stitch wire
 };
 
+/// Contact-wire node positions (m): the breakpoints `keys` (supports, droppers; any order,
+/// duplicates allowed) subdivided evenly at `mesh.contact_element_length_m` inside
+/// `mesh.contact_fine_range_m` and at `mesh.element_length_m` outside it, with a node at each end
+/// of the range that falls inside the line (ascending).
+std::vector<double> subdivide_contact_wire(std::vector<double> keys, const model::MeshSpec& mesh);
+
 /// Builds the mesh; the spec must have passed model::validate().
 CatenaryMesh discretize_catenary(const model::CatenarySpec& spec);
 

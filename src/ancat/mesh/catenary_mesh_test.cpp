@@ -1,5 +1,8 @@
 #include "ancat/mesh/catenary_mesh.hpp"
 
+#include <algorithm>
+#include <array>
+
 #include <gtest/gtest.h>
 
 #include "ancat/core/error.hpp"
@@ -34,6 +37,34 @@ TEST(Subdivide, KeepsBreakpointsAndRespectsTheTarget) {
   EXPECT_EQ(x.back(), 3.5);
   for (std::size_t i = 1; i < x.size(); ++i) EXPECT_LE(x[i] - x[i - 1], 0.6 + 1e-12);
   EXPECT_NE(std::find(x.begin(), x.end(), 1.0), x.end());
+}
+
+// mesh.contact_fine_range_m: fine elements inside the range, the other wires' length outside, a node
+// at each end of the range, every breakpoint kept; without a range, the plain subdivision.
+TEST(Subdivide, TheContactWireIsFineOnlyInItsRange) {
+  model::MeshSpec mesh;
+  mesh.element_length_m = 0.5;
+  mesh.contact_element_length_m = 0.1;
+  const std::vector<double> keys{0.0, 10.0, 3.3, 6.0, 6.0};
+  EXPECT_EQ(subdivide_contact_wire(keys, mesh), subdivide({0.0, 3.3, 6.0, 10.0}, 0.1));
+  mesh.contact_fine_range_m = std::array<double, 2>{2.05, 4.9};
+  const std::vector<double> x = subdivide_contact_wire(keys, mesh);
+  ASSERT_TRUE(std::is_sorted(x.begin(), x.end()));
+  for (double kept : {0.0, 2.05, 3.3, 4.9, 6.0, 10.0})
+    EXPECT_NE(std::find(x.begin(), x.end(), kept), x.end()) << kept;
+  std::size_t fine = 0, coarse = 0;
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    const double h = x[i] - x[i - 1];
+    const bool inside = x[i - 1] >= 2.05 && x[i] <= 4.9;
+    EXPECT_LE(h, (inside ? 0.1 : 0.5) + 1e-12) << x[i - 1];
+    EXPECT_GT(h, (inside ? 0.05 : 0.25)) << x[i - 1];  // even subdivision: no sliver
+    ++(inside ? fine : coarse);
+  }
+  EXPECT_EQ(fine, 13u + 16u);        // 2.05–3.3 in 13, 3.3–4.9 in 16
+  EXPECT_EQ(coarse, 5u + 3u + 8u);   // 0–2.05, 4.9–6, 6–10
+  // A range reaching past the line adds no node outside it.
+  mesh.contact_fine_range_m = std::array<double, 2>{0.0, 10.0};
+  EXPECT_EQ(subdivide_contact_wire(keys, mesh), subdivide({0.0, 3.3, 6.0, 10.0}, 0.1));
 }
 
 TEST(CatenaryMesh, NodesAtDroppersSupportsAndStitchPoints) {

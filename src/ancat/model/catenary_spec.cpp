@@ -1,10 +1,21 @@
 #include "ancat/model/catenary_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
 namespace ancat::model {
+
+double MeshSpec::contact_fine_length(double line_length_m) const {
+  if (!contact_fine_range_m) return line_length_m;
+  const auto [x0, x1] = *contact_fine_range_m;
+  return std::max(0.0, std::min(x1, line_length_m) - std::max(x0, 0.0));
+}
+
+bool MeshSpec::in_contact_fine_range(double x_m) const {
+  return !contact_fine_range_m || ((*contact_fine_range_m)[0] <= x_m && x_m <= (*contact_fine_range_m)[1]);
+}
 
 double CatenarySpec::support_x(std::size_t i) const {
   double x = 0.0;
@@ -65,14 +76,22 @@ std::vector<SpecProblem> validate(const CatenarySpec& spec) {
         "must be in [0, 1)");
   positive(spec.mesh.element_length_m, "mesh.element_length_m");
   positive(spec.mesh.contact_element_length_m, "mesh.contact_element_length_m");
+  if (spec.mesh.contact_fine_range_m && problems.empty()) {
+    const auto [x0, x1] = *spec.mesh.contact_fine_range_m;
+    const double length = spec.length();
+    check(std::isfinite(x0) && std::isfinite(x1) && x0 >= 0.0 && x0 < x1 && x1 <= length,
+          "mesh.contact_fine_range_m", fmt::format("must be [x0, x1] with 0 <= x0 < x1 <= {:g} m (the line)", length));
+  }
   if (!problems.empty() || spec.supports.size() != spec.spans.size() + 1) return problems;
 
   for (std::size_t i = 0; i < spec.spans.size(); ++i) {
     const SpanSpec& s = spec.spans[i];
     const std::string key = "spans[" + std::to_string(i) + "]";
     positive(s.length_m, key + ".length_m");
-    check(s.length_m >= 4.0 * spec.mesh.contact_element_length_m, key + ".length_m",
-          "is shorter than four contact-wire elements");
+    const double contact_element = spec.mesh.in_contact_fine_range(spec.support_x(i) + 0.5 * s.length_m)
+                                       ? spec.mesh.contact_element_length_m
+                                       : spec.mesh.element_length_m;
+    check(s.length_m >= 4.0 * contact_element, key + ".length_m", "is shorter than four contact-wire elements");
     check(!s.dropper_positions_m.empty(), key + ".dropper_positions_m", "a span needs at least one dropper");
     double previous = 0.0;
     for (double x : s.dropper_positions_m) {
@@ -126,15 +145,16 @@ std::vector<SpecProblem> validate(const CatenarySpec& spec) {
   // 15 000 contact-wire elements; a limit far above any real line stops a mistyped element length
   // before the mesh is built (the memory estimate of simulation/ then sizes what is left).
   const double length = spec.length();
-  const auto mesh_bound = [&](double element, const std::string& key, const char* wire_name) {
-    const double elements = length / element;
+  const auto mesh_bound = [&](double element, double wire_length, const std::string& key, const char* wire_name) {
+    const double elements = wire_length / element;
     check(elements <= max_wire_elements, key,
-          fmt::format("gives about {:.3g} {} elements over the section's {:g} m, more than {:g}: check the "
+          fmt::format("gives about {:.3g} {} elements over the section ({:g} m of wire), more than {:g}: check the "
                       "unit (m)",
-                      elements, wire_name, length, max_wire_elements));
+                      elements, wire_name, wire_length, max_wire_elements));
   };
-  mesh_bound(spec.mesh.contact_element_length_m, "mesh.contact_element_length_m", "contact-wire");
-  mesh_bound(spec.mesh.element_length_m, "mesh.element_length_m", "messenger-wire");
+  mesh_bound(spec.mesh.contact_element_length_m, spec.mesh.contact_fine_length(length), "mesh.contact_element_length_m",
+             "contact-wire");
+  mesh_bound(spec.mesh.element_length_m, length, "mesh.element_length_m", "messenger-wire");
   return problems;
 }
 

@@ -5,6 +5,7 @@
 /// wire and fitting properties. Plain data; unstrained lengths are found by shape finding
 /// (seed paper Eqs. 7–8; methods.md §1.9). SI units, x along the track from the first support.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,7 +64,18 @@ struct SpanSpec {
 /// Mesh density.
 struct MeshSpec {
   double element_length_m = 0.25;          ///< target length on messenger and stitch wires (m)
-  double contact_element_length_m = 0.25;  ///< target length on the contact wire (m)
+  double contact_element_length_m = 0.25;  ///< target length on the contact wire (m), in the fine range
+  /// Where the contact wire takes contact_element_length_m, [x0, x1] (m along the line, from the
+  /// first support); outside it the contact wire takes element_length_m. None: the whole line.
+  /// The fine mesh matters near the analysed pantograph (contact loss and minimum; docs/
+  /// validation.md §3.1, ADR 0006 "fewer unknowns"), so a range covering the analysis section with
+  /// a margin saves unknowns elsewhere (cf. the local refinement of Song et al. 2019).
+  std::optional<std::array<double, 2>> contact_fine_range_m;
+
+  /// Length of the contact wire in the fine range (m) of a line of `line_length_m`.
+  double contact_fine_length(double line_length_m) const;
+  /// Whether x (m) lies in the fine range (always, without one).
+  bool in_contact_fine_range(double x_m) const;
 };
 
 /// A tension section with its design.
