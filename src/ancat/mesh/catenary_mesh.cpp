@@ -160,10 +160,16 @@ std::vector<double> subdivide(const std::vector<double>& keys, double target) {
 
 std::vector<double> subdivide_contact_wire(std::vector<double> keys, const model::MeshSpec& mesh) {
   if (!mesh.contact_fine_range_m) return subdivide(sorted_unique(std::move(keys)), mesh.contact_element_length_m);
-  const double first = *std::min_element(keys.begin(), keys.end());
-  const double last = *std::max_element(keys.begin(), keys.end());
-  for (double edge : *mesh.contact_fine_range_m)
-    if (edge > first && edge < last) keys.push_back(edge);  // a node where the element length changes
+  // A node where the element length changes, unless a breakpoint lies within half a fine element
+  // (no sliver element): that breakpoint is then the range's end.
+  const std::vector<double> given = sorted_unique(keys);
+  const double snap = 0.5 * std::min(mesh.contact_element_length_m, mesh.element_length_m);
+  for (double edge : *mesh.contact_fine_range_m) {
+    const auto next = std::lower_bound(given.begin(), given.end(), edge);
+    const bool near_next = next != given.end() && *next - edge < snap;
+    const bool near_previous = next != given.begin() && edge - *(next - 1) < snap;
+    if (next != given.begin() && next != given.end() && !near_next && !near_previous) keys.push_back(edge);
+  }
   const std::vector<double> breakpoints = sorted_unique(std::move(keys));
   std::vector<double> out;
   for (std::size_t k = 0; k + 1 < breakpoints.size(); ++k) {

@@ -67,7 +67,8 @@ struct CatenaryMesh {
 /// Contact-wire node positions (m): the breakpoints `keys` (supports, droppers; any order,
 /// duplicates allowed) subdivided evenly at `mesh.contact_element_length_m` inside
 /// `mesh.contact_fine_range_m` and at `mesh.element_length_m` outside it, with a node at each end
-/// of the range that falls inside the line (ascending).
+/// of the range that falls inside the line, or at the breakpoint within half an element of it
+/// (ascending).
 std::vector<double> subdivide_contact_wire(std::vector<double> keys, const model::MeshSpec& mesh);
 
 /// Builds the mesh; the spec must have passed model::validate().

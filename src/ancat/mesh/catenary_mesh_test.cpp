@@ -62,6 +62,12 @@ TEST(Subdivide, TheContactWireIsFineOnlyInItsRange) {
   }
   EXPECT_EQ(fine, 13u + 16u);        // 2.05–3.3 in 13, 3.3–4.9 in 16
   EXPECT_EQ(coarse, 5u + 3u + 8u);   // 0–2.05, 4.9–6, 6–10
+  // An end within half a fine element of a breakpoint moves to it: no sliver element.
+  mesh.contact_fine_range_m = std::array<double, 2>{3.34, 4.9};
+  const std::vector<double> snapped = subdivide_contact_wire(keys, mesh);
+  EXPECT_EQ(std::find(snapped.begin(), snapped.end(), 3.34), snapped.end());
+  for (std::size_t i = 1; i < snapped.size(); ++i) EXPECT_GT(snapped[i] - snapped[i - 1], 0.05) << snapped[i - 1];
+  EXPECT_EQ(std::count_if(snapped.begin(), snapped.end(), [](double v) { return v > 3.3 && v < 4.9; }), 15);
   // A range reaching past the line adds no node outside it.
   mesh.contact_fine_range_m = std::array<double, 2>{0.0, 10.0};
   EXPECT_EQ(subdivide_contact_wire(keys, mesh), subdivide({0.0, 3.3, 6.0, 10.0}, 0.1));
