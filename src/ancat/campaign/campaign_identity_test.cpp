@@ -107,8 +107,15 @@ TEST_F(CampaignIdentityTest, AContactFineRangeIsPartOfTheCampaignAndOfItsAdequac
   };
   const nlohmann::json covering = ranged(length), short_of_the_end = ranged(length - 5.0);
   EXPECT_EQ(covering["settings"]["contact_fine_range_m"], nlohmann::json::array({0.0, length}));
-  EXPECT_TRUE(campaign_difference(covering, short_of_the_end).has_value());
-  EXPECT_TRUE(campaign_difference(whole, covering).has_value());
+  // The settings themselves differ (not only the overrides that gave them).
+  for (const auto& [a, b] : {std::pair{covering, short_of_the_end}, std::pair{whole, covering}}) {
+    nlohmann::json same_values = b;
+    same_values["values"] = a["values"];
+    same_values["overrides"] = a["overrides"];
+    const std::optional<std::string> difference = campaign_difference(a, same_values);
+    ASSERT_TRUE(difference.has_value());
+    EXPECT_NE(difference->find("contact_fine_range_m"), std::string::npos) << *difference;
+  }
   const auto adequacy = [](const nlohmann::json& identity) {
     return summarise_campaign({}, SummaryHeader{"line", 0, 1, {}}, damping::DampingSpec{}, identity)["band_adequacy"];
   };
@@ -118,6 +125,18 @@ TEST_F(CampaignIdentityTest, AContactFineRangeIsPartOfTheCampaignAndOfItsAdequac
   EXPECT_EQ(short_one["adequate"], false);
   EXPECT_NE(short_one["reason"].get<std::string>().find("does not reach"), std::string::npos) << short_one;
   EXPECT_EQ(adequacy(short_of_the_end)["20Hz"]["adequate"], true);  // 0.25 m is enough at 20 Hz
+  // Without the line's length or the analysis section a range counts only for what it surely covers.
+  const nlohmann::json from_the_margin = [&] {  // the last span (120-180 m) with its 60 m: [60, 180]
+    std::vector<std::string> overrides = fine;
+    overrides.push_back(fmt::format("mesh.contact_fine_range_m=[60.0, {}]", length));
+    return identity_of(line_, overrides);
+  }();
+  EXPECT_EQ(adequacy(from_the_margin)["200Hz"]["adequate"], true);
+  for (const char* missing : {"line_length_m", "analysis_range_m"}) {
+    nlohmann::json incomplete = from_the_margin;
+    incomplete["settings"].erase(missing);
+    EXPECT_EQ(adequacy(incomplete)["200Hz"]["adequate"], false) << missing;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "ancat/campaign/campaign_summary.hpp"
 
 #include <array>
+#include <limits>
 #include <map>
 #include <string>
 #include <tuple>
@@ -71,12 +72,14 @@ nlohmann::json band_adequacy_of(const nlohmann::json& settings) {
   model::MeshSpec mesh;
   mesh.element_length_m = settings.value("element_length_m", 0.0);
   mesh.contact_element_length_m = settings.value("contact_element_length_m", 0.0);
-  std::vector<double> analysis{0.0, 0.0};
-  if (settings.contains("contact_fine_range_m") && settings.contains("analysis_range_m")) {
+  // Without the analysis section or the line's length a range counts as not covering it.
+  constexpr double unknown = std::numeric_limits<double>::infinity();
+  std::vector<double> analysis{0.0, unknown};
+  if (settings.contains("contact_fine_range_m")) {
     mesh.contact_fine_range_m = settings["contact_fine_range_m"].get<std::array<double, 2>>();
-    analysis = settings["analysis_range_m"].get<std::vector<double>>();
+    if (settings.contains("analysis_range_m")) analysis = settings["analysis_range_m"].get<std::vector<double>>();
   }
-  const double line = settings.value("line_length_m", 0.0);
+  const double line = settings.value("line_length_m", unknown);
   for (const auto& cutoff : settings["cutoffs_Hz"]) {
     const io::BandAdequacy a = io::band_adequacy(cutoff.get<double>(), mesh, line, analysis.at(0), analysis.at(1),
                                                  settings["time_step_s"].get<double>());

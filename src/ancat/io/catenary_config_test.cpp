@@ -153,6 +153,22 @@ TEST(CatenaryConfig, ContactFineRangeIsReadCheckedAndEstimated) {
   EXPECT_GE(bound.nodes, static_cast<double>(ranged.mesh.nodes.size()));
   EXPECT_LE(bound.nodes, 1.10 * static_cast<double>(ranged.mesh.nodes.size()));
 
+  // Ends next to droppers (55 and 105 m), inside and outside: the mesh is built (every dropper on a
+  // node), no contact-wire element is shorter than half a fine one, the estimate still bounds it.
+  for (const char* range : {"[55.03, 104.98]", "[54.96, 105.04]", "[55.0, 105.0]", "[0.0, 160.0]"}) {
+    std::vector<std::string> overrides = fine;
+    overrides.push_back(std::string("mesh.contact_fine_range_m=") + range);
+    const model::CatenarySpec near = read_catenary_case(ConfigDocument::parse(kMinimal, "minimal.toml", overrides)).spec;
+    const mesh::CatenaryMesh built = mesh::discretize_catenary(near);
+    EXPECT_EQ(built.droppers.size(), 9u) << range;
+    for (std::size_t k = 1; k < built.contact_nodes.size(); ++k) {
+      const double h = built.mesh.nodes[static_cast<std::size_t>(built.contact_nodes[k])].position.x() -
+                       built.mesh.nodes[static_cast<std::size_t>(built.contact_nodes[k - 1])].position.x();
+      EXPECT_GE(h, 0.05 - 1e-9) << range;
+    }
+    EXPECT_GE(mesh::estimate_mesh_size(near).nodes, static_cast<double>(built.mesh.nodes.size())) << range;
+  }
+
   const auto expect_range_error = [&](const std::string& value, const std::string& reason) {
     const std::string text = std::string(kMinimal) + "[mesh]\ncontact_fine_range_m = " + value + "\n";
     try {
@@ -168,6 +184,7 @@ TEST(CatenaryConfig, ContactFineRangeIsReadCheckedAndEstimated) {
   expect_range_error("[90.0, 40.0]", "0 <= x0 < x1 <= 160 m");
   expect_range_error("[10.0, 170.0]", "0 <= x0 < x1 <= 160 m");
   expect_range_error("[-5.0, 40.0]", "must be");
+  expect_range_error("[40.0, 40.05]", "shorter than one contact-wire element (0.25 m)");
 }
 
 TEST(MeshSizeEstimate, AMistypedElementLengthIsAConfigurationError) {

@@ -138,7 +138,7 @@ MeshSize estimate_mesh_size(const model::CatenarySpec& spec) {
   const double length = spec.length();
   const double fine = spec.mesh.contact_fine_length(length);
   const double contact = fine / spec.mesh.contact_element_length_m + (length - fine) / spec.mesh.element_length_m +
-                         supports + droppers + 2.0 * supports + 1.0 + (spec.mesh.contact_fine_range_m ? 2.0 : 0.0);
+                         supports + droppers + 2.0 * supports + 1.0 + (spec.mesh.contact_fine_range_m ? 4.0 : 0.0);
   const double messenger = length / spec.mesh.element_length_m + supports + droppers + 2.0 * supports + 1.0;
   MeshSize size;
   size.nodes = std::ceil(contact + messenger + stitch_nodes);
@@ -158,23 +158,46 @@ std::vector<double> subdivide(const std::vector<double>& keys, double target) {
   return out;
 }
 
+namespace {
+
+/// The fine range's end `edge` (m) moved outward — `direction` −1 for the lower end, +1 for the
+/// upper — onto a breakpoint of `given` (ascending) within `snap`, or to `snap` from one that lies
+/// just inside, so that no element is shorter than `snap` and the fine mesh covers the range given.
+double outward_end(const std::vector<double>& given, double edge, int direction, double snap) {
+  // outer: the nearest breakpoint at or beyond the end (outward), inner: the nearest one inside.
+  const auto above = direction < 0 ? std::upper_bound(given.begin(), given.end(), edge)   // first > edge
+                                   : std::lower_bound(given.begin(), given.end(), edge);  // first >= edge
+  const bool has_above = above != given.end(), has_below = above != given.begin();
+  const bool has_outer = direction < 0 ? has_below : has_above;
+  const bool has_inner = direction < 0 ? has_above : has_below;
+  if (!has_outer) return direction < 0 ? given.front() : given.back();  // beyond the line: its end
+  const double outer = direction < 0 ? *(above - 1) : *above;
+  if (std::abs(edge - outer) < snap || !has_inner) return outer;
+  const double inner = direction < 0 ? *above : *(above - 1);
+  if (std::abs(inner - edge) <= kCoincident) return inner;  // on the breakpoint
+  if (std::abs(inner - edge) >= snap) return edge;
+  const double moved = inner + direction * snap;
+  return std::abs(moved - outer) < snap ? outer : moved;
+}
+
+}  // namespace
+
 std::vector<double> subdivide_contact_wire(std::vector<double> keys, const model::MeshSpec& mesh) {
   if (!mesh.contact_fine_range_m) return subdivide(sorted_unique(std::move(keys)), mesh.contact_element_length_m);
-  // A node where the element length changes, unless a breakpoint lies within half a fine element
-  // (no sliver element): that breakpoint is then the range's end.
+  // A node where the element length changes, moved outward where a breakpoint lies within half an
+  // element of it (no sliver element; the fine mesh covers at least the range given).
   const std::vector<double> given = sorted_unique(keys);
   const double snap = 0.5 * std::min(mesh.contact_element_length_m, mesh.element_length_m);
-  for (double edge : *mesh.contact_fine_range_m) {
-    const auto next = std::lower_bound(given.begin(), given.end(), edge);
-    const bool near_next = next != given.end() && *next - edge < snap;
-    const bool near_previous = next != given.begin() && edge - *(next - 1) < snap;
-    if (next != given.begin() && next != given.end() && !near_next && !near_previous) keys.push_back(edge);
-  }
+  const double lower = outward_end(given, (*mesh.contact_fine_range_m)[0], -1, snap);
+  const double upper = outward_end(given, (*mesh.contact_fine_range_m)[1], +1, snap);
+  keys.push_back(lower);
+  keys.push_back(upper);
   const std::vector<double> breakpoints = sorted_unique(std::move(keys));
   std::vector<double> out;
   for (std::size_t k = 0; k + 1 < breakpoints.size(); ++k) {
     const double middle = 0.5 * (breakpoints[k] + breakpoints[k + 1]);
-    const double target = mesh.in_contact_fine_range(middle) ? mesh.contact_element_length_m : mesh.element_length_m;
+    const double target =
+        middle >= lower && middle <= upper ? mesh.contact_element_length_m : mesh.element_length_m;
     const std::vector<double> piece = subdivide({breakpoints[k], breakpoints[k + 1]}, target);
     out.insert(out.end(), piece.begin(), piece.end() - 1);
   }

@@ -66,9 +66,10 @@ struct CatenaryMesh {
 
 /// Contact-wire node positions (m): the breakpoints `keys` (supports, droppers; any order,
 /// duplicates allowed) subdivided evenly at `mesh.contact_element_length_m` inside
-/// `mesh.contact_fine_range_m` and at `mesh.element_length_m` outside it, with a node at each end
-/// of the range that falls inside the line, or at the breakpoint within half an element of it
-/// (ascending).
+/// `mesh.contact_fine_range_m` and at `mesh.element_length_m` outside it (ascending). Each end of
+/// the range gets a node, moved outward by less than an element where a breakpoint lies within half
+/// an element of it: no element is shorter than half the finer length (unless two breakpoints are),
+/// and the fine elements cover at least the range given.
 std::vector<double> subdivide_contact_wire(std::vector<double> keys, const model::MeshSpec& mesh);
 
 /// Builds the mesh; the spec must have passed model::validate().

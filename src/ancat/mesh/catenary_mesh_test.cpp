@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -62,12 +63,26 @@ TEST(Subdivide, TheContactWireIsFineOnlyInItsRange) {
   }
   EXPECT_EQ(fine, 13u + 16u);        // 2.05–3.3 in 13, 3.3–4.9 in 16
   EXPECT_EQ(coarse, 5u + 3u + 8u);   // 0–2.05, 4.9–6, 6–10
-  // An end within half a fine element of a breakpoint moves to it: no sliver element.
-  mesh.contact_fine_range_m = std::array<double, 2>{3.34, 4.9};
-  const std::vector<double> snapped = subdivide_contact_wire(keys, mesh);
-  EXPECT_EQ(std::find(snapped.begin(), snapped.end(), 3.34), snapped.end());
-  for (std::size_t i = 1; i < snapped.size(); ++i) EXPECT_GT(snapped[i] - snapped[i - 1], 0.05) << snapped[i - 1];
-  EXPECT_EQ(std::count_if(snapped.begin(), snapped.end(), [](double v) { return v > 3.3 && v < 4.9; }), 15);
+  // Ends near a breakpoint (within half a fine element, on either side) move outward: no element
+  // shorter than half a fine one, fine elements over the whole range given, coarse ones away from it.
+  for (const auto& [x0, x1] : std::vector<std::pair<double, double>>{{3.34, 4.9}, {3.36, 4.9}, {3.26, 4.9},
+                                                                     {2.05, 3.27}, {2.05, 3.33}, {1.0, 5.98},
+                                                                     {6.02, 9.0}, {0.03, 9.99}, {5.9, 6.1}}) {
+    mesh.contact_fine_range_m = std::array<double, 2>{x0, x1};
+    const std::vector<double> y = subdivide_contact_wire(keys, mesh);
+    ASSERT_TRUE(std::is_sorted(y.begin(), y.end()));
+    for (double kept : {0.0, 3.3, 6.0, 10.0}) EXPECT_NE(std::find(y.begin(), y.end(), kept), y.end()) << kept;
+    for (std::size_t i = 1; i < y.size(); ++i) {
+      const double a = y[i - 1], b = y[i];
+      EXPECT_GE(b - a, 0.05 - 1e-12) << "[" << x0 << ", " << x1 << "]: sliver at " << a;
+      if (b > x0 && a < x1) {
+        EXPECT_LE(b - a, 0.1 + 1e-12) << "[" << x0 << ", " << x1 << "]: coarse at " << a;
+      }
+      if (b < x0 - 0.1 || a > x1 + 0.1) {
+        EXPECT_GT(b - a, 0.25) << "[" << x0 << ", " << x1 << "]: fine at " << a;
+      }
+    }
+  }
   // A range reaching past the line adds no node outside it.
   mesh.contact_fine_range_m = std::array<double, 2>{0.0, 10.0};
   EXPECT_EQ(subdivide_contact_wire(keys, mesh), subdivide({0.0, 3.3, 6.0, 10.0}, 0.1));

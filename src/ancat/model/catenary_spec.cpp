@@ -79,8 +79,11 @@ std::vector<SpecProblem> validate(const CatenarySpec& spec) {
   if (spec.mesh.contact_fine_range_m && problems.empty()) {
     const auto [x0, x1] = *spec.mesh.contact_fine_range_m;
     const double length = spec.length();
-    check(std::isfinite(x0) && std::isfinite(x1) && x0 >= 0.0 && x0 < x1 && x1 <= length,
+    constexpr double slack = 1e-6;  // m: the summed span lengths' rounding
+    check(std::isfinite(x0) && std::isfinite(x1) && x0 >= 0.0 && x0 < x1 && x1 <= length + slack,
           "mesh.contact_fine_range_m", fmt::format("must be [x0, x1] with 0 <= x0 < x1 <= {:g} m (the line)", length));
+    check(!(x1 - x0 < spec.mesh.contact_element_length_m), "mesh.contact_fine_range_m",
+          fmt::format("is shorter than one contact-wire element ({:g} m)", spec.mesh.contact_element_length_m));
   }
   if (!problems.empty() || spec.supports.size() != spec.spans.size() + 1) return problems;
 

@@ -80,8 +80,8 @@ void check_memory(const MemoryEstimate& estimate, double limit_bytes, const std:
   throw core::ConfigError(
       option, 0, "max_memory",
       fmt::format("the model needs about {} ({:.3g} DOF: matrices and factor {}; {:.3g} steps of time series: {}), "
-                  "over the limit of {}: coarsen mesh.element_length_m / contact_element_length_m, shorten "
-                  "run.distance_m, use fewer --threads, or raise --max-memory",
+                  "over the limit of {}: coarsen mesh.element_length_m / contact_element_length_m (or narrow "
+                  "mesh.contact_fine_range_m), shorten run.distance_m, use fewer --threads, or raise --max-memory",
                   bytes_text(estimate.total_bytes()), estimate.dofs, bytes_text(estimate.matrix_bytes),
                   estimate.steps, bytes_text(estimate.series_bytes), bytes_text(limit_bytes)));
 }
