@@ -1,5 +1,6 @@
 #include "ancat/io/catenary_config.hpp"
 #include "ancat/io/configuration_keys.hpp"
+#include "ancat/io/run_config.hpp"
 #include "ancat/io/run_parameters.hpp"
 
 #include <algorithm>
@@ -185,6 +186,28 @@ TEST(CatenaryConfig, ContactFineRangeIsReadCheckedAndEstimated) {
   expect_range_error("[10.0, 170.0]", "0 <= x0 < x1 <= 160 m");
   expect_range_error("[-5.0, 40.0]", "must be");
   expect_range_error("[40.0, 40.05]", "shorter than one contact-wire element (0.25 m)");
+}
+
+// The Gardermoen line's spans add up to 1011.9999999999998 m: its stated length, 1012 m, is
+// accepted as the end of a range (analysis.range_m, mesh.contact_fine_range_m); 1012.1 m is not.
+TEST(CatenaryConfig, ARangeMayEndAtTheLinesStatedLength) {
+  const std::string example = std::string(ANCAT_SOURCE_DIR) + "/examples/gardermoen-s25.toml";
+  const ConfigDocument at_the_end =
+      ConfigDocument::load(example, {"analysis.range_m=[900.0, 1012.0]", "mesh.contact_fine_range_m=[250.0, 1012.0]"});
+  const CatenaryCase line = read_catenary_case(at_the_end);
+  ASSERT_NE(line.spec.length(), 1012.0);  // the rounding this test is about
+  EXPECT_NEAR(line.spec.length(), 1012.0, 1e-9);
+  const RunCase run = read_run_case(at_the_end, line.spec);
+  EXPECT_LE(run.analysis.end_m, line.spec.length());
+  for (const char* past : {"analysis.range_m=[900.0, 1012.1]", "mesh.contact_fine_range_m=[250.0, 1012.1]"}) {
+    try {
+      const ConfigDocument document = ConfigDocument::load(example, {past});
+      read_run_case(document, read_catenary_case(document).spec);
+      FAIL() << past << " accepted";
+    } catch (const core::ConfigError& error) {
+      EXPECT_NE(std::string(error.what()).find("<= 1012 m"), std::string::npos) << error.what();
+    }
+  }
 }
 
 TEST(MeshSizeEstimate, AMistypedElementLengthIsAConfigurationError) {

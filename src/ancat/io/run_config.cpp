@@ -1,6 +1,9 @@
 #include "ancat/io/run_config.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include <fmt/format.h>
 
 #include "ancat/core/error.hpp"
 #include "ancat/io/band_preset.hpp"
@@ -160,10 +163,11 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
   }
   if (analysis.contains("range_m")) {
     const std::vector<double> range = analysis.numbers("range_m", {});
-    if (range.size() != 2 || !(range[0] >= 0.0 && range[0] < range[1] && range[1] <= wire_end))
-      analysis.fail("range_m", "must be [x0, x1] with 0 <= x0 < x1 <= " + std::to_string(wire_end) + " m");
+    constexpr double slack = 1e-6;  // m: the summed span lengths' rounding (1011.9999999999998 for 1012)
+    if (range.size() != 2 || !(range[0] >= 0.0 && range[0] < range[1] && range[1] <= wire_end + slack))
+      analysis.fail("range_m", fmt::format("must be [x0, x1] with 0 <= x0 < x1 <= {:g} m", wire_end));
     a.start_m = range[0];
-    a.end_m = range[1];
+    a.end_m = std::min(range[1], wire_end);
   }
   a.cutoffs_hz = analysis_parameters().numbers(analysis, "cutoffs_Hz");
   if (a.cutoffs_hz.empty()) analysis.fail("cutoffs_Hz", "needs at least one cut-off");
