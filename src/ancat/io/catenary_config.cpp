@@ -5,6 +5,7 @@
 #include "ancat/io/run_config.hpp"
 #include "ancat/io/configuration_keys.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -235,6 +236,13 @@ CatenaryCase read_catenary_case(const ConfigDocument& document) {
     const std::vector<double> range = mesh_parameters().numbers(mesh, "contact_fine_range_m");
     if (range.size() != 2) mesh.fail("contact_fine_range_m", "must be [x0, x1] (m from the first support)");
     spec.mesh.contact_fine_range_m = std::array<double, 2>{range[0], range[1]};
+  }
+  if (mesh_parameters().boolean(mesh, "contact_fine_around_analysis")) {
+    if (spec.mesh.contact_fine_range_m)
+      mesh.fail("contact_fine_around_analysis", "give contact_fine_range_m or contact_fine_around_analysis, not both");
+    const auto [start, end] = read_analysis_section(document, spec);
+    spec.mesh.contact_fine_range_m = std::array<double, 2>{std::max(0.0, start - contact_fine_margin_m),
+                                                           std::min(spec.length(), end + contact_fine_margin_m)};
   }
 
   const ConfigSection shape = root.section("shape");

@@ -210,6 +210,30 @@ TEST(CatenaryConfig, ARangeMayEndAtTheLinesStatedLength) {
   }
 }
 
+// mesh.contact_fine_around_analysis: the range is the analysis section with 60 m on either side.
+TEST(CatenaryConfig, AFineRangeAroundTheAnalysisSection) {
+  const std::string example = std::string(ANCAT_SOURCE_DIR) + "/examples/gardermoen-s25.toml";
+  const auto range_of = [&](const std::vector<std::string>& overrides) {
+    return read_catenary_case(ConfigDocument::load(example, overrides)).spec.mesh.contact_fine_range_m;
+  };
+  EXPECT_FALSE(range_of({}));
+  const auto section5 = range_of({"analysis.spans=[6, 13]", "mesh.contact_fine_around_analysis=true"});
+  ASSERT_TRUE(section5);
+  EXPECT_NEAR((*section5)[0], 310.3 - 60.0, 1e-9);
+  EXPECT_NEAR((*section5)[1], 727.4 + 60.0, 1e-9);
+  const auto by_range = range_of({"analysis.range_m=[30.0, 990.0]", "mesh.contact_fine_around_analysis=true"});
+  ASSERT_TRUE(by_range);  // clipped to the line
+  EXPECT_EQ((*by_range)[0], 0.0);
+  EXPECT_NEAR((*by_range)[1], 1012.0, 1e-9);
+  try {
+    range_of({"mesh.contact_fine_range_m=[250.0, 800.0]", "mesh.contact_fine_around_analysis=true"});
+    FAIL() << "both accepted";
+  } catch (const core::ConfigError& error) {
+    EXPECT_EQ(error.key(), "mesh.contact_fine_around_analysis") << error.what();
+    EXPECT_NE(std::string(error.what()).find("not both"), std::string::npos) << error.what();
+  }
+}
+
 TEST(MeshSizeEstimate, AMistypedElementLengthIsAConfigurationError) {
   // 1e-6 m instead of 0.1 m: 1.6e8 elements on 160 m, stopped by validate before any mesh exists.
   try {

@@ -159,7 +159,10 @@ const ParameterTable& mesh_parameters() {
                                   "[x0, x1] from the first support: the contact wire takes contact_element_length_m "
                                   "only there and element_length_m elsewhere (default: the whole line); cover the "
                                   "analysis section with 60 m on either side (docs/validation.md §3.1)"),
-               closed_bound(0.0, "0"), std::nullopt)});
+               closed_bound(0.0, "0"), std::nullopt),
+       parameter("contact_fine_around_analysis", T::boolean, "false", "",
+                 "true: contact_fine_range_m is the analysis section ([analysis] spans or range_m) with 60 m on "
+                 "either side, as far as the line reaches")});
   return table;
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -70,6 +72,32 @@ damping::DampingSpec read_damping_spec(const ConfigDocument& document) {
 const std::set<std::string>& run_section_keys() {
   static const std::set<std::string> keys = run_dotted_keys();
   return keys;
+}
+
+std::pair<double, double> read_analysis_section(const ConfigDocument& document, const model::CatenarySpec& catenary) {
+  const ConfigSection analysis = document.root().section("analysis");
+  const std::size_t spans = catenary.spans.size();
+  const double wire_end = catenary.length();
+  double start = catenary.support_x(spans > 2 ? 1 : 0);
+  double end = catenary.support_x(spans > 2 ? spans - 1 : spans);
+  if (analysis.contains("spans")) {
+    const std::vector<double> range = analysis.numbers("spans", {});
+    if (range.size() != 2 || range[0] != std::floor(range[0]) || range[1] != std::floor(range[1]) ||
+        !(range[0] >= 0.0 && range[0] <= range[1] && range[1] < static_cast<double>(spans)))
+      analysis.fail("spans",
+                    "must be [first, last] span indices with 0 <= first <= last < " + std::to_string(spans));
+    start = catenary.support_x(static_cast<std::size_t>(range[0]));
+    end = catenary.support_x(static_cast<std::size_t>(range[1]) + 1);
+  }
+  if (analysis.contains("range_m")) {
+    const std::vector<double> range = analysis.numbers("range_m", {});
+    constexpr double slack = 1e-6;  // m: the summed span lengths' rounding (1011.9999999999998 for 1012)
+    if (range.size() != 2 || !(range[0] >= 0.0 && range[0] < range[1] && range[1] <= wire_end + slack))
+      analysis.fail("range_m", fmt::format("must be [x0, x1] with 0 <= x0 < x1 <= {:g} m", wire_end));
+    start = range[0];
+    end = std::min(range[1], wire_end);
+  }
+  return {start, end};
 }
 
 RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec& catenary,
@@ -148,27 +176,8 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
   run.damping = damping::make_model(result.damping, catenary);
 
   const ConfigSection analysis = document.root().section("analysis");
-  const std::size_t spans = catenary.spans.size();
   AnalysisSpec& a = result.analysis;
-  a.start_m = catenary.support_x(spans > 2 ? 1 : 0);
-  a.end_m = catenary.support_x(spans > 2 ? spans - 1 : spans);
-  if (analysis.contains("spans")) {
-    const std::vector<double> range = analysis.numbers("spans", {});
-    if (range.size() != 2 || range[0] != std::floor(range[0]) || range[1] != std::floor(range[1]) ||
-        !(range[0] >= 0.0 && range[0] <= range[1] && range[1] < static_cast<double>(spans)))
-      analysis.fail("spans",
-                    "must be [first, last] span indices with 0 <= first <= last < " + std::to_string(spans));
-    a.start_m = catenary.support_x(static_cast<std::size_t>(range[0]));
-    a.end_m = catenary.support_x(static_cast<std::size_t>(range[1]) + 1);
-  }
-  if (analysis.contains("range_m")) {
-    const std::vector<double> range = analysis.numbers("range_m", {});
-    constexpr double slack = 1e-6;  // m: the summed span lengths' rounding (1011.9999999999998 for 1012)
-    if (range.size() != 2 || !(range[0] >= 0.0 && range[0] < range[1] && range[1] <= wire_end + slack))
-      analysis.fail("range_m", fmt::format("must be [x0, x1] with 0 <= x0 < x1 <= {:g} m", wire_end));
-    a.start_m = range[0];
-    a.end_m = std::min(range[1], wire_end);
-  }
+  std::tie(a.start_m, a.end_m) = read_analysis_section(document, catenary);
   a.cutoffs_hz = analysis_parameters().numbers(analysis, "cutoffs_Hz");
   if (a.cutoffs_hz.empty()) analysis.fail("cutoffs_Hz", "needs at least one cut-off");
   a.filter_order = analysis_parameters().integer(analysis, "filter_order");

@@ -23,6 +23,9 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
+#include <string>
+#include <utility>
 
 #include "ancat/damping/damping_spec.hpp"
 #include "ancat/io/toml_config.hpp"
@@ -54,6 +57,11 @@ struct RunCase {
   double vtk_scale = 20.0;   ///< displacement exaggeration in the snapshots
   std::string band;          ///< run.band preset ("20Hz", "200Hz"), empty when none was chosen
 };
+
+/// The statistics section [start, end] (m) of `[analysis]` (`spans` or `range_m`; default: the
+/// line without its first and last span) on `catenary`; a ConfigError (file, line, key) when out of
+/// the line.
+std::pair<double, double> read_analysis_section(const ConfigDocument& document, const model::CatenarySpec& catenary);
 
 /// Reads and validates the run settings for `catenary`; `speed_override_kmh` > 0 replaces
 /// run.speed_kmh. Throws core::ConfigError naming file, line and key.
