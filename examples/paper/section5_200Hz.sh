@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Issue #14 item 6: the seed's Section V at 0-200 Hz settings, 300 samples at 250 and 280 km/h
+# (run.band = "200Hz", linearised planar, the contact wire fine over the analysed spans 6-13 with
+# 60 m on either side: mesh.contact_fine_around_analysis, ADR 0006). The campaign lives in the
+# repository (docs/data/section5/store/samples.jsonl, one line per finished run) because it takes
+# several sessions and a session's machine keeps nothing outside git: run this script again to
+# resume (ancat mc --resume refuses if any setting or input changed), commit the store now and then.
+# When every run is in: examples/paper/section5_publish.py docs/data/section5/store/campaign.json docs/data/section5
+# Usage: examples/paper/section5_200Hz.sh [THREADS]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+export ANCAT_EXAMPLE_SET='run.band="200Hz" run.planar=true mesh.contact_fine_around_analysis=true'
+exec examples/paper/section5.sh docs/data/section5/store 300 250,280 "${1:-2}"
