@@ -409,7 +409,24 @@ kill -TERM "$runner"; wait "$runner"; code=$?
 [ "$code" -eq 143 ] || { echo "FAIL mc-sigterm: exit $code, expected 143"; cat "$work/mci.out" "$work/mci.err"; failures=$((failures + 1)); }
 expect_text mc-sigterm "$work/mci.err" "interrupted by SIGTERM: "
 [ -e "$work/mci/campaign.json" ] && { echo "FAIL mc-sigterm: campaign.json written"; failures=$((failures + 1)); }
+# ... but campaign.partial.json summarises exactly the runs stored, and says it is not complete.
+check mc-sigterm-partial 0 /usr/bin/python3 -c "
+import json, sys
+p = json.load(open(sys.argv[1] + '/campaign.partial.json'))
+runs = [json.loads(l) for l in open(sys.argv[1] + '/samples.jsonl')][1:]
+assert p['complete'] is False, p.get('complete')
+for v in ('200', '250'):
+    stored = [r for r in runs if r['speed_kmh'] == float(v)]
+    s = [r for r in stored if r['kind'] == 'stochastic']
+    assert p['speeds'][v]['stochastic']['samples_ok'] == len(s), (v, p['speeds'][v]['stochastic'], len(s))
+    for kind in ('constant', 'mean_spatial'):
+        assert (p['speeds'][v][kind] is None) == (not any(r['kind'] == kind for r in stored)), (v, kind)
+assert 2 <= len(runs) < 8, len(runs)
+print('partial summary of', len(runs), 'runs')" "$work/mci"
 check mc-sigterm-resume 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mci" --resume "${int_args[@]}"
 check mc-sigterm-resume-identical 0 cmp "$work/mcu/campaign.json" "$work/mci/campaign.json"
+for d in mcu mci; do
+  [ -e "$work/$d/campaign.partial.json" ] && { echo "FAIL mc-partial-removed: $d"; failures=$((failures + 1)); }
+done
 
 finish "CLI"

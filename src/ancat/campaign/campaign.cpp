@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <csignal>
+#include <exception>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <set>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -208,6 +210,22 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
     write_store(samples_path, spec.identity, {});
   }
   barrier();
+  // campaign.partial.json: the summary of the runs in samples.jsonl so far (every rank's, as the
+  // file holds them), rewritten by rank 0 after each of its runs, so that a campaign of days shows
+  // its figures, and their Monte Carlo errors, as they converge. campaign.json replaces it at the end.
+  const SummaryHeader header{spec.input, spec.samples, spec.seed, spec.speeds_kmh};
+  const std::filesystem::path partial_path = options.out / "campaign.partial.json";
+  const auto write_partial = [&] {
+    try {
+      nlohmann::json partial =
+          summarise_campaign(run_lines(read_runs(samples_path)), header, spec.run.damping, spec.identity);
+      partial["complete"] = false;
+      io::write_json(partial_path, partial);
+    } catch (const std::exception&) {
+      // A progress report only: the runs are in samples.jsonl; campaign.json at the end says all.
+    }
+  };
+  if (rank == 0) write_partial();
 
   std::vector<Task> tasks = all_tasks(spec);
   std::erase_if(tasks, [&](const Task& t) { return done.count(key_of(t.speed_kmh, t.kind, t.index)) > 0; });
@@ -234,6 +252,7 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   const auto write = [&](const Task& task, const nlohmann::json& line) {
     const std::lock_guard<std::mutex> guard(lock);
     if (!append_line(samples_path, line.dump())) write_failure = "cannot append to " + samples_path.string();
+    if (rank == 0 && write_failure.empty()) write_partial();
     ++finished;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left = elapsed / static_cast<double>(finished) * static_cast<double>(mine - finished);
@@ -258,10 +277,11 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
                                         samples_path.string()));
   barrier();  // all runs of all ranks are in samples.jsonl
   if (rank != 0) return nullptr;
-  const nlohmann::json summary = summarise_campaign(
-      run_lines(read_runs(samples_path)), {spec.input, spec.samples, spec.seed, spec.speeds_kmh}, spec.run.damping,
-      spec.identity);
+  const nlohmann::json summary =
+      summarise_campaign(run_lines(read_runs(samples_path)), header, spec.run.damping, spec.identity);
   io::write_json(options.out / "campaign.json", summary);
+  std::error_code ignored;
+  std::filesystem::remove(partial_path, ignored);
   return summary;
 }
 

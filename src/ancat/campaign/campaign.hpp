@@ -7,7 +7,8 @@
 /// threads and, under mpirun, over MPI ranks (rank r takes batches r, r + K, … of the fixed list:
 /// the results do not depend on it, since a batched run is bitwise the run alone); every finished run is in
 /// samples.jsonl at once (sample_store.hpp); a resumed campaign skips what is there and refuses a
-/// different identity; campaign.json summarises (campaign_summary.hpp).
+/// different identity; campaign.json summarises (campaign_summary.hpp) once every run is in, and
+/// until then campaign.partial.json summarises the runs stored so far (rewritten after each run).
 
 #include <cstdint>
 #include <filesystem>
@@ -37,7 +38,7 @@ struct CampaignSpec {
 
 /// Where and how it runs.
 struct CampaignOptions {
-  std::filesystem::path out;  ///< results folder (samples.jsonl, campaign.json)
+  std::filesystem::path out;  ///< results folder (samples.jsonl, campaign.partial.json, campaign.json)
   int threads = 1;            ///< worker threads per process (results do not depend on it)
   bool resume = false;        ///< continue an existing samples.jsonl
 };
