@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue #14 item 6: the seed's Section V at 0-200 Hz settings, 300 samples at 250 and 280 km/h
-# (run.band = "200Hz", linearised planar, the contact wire fine over the analysed spans 6-13 with
+# (run.band = "200Hz", linearised planar, mixed precision, the contact wire fine over the analysed spans 6-13 with
 # 60 m on either side: mesh.contact_fine_around_analysis, ADR 0006). The campaign lives in the
 # repository (docs/data/section5/store/samples.jsonl, one line per finished run) because it takes
 # several sessions and a session's machine keeps nothing outside git: run this script again to
@@ -9,5 +9,5 @@
 # Usage: examples/paper/section5_200Hz.sh [THREADS]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-export ANCAT_EXAMPLE_SET='run.band="200Hz" run.planar=true mesh.contact_fine_around_analysis=true'
+export ANCAT_EXAMPLE_SET='run.band="200Hz" run.planar=true mesh.contact_fine_around_analysis=true run.precision="mixed"'
 exec examples/paper/section5.sh docs/data/section5/store 300 250,280 "${1:-2}"
