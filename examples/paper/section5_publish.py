@@ -42,6 +42,9 @@ def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__.strip().splitlines()[-1])
     campaign = json.load(open(sys.argv[1]))
+    if campaign.get("complete") is False:  # campaign.partial.json: the runs so far, not for the docs
+        sys.exit(f"{sys.argv[1]}: the campaign is not complete (ancat mc --resume finishes it; "
+                 "section5_table.py shows the figures so far)")
     os.makedirs(sys.argv[2], exist_ok=True)
     for speed in campaign["speeds_kmh"]:
         path = os.path.join(sys.argv[2], f"campaign-{speed:g}kmh.json")

@@ -40,5 +40,15 @@ expect_file paper-section5 "$work/s5/campaign.json"
 check paper-section5-table /usr/bin/python3 examples/paper/section5_table.py "$work/s5/campaign.json"
 check paper-section5-publish /usr/bin/python3 examples/paper/section5_publish.py "$work/s5/campaign.json" "$work/s5-docs"
 expect_file paper-section5-publish "$work/s5-docs/campaign-220kmh.json"
+# A campaign not yet complete (campaign.partial.json) is tabulated but not published.
+/usr/bin/python3 -c "
+import json, sys
+c = json.load(open(sys.argv[1])); c['complete'] = False; json.dump(c, open(sys.argv[2], 'w'))" \
+  "$work/s5/campaign.json" "$work/s5/campaign.partial.json"
+check paper-section5-table-partial /usr/bin/python3 examples/paper/section5_table.py "$work/s5/campaign.partial.json"
+check paper-section5-publish-partial 1 /usr/bin/python3 examples/paper/section5_publish.py \
+  "$work/s5/campaign.partial.json" "$work/s5-partial-docs"
+expect_text paper-section5-publish-partial "$work/err" "the campaign is not complete"
+[ -e "$work/s5-partial-docs" ] && { echo "FAIL paper-section5-publish-partial: published"; failures=$((failures + 1)); }
 [ "$failures" -eq 0 ] && echo "all examples ran" || echo "$failures example(s) failed"
 exit $((failures > 0))
