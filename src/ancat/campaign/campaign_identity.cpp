@@ -42,6 +42,28 @@ std::optional<std::string> first_differing_key(const nlohmann::json& recorded_va
   return std::nullopt;
 }
 
+/// The damping measurements are compared by content (their SHA-256), wherever the file lies: a
+/// campaign moved to another folder, or resumed on another machine, is the same campaign. So their
+/// path is taken out of the values and the overrides before these are compared.
+constexpr const char* kMeasurementsKey = "damping.measurements";
+
+nlohmann::json values_without_measurements_path(const nlohmann::json& values) {
+  nlohmann::json out = values;
+  if (out.is_object()) out.erase(kMeasurementsKey);
+  return out;
+}
+
+nlohmann::json overrides_without_measurements_path(const nlohmann::json& overrides) {
+  if (!overrides.is_array()) return overrides;
+  const std::string prefix = std::string(kMeasurementsKey) + "=";
+  nlohmann::json out = nlohmann::json::array();
+  for (const nlohmann::json& entry : overrides)
+    out.push_back(entry.is_string() && entry.get<std::string>().rfind(prefix, 0) == 0
+                      ? nlohmann::json(prefix + "(compared by content)")
+                      : entry);
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json resolved_run_settings(const io::RunCase& run_case, const model::CatenarySpec& catenary) {
@@ -106,7 +128,9 @@ std::optional<std::string> campaign_difference(const nlohmann::json& recorded, c
   if (field(recorded, "seed") != field(now, "seed"))
     return "the seed is " + shown(field(now, "seed")) + " here but " + shown(field(recorded, "seed")) +
            " in the campaign";
-  if (auto d = first_differing_key(field(recorded, "values"), field(now, "values"), "")) return d;
+  if (auto d = first_differing_key(values_without_measurements_path(field(recorded, "values")),
+                                   values_without_measurements_path(field(now, "values")), ""))
+    return d;
   if (auto d = first_differing_key(field(recorded, "settings"), field(now, "settings"), "the resolved setting "))
     return d;
   const nlohmann::json recorded_hash = field(field(recorded, "damping_measurements"), "sha256");
@@ -117,7 +141,8 @@ std::optional<std::string> campaign_difference(const nlohmann::json& recorded, c
   if (field(recorded, "input_sha256") != field(now, "input_sha256"))
     return "the input file differs from the campaign's (SHA-256 " + short_hash(field(now, "input_sha256")) +
            " here, " + short_hash(field(recorded, "input_sha256")) + " in the campaign)";
-  if (field(recorded, "overrides") != field(now, "overrides"))
+  if (overrides_without_measurements_path(field(recorded, "overrides")) !=
+      overrides_without_measurements_path(field(now, "overrides")))
     return "the --set overrides are " + field(now, "overrides").dump() + " here but " +
            field(recorded, "overrides").dump() + " in the campaign";
   return std::nullopt;

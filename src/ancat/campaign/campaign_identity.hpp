@@ -33,7 +33,8 @@ nlohmann::json campaign_identity(const io::ConfigDocument& document, const std::
 
 /// The first difference between a recorded identity and the call's own, as a phrase naming the
 /// setting and both values ("run.distance_m = 30 here but 40 in the campaign"); nullopt when the
-/// two describe the same campaign. The input's name may differ (another working directory).
+/// two describe the same campaign. The input's name and the damping measurements' path may differ
+/// (another working directory or machine): both files are compared by their SHA-256.
 std::optional<std::string> campaign_difference(const nlohmann::json& recorded, const nlohmann::json& now);
 
 }  // namespace ancat::campaign

@@ -92,6 +92,32 @@ TEST_F(CampaignIdentityTest, EveryDifferenceIsNamed) {
   EXPECT_TRUE(campaign_difference(other_format, a).has_value());
 }
 
+// The damping measurements are compared by content: a campaign whose files moved (another checkout,
+// another machine) resumes, one whose measurements changed is refused.
+TEST_F(CampaignIdentityTest, TheDampingMeasurementsAreComparedByContentWhereverTheyLie) {
+  const std::filesystem::path root = std::filesystem::temp_directory_path() /
+                                     ("ancat_identity_measurements_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(root / "here");
+  std::filesystem::create_directories(root / "there");
+  const std::filesystem::path example = std::string(ANCAT_SOURCE_DIR) + "/examples/damping-measurements-example.csv";
+  std::filesystem::copy_file(example, root / "here/m.csv");
+  std::filesystem::copy_file(example, root / "there/m.csv");
+  std::ofstream(root / "there/changed.csv") << std::ifstream(example).rdbuf() << "\n";
+  const auto with = [&](const std::filesystem::path& file) {
+    return identity_of(line_, short_and("damping.measurements=" + file.string()));
+  };
+  const nlohmann::json a = with(root / "here/m.csv");
+  EXPECT_EQ(campaign_difference(a, with(root / "there/m.csv")), std::nullopt);
+  const std::optional<std::string> changed = campaign_difference(a, with(root / "there/changed.csv"));
+  ASSERT_TRUE(changed.has_value());
+  EXPECT_EQ(changed->rfind("the damping measurements differ (SHA-256 ", 0), 0u) << *changed;
+  // Only the measurements' path is exempt: another override beside it is still a difference.
+  std::vector<std::string> more = short_and("damping.measurements=" + (root / "there/m.csv").string());
+  more.push_back("run.planar=true");
+  EXPECT_EQ(campaign_difference(a, identity_of(line_, more)), "run.planar is true here but not set in the campaign");
+  std::filesystem::remove_all(root);
+}
+
 // mesh.contact_fine_range_m belongs to the campaign (a resume with another range is refused), and
 // campaign.json's band_adequacy judges it against the analysis section as summary.json's does.
 TEST_F(CampaignIdentityTest, AContactFineRangeIsPartOfTheCampaignAndOfItsAdequacy) {
