@@ -5,7 +5,9 @@
 # repository (docs/data/section5/store/samples.jsonl, one line per finished run) because it takes
 # several sessions and a session's machine keeps nothing outside git: run this script again to
 # resume (ancat mc --resume refuses if any setting or input changed), commit the store now and then.
-# When every run is in: examples/paper/section5_publish.py docs/data/section5/store/campaign.json docs/data/section5
+# store/campaign.partial.json holds the figures so far (examples/paper/section5_table.py shows them).
+# When every run is in, ancat writes store/campaign.json and deletes the partial (git rm it too):
+#   examples/paper/section5_publish.py docs/data/section5/store/campaign.json docs/data/section5
 # Usage: examples/paper/section5_200Hz.sh [THREADS]
 set -euo pipefail
 cd "$(dirname "$0")/../.."

@@ -26,6 +26,10 @@ def reference_texts(entry, pantograph, band, stat, missing="", unit=""):
 
 def main():
     campaign = json.load(open(sys.argv[1]))
+    if campaign.get("complete") is False:  # campaign.partial.json
+        done = ", ".join(f"{v:g} km/h {campaign['speeds'][f'{v:g}']['stochastic']['samples_ok']}"
+                         for v in campaign["speeds_kmh"])
+        print(f"Not complete: the samples so far ({done} of {campaign['samples']}).\n")
     print("| speed | pantograph | band | statistic | constant | mean spatial | samples | mean | std | variance "
           "| MC error of the variance | min | median | max | MC error of the mean |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")

@@ -220,6 +220,13 @@ check mc-resume-left-alone 0 cmp "$work/mc3/samples.jsonl" "$work/mc3-before.jso
 check mc-resume-more-samples 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc3" --resume \
   "${mc_args[@]:2}" --samples 3
 expect_text mc-resume-more-samples "$work/out" "2 run(s) to do (8 already in samples.jsonl)"
+check mc-extended-summary 0 /usr/bin/python3 -c "
+import json, os, sys
+c = json.load(open(sys.argv[1] + '/campaign.json'))
+assert c['complete'] is True and c['samples'] == 3, (c.get('complete'), c['samples'])
+assert all(c['speeds'][v]['stochastic']['samples_ok'] == 3 for v in ('200', '250')), c['speeds']
+assert not os.path.exists(sys.argv[1] + '/campaign.partial.json')
+print('extended campaign summarised')" "$work/mc3"
 # A damaged line inside the store (not the last, which an interruption may cut) is reported with
 # its line number, never silently dropped; so is a run stored twice (issue #15 item 2).
 mkdir -p "$work/mc7" "$work/mc8"

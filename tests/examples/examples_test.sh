@@ -46,9 +46,12 @@ import json, sys
 c = json.load(open(sys.argv[1])); c['complete'] = False; json.dump(c, open(sys.argv[2], 'w'))" \
   "$work/s5/campaign.json" "$work/s5/campaign.partial.json"
 check paper-section5-table-partial /usr/bin/python3 examples/paper/section5_table.py "$work/s5/campaign.partial.json"
-check paper-section5-publish-partial 1 /usr/bin/python3 examples/paper/section5_publish.py \
-  "$work/s5/campaign.partial.json" "$work/s5-partial-docs"
-expect_text paper-section5-publish-partial "$work/err" "the campaign is not complete"
-[ -e "$work/s5-partial-docs" ] && { echo "FAIL paper-section5-publish-partial: published"; failures=$((failures + 1)); }
+if /usr/bin/python3 examples/paper/section5_publish.py "$work/s5/campaign.partial.json" "$work/s5-partial-docs" \
+    >"$work/out" 2>&1 || ! grep -q "the campaign is not complete" "$work/out" || [ -e "$work/s5-partial-docs" ]; then
+  echo "FAIL paper-section5-publish-partial: published, or not refused with its reason"; cat "$work/out"
+  failures=$((failures + 1))
+else
+  echo "ok   paper-section5-publish-partial"
+fi
 [ "$failures" -eq 0 ] && echo "all examples ran" || echo "$failures example(s) failed"
 exit $((failures > 0))

@@ -1,5 +1,6 @@
 #include "ancat/campaign/campaign.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <exception>
@@ -210,12 +211,27 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
     write_store(samples_path, spec.identity, {});
   }
   barrier();
+  std::vector<Task> tasks = all_tasks(spec);
+  std::erase_if(tasks, [&](const Task& t) { return done.count(key_of(t.speed_kmh, t.kind, t.index)) > 0; });
+  const std::size_t total = tasks.size();
+
   // campaign.partial.json: the summary of the runs in samples.jsonl so far (every rank's, as the
-  // file holds them), rewritten by rank 0 after each of its runs, so that a campaign of days shows
-  // its figures, and their Monte Carlo errors, as they converge. campaign.json replaces it at the end.
+  // file holds them), so that a campaign of days shows its figures, and their Monte Carlo errors,
+  // as they converge. Rank 0 writes it at the start, after its runs (at most every
+  // partial_interval_s, and never spending more than a twentieth of the time on it: it re-reads
+  // the whole store) and, with every rank's runs in, when the campaign is interrupted;
+  // campaign.json, "complete": true, replaces it at the end. A campaign.json from before an extension
+  // (more samples or speeds) would be taken for this one's: it goes as soon as there are runs to do.
   const SummaryHeader header{spec.input, spec.samples, spec.seed, spec.speeds_kmh};
   const std::filesystem::path partial_path = options.out / "campaign.partial.json";
-  const auto write_partial = [&] {
+  const std::filesystem::path final_path = options.out / "campaign.json";
+  constexpr double partial_interval_s = 10.0;
+  auto partial_written = std::chrono::steady_clock::now();
+  double partial_cost_s = 0.0;
+  const auto write_partial = [&](bool now) {
+    const auto begin = std::chrono::steady_clock::now();
+    const double since = std::chrono::duration<double>(begin - partial_written).count();
+    if (!now && since < std::max(partial_interval_s, 20.0 * partial_cost_s)) return;
     try {
       nlohmann::json partial =
           summarise_campaign(run_lines(read_runs(samples_path)), header, spec.run.damping, spec.identity);
@@ -224,12 +240,16 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
     } catch (const std::exception&) {
       // A progress report only: the runs are in samples.jsonl; campaign.json at the end says all.
     }
+    partial_written = std::chrono::steady_clock::now();
+    partial_cost_s = std::chrono::duration<double>(partial_written - begin).count();
   };
-  if (rank == 0) write_partial();
-
-  std::vector<Task> tasks = all_tasks(spec);
-  std::erase_if(tasks, [&](const Task& t) { return done.count(key_of(t.speed_kmh, t.kind, t.index)) > 0; });
-  const std::size_t total = tasks.size();
+  if (rank == 0) {
+    if (total > 0) {
+      std::error_code ignored;
+      std::filesystem::remove(final_path, ignored);
+    }
+    write_partial(true);
+  }
   // Rank r takes the groups r, r + K, ... of the fixed group list.
   const std::vector<TaskGroup> groups = group_by_damping(tasks);
   std::vector<TaskGroup> mine_groups;
@@ -252,7 +272,7 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   const auto write = [&](const Task& task, const nlohmann::json& line) {
     const std::lock_guard<std::mutex> guard(lock);
     if (!append_line(samples_path, line.dump())) write_failure = "cannot append to " + samples_path.string();
-    if (rank == 0 && write_failure.empty()) write_partial();
+    if (rank == 0 && write_failure.empty()) write_partial(false);
     ++finished;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left = elapsed / static_cast<double>(finished) * static_cast<double>(mine - finished);
@@ -268,18 +288,21 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   // A signal on any rank stops the campaign on all (mpirun passes SIGINT/SIGTERM to every rank).
   const int signal = core::interrupt_signal();
   const bool all_ran = session ? session->all(signal == 0) : signal == 0;
-  if (!all_ran)
+  if (!all_ran) {
+    if (rank == 0) write_partial(true);  // every rank has stopped appending (the collective above)
     throw core::Interrupted(signal != 0 ? signal : SIGTERM,
                             fmt::format("interrupted by {}: {} run(s) of this process finished and are in {} (the "
                                         "runs in flight were abandoned); ancat mc --resume with the same settings "
                                         "completes the campaign",
                                         core::signal_name(signal != 0 ? signal : SIGTERM), finished,
                                         samples_path.string()));
+  }
   barrier();  // all runs of all ranks are in samples.jsonl
   if (rank != 0) return nullptr;
-  const nlohmann::json summary =
+  nlohmann::json summary =
       summarise_campaign(run_lines(read_runs(samples_path)), header, spec.run.damping, spec.identity);
-  io::write_json(options.out / "campaign.json", summary);
+  summary["complete"] = true;
+  io::write_json(final_path, summary);
   std::error_code ignored;
   std::filesystem::remove(partial_path, ignored);
   return summary;

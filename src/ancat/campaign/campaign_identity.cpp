@@ -53,14 +53,24 @@ nlohmann::json values_without_measurements_path(const nlohmann::json& values) {
   return out;
 }
 
+/// Whether an override "key = value" sets the damping measurements (spaces around the key allowed,
+/// as ConfigDocument reads it).
+bool sets_measurements(const nlohmann::json& entry) {
+  if (!entry.is_string()) return false;
+  const std::string& text = entry.get_ref<const std::string&>();
+  const std::size_t equals = text.find('=');
+  if (equals == std::string::npos) return false;
+  const std::size_t first = text.find_first_not_of(" \t");
+  const std::size_t last = text.find_last_not_of(" \t", equals == 0 ? 0 : equals - 1);
+  return first < equals && last != std::string::npos && text.substr(first, last - first + 1) == kMeasurementsKey;
+}
+
 nlohmann::json overrides_without_measurements_path(const nlohmann::json& overrides) {
   if (!overrides.is_array()) return overrides;
-  const std::string prefix = std::string(kMeasurementsKey) + "=";
   nlohmann::json out = nlohmann::json::array();
   for (const nlohmann::json& entry : overrides)
-    out.push_back(entry.is_string() && entry.get<std::string>().rfind(prefix, 0) == 0
-                      ? nlohmann::json(prefix + "(compared by content)")
-                      : entry);
+    out.push_back(sets_measurements(entry) ? nlohmann::json(std::string(kMeasurementsKey) + "=(compared by content)")
+                                           : entry);
   return out;
 }
 

@@ -97,6 +97,7 @@ TEST_F(CampaignIdentityTest, EveryDifferenceIsNamed) {
 TEST_F(CampaignIdentityTest, TheDampingMeasurementsAreComparedByContentWhereverTheyLie) {
   const std::filesystem::path root = std::filesystem::temp_directory_path() /
                                      ("ancat_identity_measurements_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);  // a folder left by an earlier process of the same id
   std::filesystem::create_directories(root / "here");
   std::filesystem::create_directories(root / "there");
   const std::filesystem::path example = std::string(ANCAT_SOURCE_DIR) + "/examples/damping-measurements-example.csv";
@@ -108,6 +109,9 @@ TEST_F(CampaignIdentityTest, TheDampingMeasurementsAreComparedByContentWhereverT
   };
   const nlohmann::json a = with(root / "here/m.csv");
   EXPECT_EQ(campaign_difference(a, with(root / "there/m.csv")), std::nullopt);
+  EXPECT_EQ(campaign_difference(
+                a, identity_of(line_, short_and(" damping.measurements = " + (root / "there/m.csv").string()))),
+            std::nullopt);  // the override written with spaces, as the reader allows
   const std::optional<std::string> changed = campaign_difference(a, with(root / "there/changed.csv"));
   ASSERT_TRUE(changed.has_value());
   EXPECT_EQ(changed->rfind("the damping measurements differ (SHA-256 ", 0), 0u) << *changed;
