@@ -11,7 +11,8 @@ The kind of folder is recognised from its files:
   damping    damping_profile.csv: alpha, beta along the span with the measurement points (mean and
              standard deviation); the damping ratio zeta(f) of each point
   mc         campaign.json: boxplots over the samples against speed and the variance against speed,
-             per pantograph and cut-off (the seed paper's Figures 13-18)
+             per pantograph and cut-off (the seed paper's Figures 13-18); while the campaign runs,
+             campaign.partial.json (the samples so far, said in each title)
   identify   stabilisation.csv: stabilisation diagram of each point and passage; the fitted zeta(f)
              with the identified modes
 Figures go to DIR/figures/<name>.<format>.
@@ -58,10 +59,27 @@ def _marks(ax, layout, x0, x1):
             ax.axvline(x, color="0.75", lw=0.5, ls=":", zorder=0)
 
 
+def campaign_file(folder):
+    """The campaign's summary in folder: campaign.json once the campaign is complete, else
+    campaign.partial.json (the runs so far, "complete": false), else None."""
+    for name in ("campaign.json", "campaign.partial.json"):
+        if os.path.exists(os.path.join(folder, name)):
+            return os.path.join(folder, name)
+    return None
+
+
+def not_complete_note(campaign):
+    """" (not complete: 40, 38 of 300 samples)" for a partial campaign, else ""."""
+    if campaign.get("complete") is not False:
+        return ""
+    done = ", ".join(str(campaign["speeds"][f"{v:g}"]["stochastic"]["samples_ok"]) for v in campaign["speeds_kmh"])
+    return f" (not complete: {done} of {campaign['samples']} samples)"
+
+
 def kind_of(folder):
     """"run", "shape", "elasticity", "damping", "mc", "identify" or None."""
     has = lambda name: os.path.exists(os.path.join(folder, name))  # noqa: E731
-    if has("campaign.json"):
+    if campaign_file(folder):
         return "mc"
     if has("stabilisation.csv"):
         return "identify"
@@ -244,7 +262,8 @@ def damping_figures(folder):
 
 
 def mc_figures(folder):
-    campaign = _json(os.path.join(folder, "campaign.json"))
+    campaign = _json(campaign_file(folder))
+    partial = not_complete_note(campaign)
     speeds = campaign["speeds_kmh"]
     inadequate = inadequate_bands(campaign)
     out = []
@@ -287,7 +306,7 @@ def mc_figures(folder):
                 ax.set_xlabel("speed (km/h)")
                 ax.set_ylabel(STAT_LABELS.get(stat, stat))
                 ax.set_title(f"Pantograph {p}, {band}{flag}: {STAT_LABELS.get(stat, stat)} over "
-                             f"{campaign['speeds'][f'{found[0]:g}']['stochastic']['samples_ok']} samples")
+                             f"{campaign['speeds'][f'{found[0]:g}']['stochastic']['samples_ok']} samples{partial}")
                 out.append((f"boxplot_p{p}_{band}_{stat}", fig))
                 fig, ax = _figure(7, 3.5)
                 ax.plot(found, variances, "o-")
@@ -295,7 +314,7 @@ def mc_figures(folder):
                 label = STAT_LABELS.get(stat, stat)
                 unit = label[label.rfind("(") + 1:-1] if label.endswith(")") else ""
                 ax.set_ylabel(f"variance of the {label.split(' (')[0]}" + (f" ({unit}²)" if unit else ""))
-                ax.set_title(f"Pantograph {p}, {band}{flag}: variance against speed")
+                ax.set_title(f"Pantograph {p}, {band}{flag}: variance against speed{partial}")
                 out.append((f"variance_p{p}_{band}_{stat}", fig))
     return out
 
@@ -357,7 +376,7 @@ def figures(folder):
     kind = kind_of(folder)
     if kind is None:
         raise ValueError(f"{folder}: not an ancat results folder (no summary.json + series.h5, shape.json, "
-                         "elasticity.csv, damping_profile.csv, campaign.json or stabilisation.csv)")
+                         "elasticity.csv, damping_profile.csv, campaign.json, campaign.partial.json or stabilisation.csv)")
     found = MAKERS[kind](folder)
     if kind == "shape" and os.path.exists(os.path.join(folder, "elasticity.csv")):
         found += elasticity_figures(folder)

@@ -112,7 +112,7 @@ def _mc_tables(campaign):
                                      _number(v["variance_standard_error"]) if "variance_standard_error" in v else "",
                                      _number(v["min"]), _number(v["median"]),
                                      _number(v["max"]), _number(v["standard_error"])])
-    return "<h2>Monte Carlo statistics over the stochastic samples</h2>" + _table(
+    return f"<h2>Monte Carlo statistics over the stochastic samples{html.escape(plots.not_complete_note(campaign))}</h2>" + _table(
         ["speed (km/h)", "pantograph", "band", "statistic", "samples", "mean", "std", "variance",
          "MC error of the variance", "min", "median", "max", "MC error of the mean"], rows, "campaign")
 
@@ -131,8 +131,8 @@ def report(folder):
     kind = plots.kind_of(folder)
     if kind is None:
         raise ValueError(f"{folder}: not an ancat results folder")
-    summary_path = {"run": "summary.json", "mc": "campaign.json", "identify": "summary.json",
-                    "shape": "shape.json"}.get(kind)
+    summary_path = {"run": "summary.json", "mc": os.path.basename(plots.campaign_file(folder) or ""),
+                    "identify": "summary.json", "shape": "shape.json"}.get(kind)
     summary = _json(os.path.join(folder, summary_path)) if summary_path else {}
     sections = []
     if kind == "run":

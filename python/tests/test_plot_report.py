@@ -80,6 +80,28 @@ def test_identify_and_mc_reports_render(campaign_result, identify_result):
         assert decoded and int(decoded.group(1)) == int(decoded.group(2)) > 0
 
 
+def test_a_campaign_not_yet_complete_is_drawn_and_reported_as_such(tmp_path, campaign_result):
+    # campaign.partial.json alone (a campaign still running or interrupted): figures and report of
+    # the samples so far, each saying so.
+    partial = json.load(open(os.path.join(campaign_result["out"], "campaign.json")))
+    partial["complete"] = False
+    folder = tmp_path / "running"
+    folder.mkdir()
+    json.dump(partial, open(folder / "campaign.partial.json", "w"))
+    assert plot.kind_of(str(folder)) == "mc"
+    figures = dict(plot.figures(str(folder)))
+    assert "not complete: 2, 2 of 2 samples" in figures["boxplot_p0_20Hz_max_N"].axes[0].get_title()
+    for fig in figures.values():
+        plot.plt.close(fig)
+    html_text = open(report.report(str(folder))).read()
+    assert "Monte Carlo statistics over the stochastic samples (not complete: 2, 2 of 2 samples)" in html_text
+    # Complete, the same figures say nothing of it.
+    done = dict(plot.figures(campaign_result["out"]))
+    assert "not complete" not in done["boxplot_p0_20Hz_max_N"].axes[0].get_title()
+    for fig in done.values():
+        plot.plt.close(fig)
+
+
 def test_report_of_a_non_results_folder_fails_cleanly(tmp_path):
     with pytest.raises(ValueError, match="not an ancat results folder"):
         report.report(str(tmp_path))
