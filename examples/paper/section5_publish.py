@@ -13,12 +13,19 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from section5_table import reference_texts  # noqa: E402  (the sibling script)
+from section5_table import error_text, reference_texts  # noqa: E402  (the sibling script)
 
 # The seed's Figure 16 (variance of the maximum, N²), read off the figure, by (pantograph, band,
 # speed in km/h): the values docs/damping-study.md's 12-sample table compares with.
 SEED_MAX_VARIANCE = {("1", "200Hz", 250): 19.46, ("1", "200Hz", 280): 26.57, ("0", "200Hz", 280): 4.44,
                      ("0", "20Hz", 280): 1.08}
+
+
+def mc_error(statistic, key, least, digits):
+    """The Monte Carlo error `key` of a statistic as text: "—" below `least` samples (campaign.json
+    holds 0 there) and where the campaign.json lacks it (an older build wrote no variance error)."""
+    value = statistic.get(key)
+    return "—" if value is None else error_text(value, statistic.get("count", 0), least, digits)
 
 
 def per_speed(campaign, speed):
@@ -61,10 +68,8 @@ def main():
             s = entry["pantographs"].get(p, {}).get(band, {}).get("max_N")
             if not s or not s.get("count"):
                 cells.append("–")
-            elif s.get("count", 0) < 4:  # n < 4: the variance's error is not given (sample_statistics)
-                cells.append(f"{s['variance']:.2f}")
             else:
-                cells.append(f"{s['variance']:.2f} ± {s['variance_standard_error']:.2f}")
+                cells.append(f"{s['variance']:.2f} ± {mc_error(s, 'variance_standard_error', 4, 2)}")
         print(f"| {speed:g} | {entry['samples_ok']} | " + " | ".join(cells) + " |")
     seed = [" / ".join(f"{SEED_MAX_VARIANCE[(p, band, round(s))]:g}" if (p, band, round(s)) in SEED_MAX_VARIANCE
                        else "–" for s in speeds) for p, band in columns]
@@ -78,7 +83,7 @@ def main():
         refs = reference_texts(entry, "1", "200Hz", "contact_loss_percent", missing="–", unit=" %")
         print(f"- {speed:g} km/h, trailing pantograph, contact loss: constant damping {refs[0]}, mean-spatial "
               f"{refs[1]}, the {s['count']} stochastic samples {s['min']:.3f}–{s['max']:.3f} % (mean "
-              f"{s['mean']:.3f} ± {s['standard_error']:.3f} %)")
+              f"{s['mean']:.3f} ± {mc_error(s, 'standard_error', 2, 3)} %)")
 
 
 if __name__ == "__main__":

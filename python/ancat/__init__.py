@@ -96,9 +96,10 @@ def _as_config(config):
     return config if isinstance(config, Config) else Config(config)
 
 
-def read_csv(path):
+def read_csv(path, text=()):
     """A CSV file (a path, or an open text stream) as a dict of columns (NumPy float arrays where
-    every value is a number)."""
+    every value is a number; the columns named in `text` always as strings, so that a point named
+    "07" stays "07")."""
     with (contextlib.nullcontext(path) if hasattr(path, "read") else open(path, newline="")) as f:
         reader = csv.DictReader(line for line in f if not line.startswith("#"))
         rows = list(reader)
@@ -106,6 +107,9 @@ def read_csv(path):
     columns = {}
     for name in names:  # a header without rows gives empty columns
         values = [r[name] for r in rows]
+        if name in text:
+            columns[name] = np.array(values, dtype=str)
+            continue
         try:
             columns[name] = np.array([float(v) if v != "" else np.nan for v in values])
         except ValueError:

@@ -15,7 +15,7 @@ The kind of folder is recognised from its files:
              campaign.partial.json (the samples so far, said in each title)
   identify   stabilisation.csv: stabilisation diagram of each point and passage; the fitted zeta(f)
              with the identified modes
-Figures go to DIR/figures/<name>.<format>.
+Figures go to DIR/figures/<name>.<format>, replacing the folder's earlier figures.
 """
 
 import argparse
@@ -132,7 +132,8 @@ def run_figures(folder):
         out.append((f"contact_force_p{k}", fig))
 
         inside = (x >= x0) & (x <= x1)
-        segment = force[inside] - force[inside].mean() if inside.sum() > 16 else force - force.mean()
+        in_section = inside.sum() > 16
+        segment = force[inside] - force[inside].mean() if in_section else force - force.mean()
         step = t[1] - t[0]
         spectrum = 2.0 * np.abs(np.fft.rfft(segment)) / len(segment)
         f = np.fft.rfftfreq(len(segment), step)
@@ -147,7 +148,8 @@ def run_figures(folder):
             ax.legend(fontsize=8)
         ax.set_xlabel("frequency (Hz)")
         ax.set_ylabel("amplitude (N)")
-        ax.set_title(f"Spectrum of the contact force, pantograph {k}, analysis section")
+        where = "analysis section" if in_section else "whole run (the analysis section holds too few samples)"
+        ax.set_title(f"Spectrum of the contact force, pantograph {k}, {where}")
         out.append((f"spectrum_p{k}", fig))
 
     # Statistics with the EN 50367 limits.
@@ -333,45 +335,76 @@ STATUS_STYLE = {"new": ("x", "0.7"), "f": ("+", "tab:orange"), "f+zeta": ("^", "
                 "stable": ("o", "tab:green")}
 
 
+NAME_COLUMNS = ("wire", "point", "passage")
+
+
+def _file_name(text):
+    """`text` fit for a file name: characters other than letters, digits, "-", "_", "." and "+" become "_"."""
+    return "".join(c if c.isascii() and (c.isalnum() or c in "-_.+") else "_" for c in text)
+
+
+def identification_fitted(folder):
+    """Whether the identification in `folder` fitted some point and passage (summary.json's
+    "fitted"; an older build's failed study wrote no summary.json). Without a fit, damping.csv,
+    rayleigh.csv and zeta_curve.csv in the folder are not this study's."""
+    path = os.path.join(folder, "summary.json")
+    return os.path.exists(path) and _json(path).get("fitted", True) is not False
+
+
 def identify_figures(folder):
-    poles = read_csv(os.path.join(folder, "stabilisation.csv"))
-    modes = read_csv(os.path.join(folder, "modes.csv"))
+    poles = read_csv(os.path.join(folder, "stabilisation.csv"), text=NAME_COLUMNS)
+    modes_path = os.path.join(folder, "modes.csv")
+    modes = read_csv(modes_path, text=NAME_COLUMNS) if os.path.exists(modes_path) else {}
+    modes = {name: modes.get(name, np.array([], dtype=str if name in NAME_COLUMNS else float))
+             for name in ("wire", "point", "passage", "f_Hz", "zeta")}
     out = []
-    label = np.vectorize(lambda v: f"{int(v)}" if isinstance(v, float) and float(v).is_integer() else str(v))
-    pole_passages, mode_passages = label(poles["passage"]), label(modes["passage"]) if len(modes["passage"]) else []
-    keys = sorted(set(zip(poles["wire"], poles["point"], pole_passages)))
-    for wire, point, passage in keys:
-        mask = (poles["wire"] == wire) & (poles["point"] == point) & (pole_passages == passage)
+    keys = sorted(set(zip(poles.get("wire", []), poles.get("point", []), poles.get("passage", []))))
+    for wire, point, passage in keys:  # a diagram without poles (header only) draws nothing
+        mask = (poles["wire"] == wire) & (poles["point"] == point) & (poles["passage"] == passage)
         fig, ax = _figure(8, 4.5)
         for status, (marker, color) in STATUS_STYLE.items():
             m = mask & (poles["status"] == status)
             ax.scatter(poles["f_Hz"][m], poles["order"][m], marker=marker, s=14, color=color, label=status)
-        chosen = (modes["wire"] == wire) & (modes["point"] == point) & (mode_passages == passage)
+        chosen = (modes["wire"] == wire) & (modes["point"] == point) & (modes["passage"] == passage)
         for f in modes["f_Hz"][chosen]:
             ax.axvline(f, color="tab:green", lw=0.6, alpha=0.6)
         ax.set_xlabel("frequency (Hz)")
         ax.set_ylabel("model order")
         ax.set_title(f"Stabilisation diagram: {wire} {point}, passage {passage}")
         ax.legend(fontsize=7, loc="lower right")
-        out.append((f"stabilisation_{wire}_{point}_{passage}", fig))
-    curve = read_csv(os.path.join(folder, "zeta_curve.csv"))
+        out.append((_file_name(f"stabilisation_{wire}_{point}_{passage}"), fig))
+    curve_path = os.path.join(folder, "zeta_curve.csv")
+    fitted = identification_fitted(folder) and os.path.exists(curve_path)
+    if not fitted and not len(modes["f_Hz"]):
+        return out
     fig, ax = _figure(8, 4.5)
-    # One colour per point, its passages as lines of that colour, one legend entry per point.
-    by_point = {}
-    for name in curve:
-        if name != "f_Hz":
-            by_point.setdefault(name.rsplit("_", 1)[0], []).append(name)
-    for i, (point, names) in enumerate(by_point.items()):
-        for j, name in enumerate(names):
-            ax.plot(curve["f_Hz"], curve[name], lw=0.7, alpha=0.8, color=f"C{i % 10}",
-                    label=f"{point} ({len(names)} passage{'s' if len(names) > 1 else ''})" if j == 0 else None)
+    if fitted:
+        curve = read_csv(curve_path)
+        names = [name for name in curve if name != "f_Hz"]
+        # One colour per point, its passages as lines of that colour, one legend entry per point.
+        # The curve's columns are rayleigh.csv's rows, in order (a column name alone is ambiguous:
+        # point and passage names may hold "_").
+        fits_path = os.path.join(folder, "rayleigh.csv")
+        fits = read_csv(fits_path, text=NAME_COLUMNS) if os.path.exists(fits_path) else {}
+        if len(fits.get("point", [])) == len(names):
+            owners = [f"{w} {p}" for w, p in zip(fits["wire"], fits["point"])]
+        else:
+            owners = [name.rsplit("_", 1)[0] for name in names]
+        by_point = {}
+        for owner, name in zip(owners, names):
+            by_point.setdefault(owner, []).append(name)
+        for i, (point, columns) in enumerate(by_point.items()):
+            for j, name in enumerate(columns):
+                ax.plot(curve["f_Hz"], curve[name], lw=0.7, alpha=0.8, color=f"C{i % 10}",
+                        label=f"{point} ({len(columns)} passage{'s' if len(columns) > 1 else ''})" if j == 0 else None)
     ax.scatter(modes["f_Hz"], modes["zeta"], s=10, color="k", zorder=3, label="identified modes")
-    top = max(modes["f_Hz"].max() * 1.5, 5.0) if len(modes["f_Hz"]) else 20.0
+    top = max(np.nanmax(modes["f_Hz"]) * 1.5, 5.0) if len(modes["f_Hz"]) else 20.0
     ax.set_xlim(0, top)
-    ax.set_ylim(0, max(0.02, 1.3 * modes["zeta"].max()) if len(modes["zeta"]) else 0.05)
+    ax.set_ylim(0, max(0.02, 1.3 * np.nanmax(modes["zeta"])) if len(modes["zeta"]) else 0.05)
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("damping ratio ζ")
-    ax.set_title("Identified modes and the fitted Rayleigh ζ(f) of each point and passage")
+    ax.set_title("Identified modes and the fitted Rayleigh ζ(f) of each point and passage" if fitted else
+                 "Identified modes (no point and passage gave a Rayleigh fit: see summary.json)")
     ax.legend(fontsize=8)
     out.append(("zeta_fits", fig))
     return out
@@ -394,7 +427,8 @@ def figures(folder):
 
 
 def plot(folder, formats=("png", "svg")):
-    """Writes every figure of `folder` to folder/figures/ and returns the file paths."""
+    """Writes every figure of `folder` to folder/figures/ and returns the file paths; an earlier
+    plot's .png and .svg files there that this one did not write are removed."""
     found = figures(folder)  # before any folder is made: a wrong folder leaves nothing behind
     target = os.path.join(folder, "figures")
     os.makedirs(target, exist_ok=True)
@@ -408,6 +442,12 @@ def plot(folder, formats=("png", "svg")):
             os.replace(temporary, path)  # atomically: never a half-written figure
             written.append(path)
         plt.close(fig)
+    # An earlier plot's figures that this one did not draw (a study rerun with other points, a
+    # failed identification over a successful one) would pass for this results' figures: removed.
+    for name in os.listdir(target):
+        path = os.path.join(target, name)
+        if name.endswith((".png", ".svg")) and path not in written and os.path.isfile(path):
+            os.remove(path)
     return written
 
 

@@ -131,12 +131,28 @@ def _mc_tables(campaign):
 
 
 def _csv_table(path, title, table_id):
-    columns = read_csv(path)
+    columns = read_csv(path, text=plots.NAME_COLUMNS)
     names = list(columns)
     count = len(columns[names[0]]) if names else 0
     rows = [[_number(columns[n][i]) if not isinstance(columns[n][i], str) else columns[n][i] for n in names]
             for i in range(count)]
     return f"<h2>{html.escape(title)}</h2>" + _table(names, rows, table_id)
+
+
+def _identify_tables(folder, summary):
+    """The Rayleigh fits (only this study's: none when it fitted nothing) and the points and
+    passages without a fit, with the reason."""
+    out = ""
+    if plots.identification_fitted(folder) and os.path.exists(os.path.join(folder, "rayleigh.csv")):
+        out += _csv_table(os.path.join(folder, "rayleigh.csv"), "Rayleigh fits (95 % intervals)", "rayleigh")
+    else:
+        out += '<h2>Rayleigh fits</h2><p id="no-fit">No point and passage gave a Rayleigh fit.</p>'
+    failed = [f for f in summary.get("fits", []) if f.get("status") == "failed"]
+    if failed:
+        rows = [[f.get("wire", ""), f.get("point", ""), f.get("passage", ""), f.get("message", "")] for f in failed]
+        out += "<h2>Points and passages without a fit</h2>" + _table(["wire", "point", "passage", "reason"], rows,
+                                                                      "failed-fits")
+    return out
 
 
 def report(folder):
@@ -146,15 +162,16 @@ def report(folder):
         raise ValueError(f"{folder}: not an ancat results folder")
     summary_path = {"run": "summary.json", "mc": os.path.basename(plots.campaign_file(folder) or ""),
                     "identify": "summary.json", "shape": "shape.json"}.get(kind)
-    summary = _json(os.path.join(folder, summary_path)) if summary_path else {}
+    # A failed identification of an older build wrote no summary.json.
+    summary = _json(os.path.join(folder, summary_path)) \
+        if summary_path and os.path.exists(os.path.join(folder, summary_path)) else {}
     sections = []
     if kind == "run":
         sections.append(_run_tables(summary))
     elif kind == "mc":
         sections.append(_mc_tables(summary))
     elif kind == "identify":
-        sections.append(_csv_table(os.path.join(folder, "rayleigh.csv"), "Rayleigh fits (95 % intervals)",
-                                   "rayleigh"))
+        sections.append(_identify_tables(folder, summary))
     elif kind == "damping" and os.path.exists(os.path.join(folder, "damping_points.csv")):
         sections.append(_csv_table(os.path.join(folder, "damping_points.csv"), "Measurement points", "points"))
 

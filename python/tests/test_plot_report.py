@@ -9,7 +9,7 @@ import pytest
 
 import ancat
 from ancat import plot, report
-from conftest import GARDERMOEN, MEASUREMENTS, executable
+from conftest import GARDERMOEN, MEASUREMENTS, SOURCE, executable
 
 
 def names(folder):
@@ -78,6 +78,51 @@ def test_identify_and_mc_reports_render(campaign_result, identify_result):
             assert re.search(r"measurements SHA-256</td><td>[0-9a-f]{64}<", dom)
         decoded = re.search(r'id="decoded">(\d+) of (\d+)<', dom)
         assert decoded and int(decoded.group(1)) == int(decoded.group(2)) > 0
+
+
+def test_a_failed_identification_is_drawn_and_reported_without_an_earlier_studys_fits(tmp_path, identify_result):
+    # A study that fits nothing, written over an earlier successful one: the earlier damping.csv,
+    # rayleigh.csv and zeta_curve.csv go, summary.json says why each point failed, and the figures
+    # and the report show this study alone (before: plot and report crashed on the missing files,
+    # or drew the earlier fits).
+    folder = tmp_path / "ident"
+    shutil.copytree(identify_result["out"], folder)
+    source = os.path.join(SOURCE, "examples", "identification", "identify.toml")
+    with pytest.raises(ancat.NumericalError, match="no point and passage gave a Rayleigh fit"):
+        ancat.identify(ancat.Config(source, {"identify.min_stable_fraction": 1.0}), out=folder)
+    for name in ("damping.csv", "rayleigh.csv", "zeta_curve.csv"):
+        assert not (folder / name).exists(), name
+    summary = json.loads((folder / "summary.json").read_text())
+    assert summary["fitted"] is False and summary["fits"] and all(f["status"] == "failed" for f in summary["fits"])
+    plot.plot(folder, ("png",))
+    drawn = names(folder)
+    assert "stabilisation_contact_SA_1" in drawn and "zeta_fits" not in drawn
+    dom = render(report.report(folder))
+    assert 'id="no-fit"' in dom
+    assert '<table id="failed-fits">' in dom and "no stable physical mode" in dom
+    assert '<table id="rayleigh">' not in dom
+
+
+def test_identification_names_stay_text_and_an_empty_diagram_draws_nothing(tmp_path):
+    # Point and passage names that look like numbers stay as written ("07", not 7.0), a name with
+    # a character no file name may hold is made safe, and a diagram without poles (header only, no
+    # summary.json: an older build's failed study) neither crashes the figures nor the report.
+    folder = tmp_path / "names"
+    folder.mkdir()
+    (folder / "stabilisation.csv").write_text("wire,point,passage,order,f_Hz,zeta,status\n"
+                                              "contact,07,2,4,1.5,0.01,stable\ncontact,a:b,x_1,4,1.5,0.01,new\n")
+    (folder / "modes.csv").write_text("wire,point,eta,passage,order,f_Hz,zeta,stable,zeta_spread,f_spread_Hz\n"
+                                      "contact,07,0.5,2,4,1.5,0.01,3,0.001,0.01\n")
+    found = dict(plot.figures(folder))
+    assert "stabilisation_contact_07_2" in found and "stabilisation_contact_a_b_x_1" in found
+    assert found["stabilisation_contact_07_2"].axes[0].get_title() == "Stabilisation diagram: contact 07, passage 2"
+    assert "Identified modes (no point and passage gave a Rayleigh fit" in found["zeta_fits"].axes[0].get_title()
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    (empty / "stabilisation.csv").write_text("wire,point,passage,order,f_Hz,zeta,status\n")
+    (empty / "modes.csv").write_text("wire,point,eta,passage,order,f_Hz,zeta,stable,zeta_spread,f_spread_Hz\n")
+    assert plot.figures(empty) == []
+    assert 'id="no-fit"' in render(report.report(empty))
 
 
 def test_a_campaign_not_yet_complete_is_drawn_and_reported_as_such(tmp_path, campaign_result):

@@ -388,6 +388,25 @@ check identify-huge-integer 2 "$ANCAT" identify "$source_dir/examples/identifica
   --set identify.block_rows=4294967296
 expect_text identify-huge-integer "$work/err" "identify.block_rows: "
 expect_text identify-huge-integer "$work/err" "(at most 2147483647)"
+# Point and passage names go into CSV files (no quoting) and figure names: a comma or "/" refused.
+check identify-point-name 2 "$ANCAT" identify "$work/id-bad.toml" --out "$work/idb" \
+  --set 'identify.channel=[{column = "contact_SA", point = "SA/left", eta = 0.0}]'
+expect_text identify-point-name "$work/err" "identify.channel[0].point: must not contain a comma, a quote, /"
+check identify-passage-name 2 "$ANCAT" identify "$work/id-bad.toml" --out "$work/idb" \
+  --set 'identify.channel=[{column = "contact_SA", eta = 0.0}]' \
+  --set 'identify.passage=[{file = "passage-1.csv", name = "1, north"}]'
+expect_text identify-passage-name "$work/err" "identify.passage[0].name: must not contain a comma"
+# A study without any fit, written over an earlier study's results: exit 1, the earlier fits
+# removed (an old damping.csv would pass for this study's), summary.json saying why.
+cp -r "$work/ident" "$work/ident-none"
+check identify-no-fit 1 "$ANCAT" identify "$source_dir/examples/identification/identify.toml" --out "$work/ident-none" \
+  --set identify.min_stable_fraction=1.0
+expect_text identify-no-fit "$work/err" "no point and passage gave a Rayleigh fit"
+for f in damping.csv rayleigh.csv zeta_curve.csv; do
+  [ ! -e "$work/ident-none/$f" ] || { echo "FAIL identify-no-fit: an earlier study's $f is left"; failures=$((failures + 1)); }
+done
+expect_text identify-no-fit "$work/ident-none/summary.json" '"fitted": false'
+expect_text identify-no-fit "$work/ident-none/summary.json" "no stable physical mode"
 # A damaged HDF5 record on which libhdf5 itself crashes (fuzz finding, issue #15): read in a child
 # process, it comes back as one line naming the file, exit 2.
 mkdir -p "$work/id-h5" && cp "$source_dir"/examples/identification/* "$work/id-h5/"

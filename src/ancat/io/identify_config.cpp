@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <hdf5.h>
@@ -20,6 +21,18 @@
 namespace ancat::io {
 
 namespace {
+
+/// A point or passage name is written into CSV files (ADR 0007's dialect: no quoting, fields
+/// trimmed) and into figure file names: refused if it would break either.
+void check_written_name(const ConfigSection& entry, std::string_view key, const std::string& name) {
+  if (name.empty()) entry.fail(key, "must not be empty");
+  for (const char c : name)
+    if (c == ',' || c == '"' || c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      entry.fail(key, "must not contain a comma, a quote, / or \\ or a control character (it is written into "
+                      "CSV files and figure names)");
+  if (name.front() == ' ' || name.back() == ' ')
+    entry.fail(key, "'" + name + "' must not begin or end with a blank (CSV fields are trimmed when read back)");
+}
 
 std::optional<std::pair<double, double>> window_of(const ConfigSection& section) {
   if (!section.contains("window_s")) return std::nullopt;
@@ -307,6 +320,7 @@ identification::IdentifySpec read_identify_spec(const ConfigDocument& document) 
     channel.column = entry.string("column", "");
     if (channel.column.empty()) entry.fail("column", "required (the column name in the records)");
     channel.point = entry.string("point", channel.column);
+    check_written_name(entry, entry.contains("point") ? "point" : "column", channel.point);
     const std::string wire = channel_keys.string(entry, "wire");
     channel.wire = wire == "contact" ? damping::Wire::contact
                    : wire == "messenger" ? damping::Wire::messenger
@@ -332,6 +346,7 @@ identification::IdentifySpec read_identify_spec(const ConfigDocument& document) 
     if (!std::filesystem::is_regular_file(passage.file, error))
       entry.fail("file", "'" + passage.file.string() + "' not found (or not a regular file)");
     passage.name = entry.string("name", std::to_string(k + 1));
+    check_written_name(entry, "name", passage.name);
     passage.window_s = window_of(entry);
     spec.passages.push_back(passage);
   }

@@ -1,5 +1,6 @@
 #include "ancat/io/identify_output.hpp"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -108,19 +109,22 @@ IdentificationFiles identification_files(const std::string& input, const identif
       fitted.push_back(&g.fit);
     }
   files.fitted = !fitted.empty();
-  if (!files.fitted) return files;
-  files.csv.emplace_back("damping.csv", damping_csv.str());
-  files.csv.emplace_back("rayleigh.csv", fits_csv.str());
-  std::vector<std::vector<double>> curve;
-  for (int i = 1; i <= 400; ++i) {
-    const double f = 0.5 * i;
-    std::vector<double> row{f};
-    for (const identification::RayleighFit* fit : fitted)
-      row.push_back(damping::rayleigh_damping_ratio(fit->alpha_per_s, fit->beta_s, f));
-    curve.push_back(row);
+  if (files.fitted) {
+    files.csv.emplace_back("damping.csv", damping_csv.str());
+    files.csv.emplace_back("rayleigh.csv", fits_csv.str());
+    std::vector<std::vector<double>> curve;
+    for (int i = 1; i <= 400; ++i) {
+      const double f = 0.5 * i;
+      std::vector<double> row{f};
+      for (const identification::RayleighFit* fit : fitted)
+        row.push_back(damping::rayleigh_damping_ratio(fit->alpha_per_s, fit->beta_s, f));
+      curve.push_back(row);
+    }
+    files.csv.emplace_back("zeta_curve.csv", csv_text(curve_header, curve));
   }
-  files.csv.emplace_back("zeta_curve.csv", csv_text(curve_header, curve));
 
+  // summary.json also when nothing was fitted: the failures and their reasons, for the report (a
+  // point without a fit has passages 0 and null moments).
   nlohmann::json point_list = nlohmann::json::array();
   for (const identification::PointSummary& p : points)
     point_list.push_back({{"wire", damping::to_string(p.channel->wire)},
@@ -138,6 +142,7 @@ IdentificationFiles identification_files(const std::string& input, const identif
               {"frequency_range_Hz", {spec.criteria.min_frequency_hz, spec.criteria.max_frequency_hz}},
               {"orders", {spec.subspace.min_order, spec.subspace.max_order, spec.subspace.order_step}},
               {"rayleigh_weights", spec.weight_by_scatter ? "scatter" : "uniform"},
+              {"fitted", files.fitted},
               {"fits", fits},
               {"points", point_list}};
   return files;
@@ -148,8 +153,15 @@ void write_identification(const std::filesystem::path& out, const std::string& i
                           const std::vector<identification::PointSummary>& points) {
   const IdentificationFiles files = identification_files(input, spec, groups, points);
   for (const auto& [name, text] : files.csv) core::write_file_atomically(out / name, text);
-  if (!files.fitted) throw core::NumericalError("no point and passage gave a Rayleigh fit (see the warnings above)");
+  // A file this study did not write is an earlier study's: removed, so that no figure, report or
+  // `ancat damping` mixes it with this one (a study without a fit writes no damping.csv).
+  for (const char* name : {"damping.csv", "rayleigh.csv", "zeta_curve.csv"})
+    if (std::none_of(files.csv.begin(), files.csv.end(), [&](const auto& file) { return file.first == name; })) {
+      std::error_code ignored;
+      std::filesystem::remove(out / name, ignored);
+    }
   write_json(out / "summary.json", files.summary);
+  if (!files.fitted) throw core::NumericalError("no point and passage gave a Rayleigh fit (see the warnings above)");
 }
 
 }  // namespace ancat::io

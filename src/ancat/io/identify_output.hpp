@@ -6,7 +6,10 @@
 ///   damping.csv        α, β per point and passage: the damping measurement format of [damping]
 ///   rayleigh.csv       the fits with their 95 % intervals, residuals and windows
 ///   zeta_curve.csv     ζ(f) of each fit, 0.5–200 Hz
-///   summary.json       settings, fits (failures with their reason) and the per-point moments
+///   summary.json       settings, fits (failures with their reason) and the per-point moments;
+///                      "fitted": false when no point and passage has a fit (then damping.csv,
+///                      rayleigh.csv and zeta_curve.csv are not written, and an earlier study's
+///                      are removed)
 
 #include <filesystem>
 #include <string>
@@ -32,7 +35,8 @@ IdentificationFiles identification_files(const std::string& input, const identif
                                          const std::vector<identification::PointSummary>& points);
 
 /// Writes the results of a study on `input` (its name) into `out`. Throws core::NumericalError
-/// when no point and passage has a fit (after writing the diagram and the modes).
+/// when no point and passage has a fit (after writing the diagram, the modes and summary.json,
+/// and removing an earlier study's fits from `out`).
 void write_identification(const std::filesystem::path& out, const std::string& input,
                           const identification::IdentifySpec& spec,
                           const std::vector<identification::GroupIdentification>& groups,
