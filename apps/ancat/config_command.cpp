@@ -9,6 +9,7 @@
 #include "ancat/core/error.hpp"
 #include "ancat/io/catenary_config.hpp"
 #include "ancat/io/configuration_keys.hpp"
+#include "ancat/io/run_config.hpp"
 #include "ancat/io/run_parameters.hpp"
 #include "command.hpp"
 
@@ -38,8 +39,15 @@ int run_config_command(const ConfigCommandOptions& options) {
   const io::CatenaryCase input = io::read_catenary_case(document);
   std::size_t droppers = 0;
   for (const auto& span : input.spec.spans) droppers += span.dropper_positions_m.size();
-  fmt::print("{}: valid catenary '{}': {} spans, {:.1f} m, {} droppers\n", options.check, input.spec.name,
-             input.spec.spans.size(), input.spec.length(), droppers);
+  // The run half too ([run], [[run.pantograph]], [damping] with its measurements, [analysis]), as
+  // `ancat run` and `ancat mc` read it: a file that passes here does not fail there on its input.
+  const io::RunCase run = io::read_run_case(document, input.spec);
+  fmt::print("{}: valid catenary '{}': {} spans, {:.1f} m, {} droppers; run at {:g} km/h, {} pantograph(s), "
+             "{}{}, time step {:g} s{}\n",
+             options.check, input.spec.name, input.spec.spans.size(), input.spec.length(), droppers,
+             run.run.speed_kmh, run.run.pantographs.size(),
+             run.run.formulation == simulation::Formulation::nonlinear ? "nonlinear" : "linearised",
+             run.run.planar ? " planar" : "", run.run.time_step_s, run.band.empty() ? "" : ", band " + run.band);
   return 0;
 }
 
@@ -48,7 +56,7 @@ int run_config_command(const ConfigCommandOptions& options) {
 Command add_config_command(CLI::App& app) {
   auto options = std::make_shared<ConfigCommandOptions>();
   CLI::App* command =
-      app.add_subcommand("config", "Catenary input files: print a fully commented template, or check a file");
+      app.add_subcommand("config", "Input files: print a fully commented template, or check a file (catenary and run)");
   auto* print = command->add_flag("--print-defaults", options->print_defaults,
                                   "print the template with every key and default");
   auto* check = command->add_option("--check", options->check, "validate FILE and exit (0 valid, 2 invalid)")

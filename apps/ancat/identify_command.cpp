@@ -18,9 +18,16 @@ namespace ancat::app {
 
 namespace {
 
-int run_identify_command(const CommonOptions& options) {
+struct IdentifyOptions {
+  CommonOptions common;
+  std::string max_memory;  // --max-memory, as given
+};
+
+int run_identify_command(const IdentifyOptions& identify_options) {
+  const CommonOptions& options = identify_options.common;
   const io::ConfigDocument document = io::ConfigDocument::load(options.file, options.overrides);
-  const identification::IdentifySpec spec = io::read_identify_spec(document);
+  identification::IdentifySpec spec = io::read_identify_spec(document);
+  spec.subspace.memory_limit_bytes = parse_memory_limit(identify_options.max_memory);
   const std::filesystem::path out = results_folder(options, "identify");
   core::create_folder(out);
   std::vector<std::string> columns;
@@ -54,13 +61,18 @@ int run_identify_command(const CommonOptions& options) {
 }  // namespace
 
 Command add_identify_command(CLI::App& app) {
-  auto options = std::make_shared<CommonOptions>();
+  auto options = std::make_shared<IdentifyOptions>();
   CLI::App* command = app.add_subcommand(
       "identify",
       "Rayleigh damping from measured uplift: free-vibration window, subspace identification "
       "(ERA / Cov-SSI), stabilisation diagram, stable modes, non-negative Rayleigh fit with 95 % intervals; "
       "writes damping.csv for ancat damping and ancat mc");
-  add_common_options(*command, *options, true);
+  add_common_options(*command, options->common, true);
+  command
+      ->add_option("--max-memory", options->max_memory,
+                   "a point or passage whose data matrix and SVD would need more than SIZE (16G, 500M) fails "
+                   "with the sizes named instead of being built (default 80 % of the machine's memory)")
+      ->type_name("SIZE");
   return {command, [options] { return run_identify_command(*options); }};
 }
 

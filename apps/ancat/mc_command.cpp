@@ -68,6 +68,14 @@ int run_mc_command(const McOptions& options) {
   campaign::CampaignSpec spec{input.spec, input.shape, io::read_run_case(document, input.spec), {},
                               options.samples, options.seed, document.source_name(), {}};
   spec.speeds_kmh = parse_speed_list(options.speeds, spec.run.run.speed_kmh);
+  if (spec.run.vtk_every_s > 0.0 || spec.run.output_csv)  // a campaign keeps each run's statistics only
+    fmt::print(stderr,
+               "warning: ancat mc writes no time series: {} ignored (replay one sample with ancat run --set "
+               "damping.model=stochastic --set damping.seed={} --set damping.sample=K for its series)\n",
+               spec.run.vtk_every_s > 0.0 && spec.run.output_csv ? "run.vtk_every_s and run.output_csv are"
+               : spec.run.output_csv                             ? "run.output_csv is"
+                                                                 : "run.vtk_every_s is",
+               options.seed);
   spec.identity = campaign::campaign_identity(document, options.common.file, spec.run, input.spec, options.seed);
   std::vector<simulation::RunSpec> batch;  // a batch per thread: one run per speed
   for (double speed : spec.speeds_kmh) {

@@ -37,6 +37,13 @@ check print-defaults 0 "$ANCAT" config --print-defaults
 cp "$work/out" "$work/template.toml"
 check template-is-valid 0 "$ANCAT" config --check "$work/template.toml"
 expect_text template-is-valid "$work/out" "valid catenary"
+expect_text template-is-valid "$work/out" "; run at 300 km/h, 1 pantograph(s), nonlinear, time step 0.0005 s"
+# The run half is checked too (before: a bad [run], [analysis] or [damping] key passed as "valid").
+check config-check-run 2 "$ANCAT" config --check "$source_dir/examples/gardermoen-s25.toml" --set run.time_step_s=1
+expect_text config-check-run "$work/err" "run.time_step_s: must be in"
+check config-check-analysis 2 "$ANCAT" config --check "$source_dir/examples/gardermoen-s25.toml" \
+  --set "analysis.cutoffs_Hz=[20.0, 20.0]"
+expect_text config-check-analysis "$work/err" "analysis.cutoffs_Hz: 20 Hz is given twice"
 check shape 0 "$ANCAT" shape "$source_dir/examples/en50318-2002.toml" --out "$work/shape" --set layout.span_count=3
 for f in shape.json droppers.csv geometry.csv; do
   [ -s "$work/shape/$f" ] || { echo "FAIL shape: no $f"; failures=$((failures + 1)); }
@@ -148,6 +155,11 @@ mc_args=(--samples 2 --seed 3 --speeds 200,250 --set layout.span_count=3 --set m
 check mc-1-thread 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc1" --threads 1 "${mc_args[@]}"
 check mc-2-threads 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mc2" --threads 2 "${mc_args[@]}"
 check mc-threads-identical 0 cmp "$work/mc1/campaign.json" "$work/mc2/campaign.json"
+# A campaign writes no series: run.output_csv / run.vtk_every_s said to be ignored, not silently
+# (stopped at once by the memory bound that follows: the warning comes before anything runs).
+check mc-ignores-series 2 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mcser" "${mc_args[@]}" \
+  --set run.output_csv=true --set run.vtk_every_s=0.01 --max-memory 1M
+expect_text mc-ignores-series "$work/err" "warning: ancat mc writes no time series: run.vtk_every_s and run.output_csv are ignored"
 # A campaign may be extended on --resume, not shortened: fewer samples or a speed left out are
 # refused by name (the store is not damaged, and its runs stay).
 cp -r "$work/mc1" "$work/mcshort"
@@ -226,10 +238,16 @@ if command -v mpirun >/dev/null; then
   mpi_tcp=(-n 2 --oversubscribe --mca btl self,tcp --mca btl_tcp_if_include lo)
   check mc-rank-1-store-full 2 timeout 300 mpirun "${mpi_tcp[@]}" bash -c "$(declare -f limited); limited \"\$@\"" \
     limited "$record_kib" 1 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mcmfull" "${mc_args[@]}"
-  expect_text mc-rank-1-store-full "$work/err" "another MPI rank stopped the campaign"
+  # Each rank prints its reason before it exits, but mpirun kills the other rank once one has
+  # exited non-zero: which of the two messages is there depends on the scheduling (under load, a
+  # single one). Either names what happened; that nothing hangs is the exit code within the timeout.
+  either_text() {  # either_text NAME FILE EXTENDED_REGEX
+    grep -qE -- "$3" "$2" || { echo "FAIL $1: /$3/ not in output"; cat "$2"; failures=$((failures + 1)); }
+  }
+  either_text mc-rank-1-store-full "$work/err" "another MPI rank stopped the campaign|cannot append to .*samples.jsonl"
   check mc-rank-0-cannot-begin 2 timeout 300 mpirun "${mpi_tcp[@]}" bash -c "$(declare -f limited); limited \"\$@\"" \
     limited 1 0 "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" --out "$work/mcm0" "${mc_args[@]}"
-  expect_text mc-rank-0-cannot-begin "$work/err" "MPI rank 0 could not write"
+  either_text mc-rank-0-cannot-begin "$work/err" "MPI rank 0 could not write|cannot write .*samples.jsonl"
   check mc-rank-store-full-resumed 0 mpirun -n 2 --oversubscribe "$ANCAT" mc "$source_dir/examples/en50318-2002.toml" \
     --out "$work/mcmfull" --resume "${mc_args[@]}"
   check mc-rank-store-full-identical 0 cmp "$work/mc1/campaign.json" "$work/mcmfull/campaign.json"
@@ -396,6 +414,15 @@ check identify-passage-name 2 "$ANCAT" identify "$work/id-bad.toml" --out "$work
   --set 'identify.channel=[{column = "contact_SA", eta = 0.0}]' \
   --set 'identify.passage=[{file = "passage-1.csv", name = "1, north"}]'
 expect_text identify-passage-name "$work/err" "identify.passage[0].name: must not contain a comma"
+# Resources: model orders bounded; a data matrix above --max-memory is refused before it is built
+# (before: a large block_rows built it, or ran out of memory, with nothing shown).
+check identify-huge-order 2 "$ANCAT" identify "$source_dir/examples/identification/identify.toml" --out "$work/idb" \
+  --set identify.max_order=5000
+expect_text identify-huge-order "$work/err" "identify.max_order: must be 1 to 1000"
+check identify-max-memory 1 "$ANCAT" identify "$source_dir/examples/identification/identify.toml" --out "$work/idm" \
+  --max-memory 1K
+expect_text identify-max-memory "$work/err" "and its SVD need about"
+expect_text identify-max-memory "$work/err" "above the memory limit of 1 kB: lower block_rows, rate_Hz or the window"
 # A study without any fit, written over an earlier study's results: exit 1, the earlier fits
 # removed (an old damping.csv would pass for this study's), summary.json saying why.
 cp -r "$work/ident" "$work/ident-none"

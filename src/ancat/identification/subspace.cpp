@@ -6,9 +6,18 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 namespace ancat::identification {
 
 namespace {
+
+/// `bytes` as "12.3 MB" (kB, MB, GB).
+std::string size_text(double bytes) {
+  if (bytes >= 1e9) return fmt::format("{:.3g} GB", bytes / 1e9);
+  if (bytes >= 1e6) return fmt::format("{:.3g} MB", bytes / 1e6);
+  return fmt::format("{:.3g} kB", bytes / 1e3);
+}
 
 /// Pooled output covariances R_k (l × l), k = 0 … max_lag, over Σ(N_r − k) (unbiased) or Σ N_r.
 std::vector<Eigen::MatrixXd> output_covariances(const std::vector<Record>& records, int max_lag,
@@ -83,6 +92,20 @@ SubspaceResult identify_poles(const std::vector<Record>& records, double sample_
                                   " samples is shorter than 2·i = " + std::to_string(2 * i) +
                                   " (block rows " + std::to_string(i) + ")");
 
+  // The data matrix (l·i rows; Hankel: the records' columns, Toeplitz: l·i), BDCSVD's working copy
+  // of it and the thin U: refused before they are built when above the bound.
+  const double rows = static_cast<double>(l) * i;
+  double columns = rows;
+  if (settings.method == SubspaceMethod::free_decay) {
+    columns = 0.0;
+    for (const Record& y : records) columns += static_cast<double>(y.cols() - i + 1);
+  }
+  const double bytes = 8.0 * (2.0 * rows * columns + rows * std::min(rows, columns));
+  if (bytes > settings.memory_limit_bytes)
+    throw std::invalid_argument(fmt::format(
+        "the data matrix ({:.0f} × {:.0f}, block rows {}) and its SVD need about {}, above the memory limit of "
+        "{}: lower block_rows, rate_Hz or the window",
+        rows, columns, i, size_text(bytes), size_text(settings.memory_limit_bytes)));
   const Eigen::MatrixXd data =
       settings.method == SubspaceMethod::free_decay
           ? block_hankel(records, i)

@@ -22,6 +22,7 @@
 /// complex pole μ: λ = ln(μ)·f_s, f = |λ|/2π, ζ = −Re λ/|λ|, mode shape φ = C ψ.
 
 #include <complex>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -43,6 +44,9 @@ struct SubspaceSettings {
   int min_order = 2;              ///< first model order n
   int max_order = 40;             ///< last model order (≤ l·i)
   int order_step = 2;             ///< order increment
+  /// Bound on the data matrix and its SVD (bytes): above it identify_poles refuses before
+  /// building them (a block_rows or record too large for the machine). Default: none.
+  double memory_limit_bytes = std::numeric_limits<double>::infinity();
 };
 
 /// One pole of one model order (one of each complex-conjugate pair).

@@ -213,6 +213,32 @@ TEST(Subspace, RejectsRecordsTooShortForTheBlockRows) {
   EXPECT_THROW(identify_poles({Record::Zero(1, 1000)}, 50.0, settings), std::invalid_argument);
 }
 
+TEST(Subspace, ADataMatrixAboveTheMemoryLimitIsRefusedWithItsSizeBeforeItIsBuilt) {
+  // Free decay, 2 channels, 1000 samples, i = 50: Hankel 100 × 951; with BDCSVD's copy and the
+  // thin U, 8·(2·100·951 + 100·100) = 1 601 600 bytes.
+  SubspaceSettings settings;
+  settings.method = SubspaceMethod::free_decay;
+  settings.block_rows = 50;
+  const Record y = Record::Random(2, 1000);
+  settings.memory_limit_bytes = 1.6e6;
+  try {
+    identify_poles({y}, 50.0, settings);
+    FAIL() << "not refused";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("(100 × 951, block rows 50) and its SVD need about 1.6 MB, above the memory limit of 1.6 MB"),
+              std::string::npos)
+        << error.what();
+  }
+  settings.memory_limit_bytes = 1.61e6;  // just above: built and solved
+  EXPECT_NO_THROW(identify_poles({y}, 50.0, settings));
+  // Covariance-driven: the Toeplitz matrix is l·i square whatever the record's length.
+  settings.method = SubspaceMethod::covariance;
+  settings.memory_limit_bytes = 8.0 * 3.0 * 100 * 100 - 1.0;
+  EXPECT_THROW(identify_poles({y}, 50.0, settings), std::invalid_argument);
+  settings.memory_limit_bytes = 8.0 * 3.0 * 100 * 100;
+  EXPECT_NO_THROW(identify_poles({y}, 50.0, settings));
+}
+
 TEST(Preprocess, AutomaticWindowStartsAfterTheLastPassage) {
   // Two passages lift the point (Gaussian bumps at 3 s and 5 s), then a small 2 Hz decay.
   const double rate = 200.0;

@@ -17,6 +17,7 @@
 #include "ancat/core/error.hpp"
 #include "ancat/core/isolated_call.hpp"
 #include "ancat/io/csv_fields.hpp"
+#include "ancat/simulation/memory_estimate.hpp"
 
 namespace ancat::io {
 
@@ -298,6 +299,7 @@ identification::IdentifySpec read_identify_spec(const ConfigDocument& document) 
   sub.max_order = keys.integer(section, "max_order");
   sub.order_step = keys.integer(section, "order_step");
   sub.block_rows = keys.integer(section, "block_rows");
+  sub.memory_limit_bytes = simulation::default_memory_limit_bytes();  // ancat identify --max-memory
   if (sub.max_order < sub.min_order) section.fail("max_order", "must be >= min_order");
 
   auto& c = spec.criteria;
