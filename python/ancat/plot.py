@@ -15,13 +15,15 @@ The kind of folder is recognised from its files:
              campaign.partial.json (the samples so far, said in each title)
   identify   stabilisation.csv: stabilisation diagram of each point and passage; the fitted zeta(f)
              with the identified modes
-Figures go to DIR/figures/<name>.<format>, replacing the folder's earlier figures.
+Figures go to DIR/figures/<name>.<format>, replacing the folder's earlier figures. For the folder
+of `ancat run --speeds`, each <speed>kmh/ run folder gets its own.
 """
 
 import argparse
 import json
 import math
 import os
+import re
 import sys
 
 import matplotlib
@@ -414,12 +416,39 @@ MAKERS = {"run": run_figures, "shape": shape_figures, "elasticity": elasticity_f
           "damping": damping_figures, "mc": mc_figures, "identify": identify_figures}
 
 
+def speed_folders(folder):
+    """The run folders <speed>kmh/ of an `ancat run --speeds` results folder, in speed order ([]
+    for any other folder)."""
+    found = []
+    if os.path.isdir(folder) and kind_of(folder) is None:
+        for name in os.listdir(folder):
+            match = re.fullmatch(r"(\d+(?:\.\d+)?)kmh", name)
+            path = os.path.join(folder, name)
+            if match and os.path.isdir(path) and kind_of(path) == "run":
+                found.append((float(match.group(1)), path))
+    return [path for _, path in sorted(found)]
+
+
+def results_folders(folder):
+    """The results folders `ancat plot` and `ancat report` treat for `folder`: itself, or the
+    <speed>kmh/ run folders of an `ancat run --speeds` folder; ValueError if it holds neither."""
+    if kind_of(folder) is not None:
+        return [folder]
+    runs = speed_folders(folder)
+    if runs:
+        return runs
+    raise ValueError(f"{folder}: not an ancat results folder (no summary.json + series.h5, shape.json, "
+                     "elasticity.csv, damping_profile.csv, campaign.json, campaign.partial.json or "
+                     "stabilisation.csv, nor <speed>kmh/ run folders of ancat run --speeds)")
+
+
 def figures(folder):
     """The (name, matplotlib Figure) pairs for a results folder; ValueError if it is not one."""
     kind = kind_of(folder)
     if kind is None:
-        raise ValueError(f"{folder}: not an ancat results folder (no summary.json + series.h5, shape.json, "
-                         "elasticity.csv, damping_profile.csv, campaign.json, campaign.partial.json or stabilisation.csv)")
+        results_folders(folder)  # the error naming what a results folder holds
+        raise ValueError(f"{folder}: holds one run folder per speed ({', '.join(os.path.basename(p) for p in speed_folders(folder))}): "
+                         "ancat plot and ancat report treat each of them")
     found = MAKERS[kind](folder)
     if kind == "shape" and os.path.exists(os.path.join(folder, "elasticity.csv")):
         found += elasticity_figures(folder)
@@ -457,11 +486,13 @@ def main(argv=None):
     parser.add_argument("--format", action="append", choices=["png", "svg"], help="png, svg (default both)")
     args = parser.parse_args(argv)
     try:
-        written = plot(args.folder, tuple(args.format or ("png", "svg")))
+        folders = results_folders(args.folder)  # one, or each speed's of an ancat run --speeds folder
+        written = {folder: len(plot(folder, tuple(args.format or ("png", "svg")))) for folder in folders}
     except (ValueError, OSError, KeyError) as error:
         print(f"ancat: {error}", file=sys.stderr)
         return 2
-    print(f"{len(written)} file(s) in {os.path.join(args.folder, 'figures')}/")
+    for folder in folders:
+        print(f"{written[folder]} file(s) in {os.path.join(folder, 'figures')}/")
     return 0
 
 

@@ -250,12 +250,13 @@ def main(argv=None):
     parser = argparse.ArgumentParser(prog="ancat report", description="HTML report of an ancat results folder.")
     parser.add_argument("folder")
     args = parser.parse_args(argv)
-    try:
-        path = report(args.folder)
+    try:  # one folder, or each speed's of an ancat run --speeds folder
+        paths = [report(folder) for folder in plots.results_folders(args.folder)]
     except (ValueError, OSError, KeyError) as error:
         print(f"ancat: {error}", file=sys.stderr)
         return 2
-    print(f"report: {path}")
+    for path in paths:
+        print(f"report: {path}")
     return 0
 
 

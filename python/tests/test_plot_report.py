@@ -147,6 +147,26 @@ def test_a_campaign_not_yet_complete_is_drawn_and_reported_as_such(tmp_path, cam
         plot.plt.close(fig)
 
 
+def test_the_folder_of_run_speeds_is_drawn_and_reported_speed_by_speed(tmp_path, run_result):
+    # `ancat run --speeds` writes one run folder per speed: plot and report treat each (before:
+    # "not an ancat results folder", exit 2).
+    parent = tmp_path / "speeds"
+    for speed in ("250kmh", "90kmh"):
+        shutil.copytree(run_result["out"], parent / speed, ignore=shutil.ignore_patterns("figures", "report.html"))
+    (parent / "notes").mkdir()
+    assert plot.results_folders(str(parent)) == [str(parent / "90kmh"), str(parent / "250kmh")]
+    done = executable("plot", parent, "--format", "png")
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines() == [f"{len(names(parent / s))} file(s) in {parent / s}/figures/" for s in
+                                        ("90kmh", "250kmh")]
+    assert "contact_force_p0" in names(parent / "90kmh") and "contact_force_p0" in names(parent / "250kmh")
+    done = executable("report", parent)
+    assert done.returncode == 0, done.stderr
+    assert all((parent / s / "report.html").exists() for s in ("90kmh", "250kmh"))
+    with pytest.raises(ValueError, match="holds one run folder per speed"):
+        plot.figures(str(parent))
+
+
 def test_a_campaign_with_failed_speeds_is_drawn_and_tabled_in_numeric_order(tmp_path, campaign_result):
     # A speed whose samples all failed, listed first, whose key sorts last as text ("90" > "250").
     campaign = json.load(open(os.path.join(campaign_result["out"], "campaign.json")))
