@@ -434,6 +434,10 @@ for f in damping.csv rayleigh.csv zeta_curve.csv; do
 done
 expect_text identify-no-fit "$work/ident-none/summary.json" '"fitted": false'
 expect_text identify-no-fit "$work/ident-none/summary.json" "no stable physical mode"
+# η is written as given (before: the stream's 6 digits, 0.123457 for 0.123456789).
+check identify-eta-digits 0 "$ANCAT" identify "$source_dir/examples/identification/identify.toml" --out "$work/ideta" \
+  --set 'identify.channel=[{column = "contact_SA", point = "SA", eta = 0.123456789}]'
+expect_text identify-eta-digits "$work/ideta/damping.csv" "contact,SA,0.123456789,1,"
 # A damaged HDF5 record on which libhdf5 itself crashes (fuzz finding, issue #15): read in a child
 # process, it comes back as one line naming the file, exit 2.
 mkdir -p "$work/id-h5" && cp "$source_dir"/examples/identification/* "$work/id-h5/"

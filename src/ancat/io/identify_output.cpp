@@ -20,6 +20,10 @@ namespace {
 using identification::GroupIdentification;
 using identification::IdentifyChannel;
 
+/// η as the shortest text that reads back to the same double (the stream's 6 digits moved a
+/// point given as 0.12345678 in the measurement file ancat damping reads).
+std::string eta_text(double eta) { return fmt::format("{}", eta); }
+
 std::string optional_number(const std::optional<double>& value) {
   return value ? fmt::format("{:.8g}", *value) : "";
 }
@@ -34,7 +38,7 @@ void poles_and_modes(const identification::IdentifySpec& spec, const std::vector
     const IdentifyChannel& first = *g.channels.front();
     const std::string wire = spec.joint ? "all" : damping::to_string(first.wire);
     const std::string point = spec.joint ? "joint" : first.point;
-    const std::string eta = spec.joint ? "" : fmt::format("{:g}", first.eta);
+    const std::string eta = spec.joint ? "" : eta_text(first.eta);
     for (std::size_t k = 0; k < g.poles.poles.size(); ++k) {
       const identification::Pole& p = g.poles.poles[k];
       diagram << wire << ',' << point << ',' << g.passage << ',' << p.order << ','
@@ -97,9 +101,9 @@ IdentificationFiles identification_files(const std::string& input, const identif
       fits.push_back(fit_entry(*channel, g));
       if (!g.failure.empty()) continue;
       const std::string wire = damping::to_string(channel->wire);
-      damping_csv << wire << ',' << channel->point << ',' << channel->eta << ',' << passage_numbers[g.passage] << ','
+      damping_csv << wire << ',' << channel->point << ',' << eta_text(channel->eta) << ',' << passage_numbers[g.passage] << ','
                   << fmt::format("{:.8g},{:.8g}", g.fit.alpha_per_s, g.fit.beta_s) << '\n';
-      fits_csv << wire << ',' << channel->point << ',' << channel->eta << ',' << g.passage << ','
+      fits_csv << wire << ',' << channel->point << ',' << eta_text(channel->eta) << ',' << g.passage << ','
                << fmt::format("{:.8g},{},{:.8g},{},{},{:.4g},{},{},{:.6g},{:.6g}", g.fit.alpha_per_s,
                               optional_number(g.fit.alpha_ci95), g.fit.beta_s, optional_number(g.fit.beta_ci95),
                               g.fit.modes, g.fit.residual_rms, g.fit.alpha_at_bound, g.fit.beta_at_bound,
