@@ -44,13 +44,19 @@ def test_run_returns_arrays_and_statistics(run_result):
     assert isinstance(p["contact_force_N"], np.ndarray)
     assert p["contact_force_N"].shape == run_result["series"]["time_s"].shape
     assert p["contact_force_20Hz_N"].shape == p["uniform_contact_force_N"].shape
-    stats = p["stats"]["20Hz"]
-    assert 50 < stats["mean_N"] < 200
-    # The 20 Hz series is the one the statistics come from: its mean over the section matches.
+    # Each band's series is the one its statistics come from, over the analysis window: mean, σ
+    # (population), max and min match (a mean alone would not tell the bands apart: a zero-phase
+    # low-pass keeps it), and the 20 Hz band is well below the 200 Hz one (29.7 against 34.9 N).
     x = p["start_m"] + run_result["summary"]["settings"]["speed_kmh"] / 3.6 * p["uniform_time_s"]
     x0, x1 = p["analysis_window_m"]
     inside = (x >= x0) & (x <= x1)
-    assert abs(p["contact_force_20Hz_N"][inside].mean() - stats["mean_N"]) < 0.01 * stats["mean_N"]
+    assert inside.sum() > 100
+    for band in ("20Hz", "200Hz"):
+        stats, series = p["stats"][band], p[f"contact_force_{band}_N"][inside]
+        for name, value in (("mean_N", series.mean()), ("std_N", series.std()), ("max_N", series.max()),
+                            ("min_N", series.min())):
+            assert value == pytest.approx(stats[name], rel=1e-9), (band, name)
+    assert p["stats"]["20Hz"]["std_N"] < 0.95 * p["stats"]["200Hz"]["std_N"]
 
 
 def test_speed_and_overrides_reach_the_run(tmp_path, short_line):

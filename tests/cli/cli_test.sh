@@ -17,6 +17,12 @@ expect_text example "$work/out" "mid-span sag"
 [ -s "$work/res/summary.json" ] || { echo "FAIL example: no summary.json"; failures=$((failures + 1)); }
 [ -s "$work/res/geometry.csv" ] || { echo "FAIL example: no geometry.csv"; failures=$((failures + 1)); }
 grep -q '"converged": true' "$work/res/summary.json" || { echo "FAIL example: summary not converged"; failures=$((failures + 1)); }
+# The printed sag is the model's, against the parabola w·L²/(8T) (6.5e-6 apart: the catenary and
+# the bending stiffness; tests/verification/cable_sag_test.cpp has the refined reference).
+check example-sag 0 /usr/bin/python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1]))['results']
+assert abs(r['midspan_sag_m'] / r['parabolic_sag_m'] - 1) < 2e-5, r" "$work/res/summary.json"
 
 printf '[wire]\nspan_length_m = 50.0\ntension_N = "a lot"\n' >"$work/bad.toml"
 check bad-type 2 "$ANCAT" static "$work/bad.toml" --out "$work/bad"
@@ -79,8 +85,8 @@ expect_text run "$work/out" "0-20 Hz"
 expect_text run "$work/out" "NOT ADEQUATE for 0-200 Hz: contact-wire elements"
 expect_text run "$work/run/summary.json" '"adequate": false'
 expect_text run "$work/run/series.csv" "t_s,x_m_0,contact_force_N_0,slack_droppers"
-if /usr/bin/python3 -c "import h5py" 2>/dev/null; then
-  check run-h5py 0 /usr/bin/python3 -c "
+# h5py comes with scripts/install-deps (python3-h5py): without it this check fails, not skips.
+check run-h5py 0 /usr/bin/python3 -c "
 import h5py, sys
 f = h5py.File(sys.argv[1], 'r')
 n = f['time_s'].shape[0]
@@ -91,7 +97,6 @@ assert f['pantograph_0/displacement_m'].shape == (2, n)
 assert f['point_uplift_m'].shape == (2, n) and list(f['uplift_points_x_m'][:]) == [90.0, 95.0]
 assert f['pantograph_0/uniform_time_s'].shape[0] > 10
 print('series.h5 ok', n)" "$work/run/series.h5"
-fi
 check run-analysis 0 "$ANCAT" run "$source_dir/examples/en50318-2002.toml" --out "$work/run-a" --speed 250 \
   --set layout.span_count=3 --set mesh.element_length_m=1.0 --set run.distance_m=40 \
   --set run.formulation=linearised --set run.planar=true \

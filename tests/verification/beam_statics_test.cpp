@@ -51,10 +51,13 @@ TEST(Cantilever, SmallTipLoadMatchesBeamTheory) {
   const statics::StaticResult result = solve(mesh, dofs);
   ASSERT_TRUE(result.converged) << result.message;
   const double expected = load * c.length * c.length * c.length / (3.0 * c.bending_stiffness);
-  EXPECT_NEAR(result.q(dofs.dof(c.elements, 2)), expected, 0.005 * expected);
+  // Cubic Hermite elements are nodally exact for a tip load; the geometric nonlinearity is of order
+  // θ² ≈ 4e-7 here: 1e-5 would catch a bending stiffness wrong by far less than 1 % (measured
+  // −2.7e-7 for both).
+  EXPECT_NEAR(result.q(dofs.dof(c.elements, 2)), expected, 1e-5 * expected);
   // Tip slope P·L²/(2EI).
   EXPECT_NEAR(result.q(dofs.dof(c.elements, 5)), load * c.length * c.length / (2 * c.bending_stiffness),
-              0.005 * load * c.length * c.length / (2 * c.bending_stiffness));
+              1e-5 * load * c.length * c.length / (2 * c.bending_stiffness));
 }
 
 TEST(Cantilever, AxialPullMatchesBarTheory) {
@@ -79,14 +82,15 @@ TEST(Cantilever, LargeTipLoadMatchesElastica) {
   c.length = 1.0;
   c.bending_stiffness = 1.0;
   c.axial_stiffness = 1e7;
-  c.elements = 16;
+  c.elements = 32;  // 16: 5.7e-5 from the reference, 32: 4e-7 (64: 8e-7, the reference's rounding)
   mesh::Mesh mesh = cantilever_mesh(c);
   mesh.loads.push_back({{c.elements, Component::z}, 1.0, true});
   const mesh::DofMap dofs = mesh::number_dofs_along_track(mesh);
   const statics::StaticResult result = solve(mesh, dofs, 4);
   ASSERT_TRUE(result.converged) << result.message;
-  EXPECT_NEAR(result.q(dofs.dof(c.elements, 2)), 0.30172, 0.005 * 0.30172);
-  EXPECT_NEAR(c.length - result.q(dofs.dof(c.elements, 0)), 0.05643, 0.005 * 0.05643);
+  // The references are given to 5 digits (±5e-6): 1e-5 absolute.
+  EXPECT_NEAR(result.q(dofs.dof(c.elements, 2)), 0.30172, 1e-5);
+  EXPECT_NEAR(c.length - result.q(dofs.dof(c.elements, 0)), 0.05643, 1e-5);
 }
 
 }  // namespace

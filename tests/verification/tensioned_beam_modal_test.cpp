@@ -41,9 +41,17 @@ TEST(TensionedBeamModal, FirstFiveTransverseFrequencies) {
     const double expected = n / (2 * L) * std::sqrt(T / rho_a) * std::sqrt(1 + k * k * EI / T);
     for (int direction = 0; direction < 2; ++direction) {
       const double f = modal.frequencies_hz(2 * (n - 1) + direction);
-      EXPECT_NEAR(f, expected, 0.005 * expected) << "mode " << n << ": " << f << " Hz vs " << expected;
+      // The reference is exact for this model (pinned ends, the tension exactly T, no rotary
+      // inertia); 100 elements leave ≤ 6e-7 (mode 5). 1e-5 catches a mass wrong by the
+      // pre-stretch λ (0.125 %) and the bending term itself (0.05 % at mode 5).
+      EXPECT_NEAR(f, expected, 1e-5 * expected) << "mode " << n << ": " << f << " Hz vs " << expected;
     }
   }
+  // The bending stiffness on its own: (f₅/f₅,string)² − 1 = k₅²·EI/T = 9.87e-4 (a string model
+  // gives 0).
+  const double k5 = 5 * std::numbers::pi / L, string5 = 5 / (2 * L) * std::sqrt(T / rho_a);
+  const double bending = std::pow(modal.frequencies_hz(8) / string5, 2) - 1.0;
+  EXPECT_NEAR(bending, k5 * k5 * EI / T, 0.01 * k5 * k5 * EI / T);
 }
 
 }  // namespace

@@ -158,6 +158,28 @@ TEST(System, WeightedDampingScalesTheRowsOfEachNode) {
   EXPECT_NE(c(z2, z1), 0.0);
   EXPECT_NE(c(z1, z2), c(z2, z1));  // not symmetric
   EXPECT_LT(std::abs(c(z1, z1)), std::abs(Eigen::MatrixXd(stiffness)(z1, z1)));  // half of the assembly
+  // Node 0 is only ever slot 0: its free rows are exactly zero.
+  int free_rows = 0;
+  for (int component = 0; component < 6; ++component) {
+    const Index row = system.dofs().dof(0, component);
+    if (row < 0 || system.fixed_mask()[static_cast<std::size_t>(row)]) continue;
+    ++free_rows;
+    EXPECT_EQ(c.row(row).cwiseAbs().maxCoeff(), 0.0) << "component " << component;
+  }
+  EXPECT_GE(free_rows, 2);
+  // The slots split the beams' damping: β on slot 1 plus β on slot 0 is β on every beam node.
+  const auto beams_on = [&](int slot) {
+    linalg::SparseMatrix out;
+    system.weighted_damping(
+        q,
+        [slot](const ElementNode& at) {
+          return NodeDamping{0.0, at.kind == ElementKind::beam && (slot < 0 || at.slot == slot) ? 1.0 : 0.0};
+        },
+        out);
+    return Eigen::MatrixXd(out);
+  };
+  const Eigen::MatrixXd sum = beams_on(1) + beams_on(0), all = beams_on(-1);
+  EXPECT_LT((sum - all).cwiseAbs().maxCoeff(), 1e-12 * all.cwiseAbs().maxCoeff());
 }
 
 TEST(System, AlongTrackNumberingIsBanded) {

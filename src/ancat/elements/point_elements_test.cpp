@@ -22,6 +22,9 @@ TEST(CoupledSpring, ForceIsEqualAndOppositeAndTangentMatchesDifferences) {
   const Eigen::Vector2d column0 =
       (spring.internal_force(0.5 + h, 0.4) - spring.internal_force(0.5 - h, 0.4)) / (2 * h);
   EXPECT_NEAR((column0 - spring.tangent().col(0)).norm(), 0.0, 1e-6 * 3.0e4);
+  const Eigen::Vector2d column1 =
+      (spring.internal_force(0.5, 0.4 + h) - spring.internal_force(0.5, 0.4 - h)) / (2 * h);
+  EXPECT_NEAR((column1 - spring.tangent().col(1)).norm(), 0.0, 1e-6 * 3.0e4);
 }
 
 TEST(LumpedMass, MassAndGravity) {

@@ -20,12 +20,13 @@ TEST(ForceStatistics, SineAboveDcGivesAnalyticFigures) {
                 20.0 * std::sin(2 * std::numbers::pi * 150 * t));
   }
   const ForceStatistics s = force_statistics(f, rate, 20.0, 2000, 18000);
-  const double g3 =
-      1.0 /
-      (1.0 + std::pow(std::tan(std::numbers::pi * 3 / rate) / std::tan(std::numbers::pi * 20 / rate), 8));
-  const double g12 =
-      1.0 /
-      (1.0 + std::pow(std::tan(std::numbers::pi * 12 / rate) / std::tan(std::numbers::pi * 20 / rate), 8));
+  // The gain of the zero-phase (forward-backward) order-4 digital Butterworth at f, cut-off fc:
+  // |H|² = 1/(1 + (tan(πf/f_s)/tan(πf_c/f_s))⁸).
+  const auto gain = [&](double frequency, double cutoff) {
+    return 1.0 / (1.0 + std::pow(std::tan(std::numbers::pi * frequency / rate) /
+                                     std::tan(std::numbers::pi * cutoff / rate), 8));
+  };
+  const double g3 = gain(3, 20), g12 = gain(12, 20);
   const double expected_std = std::sqrt(0.5 * (30 * g3) * (30 * g3) + 0.5 * (10 * g12) * (10 * g12));
   EXPECT_NEAR(s.mean_N, 120.0, 1e-6);
   EXPECT_NEAR(s.std_N, expected_std, 2e-3 * expected_std);
@@ -33,9 +34,14 @@ TEST(ForceStatistics, SineAboveDcGivesAnalyticFigures) {
   EXPECT_NEAR(s.stat_min_N, 120.0 - 3 * s.std_N, 1e-9);
   EXPECT_LT(s.max_N, 120.0 + 30.0 * g3 + 10.0 * g12 + 1e-6);
   EXPECT_GT(s.max_N, 120.0 + 30.0 * g3);
-  // Bands: 3 Hz lives below 5 Hz, 12 Hz between 5 and 20 Hz (with the filters' overlap).
-  EXPECT_NEAR(s.std_0_5Hz_N, 30.0 / std::sqrt(2.0), 0.05 * 30.0 / std::sqrt(2.0));
-  EXPECT_NEAR(s.std_5_20Hz_N, 10.0 * g12 / std::sqrt(2.0), 0.06 * 10.0 / std::sqrt(2.0));
+  // Bands: the 0–5 Hz σ is the 5 Hz low-pass's (3 Hz at G₅(3) = 0.983, 12 Hz at G₅(12) = 9e-4), the
+  // 5–20 Hz σ the difference of the two low-passes' (3 Hz at G₂₀(3) − G₅(3), 12 Hz at G₂₀(12) − G₅(12)):
+  // 20.86 and 6.96 N. An order-3 filter (20.27 N) or a single pass (21.04 N) is caught.
+  const double low = std::sqrt(0.5 * std::pow(30 * gain(3, 5), 2) + 0.5 * std::pow(10 * gain(12, 5), 2));
+  const double band = std::sqrt(0.5 * std::pow(30 * (gain(3, 20) - gain(3, 5)), 2) +
+                                0.5 * std::pow(10 * (gain(12, 20) - gain(12, 5)), 2));
+  EXPECT_NEAR(s.std_0_5Hz_N, low, 2e-3 * low);
+  EXPECT_NEAR(s.std_5_20Hz_N, band, 2e-3 * band);
 }
 
 TEST(ContactLoss, ExactFromEventTimesAndClippedToTheWindow) {

@@ -45,6 +45,16 @@ TEST(NewtonSolver, LoadSteppingReachesTheFullLoad) {
   ASSERT_TRUE(result.converged) << result.message;
   EXPECT_GE(result.load_increments, 4);
   EXPECT_DOUBLE_EQ(result.load_factor, 1.0);
+  // The full load, checked by global equilibrium (not by the solver's own bookkeeping): the
+  // horizontal force is the tension T everywhere, each support carries half of P − W, so the wire
+  // leaves node 0 at tan θ₀ = (P − W)/(2T) = 0.64918 and arrives at the tensioned end at −tan θ₀
+  // (measured 3e-5 off: the bending stiffness near the pinned ends; 3/4 of the load would give 0.483).
+  const mesh::DofMap& dofs = system.dofs();
+  const double weight = spec.mass_per_length_kg_per_m * spec.span_length_m * standard_gravity;
+  const double expected = (spec.point_load_N - weight) / (2.0 * spec.tension_N);
+  const Index last = spec.element_count;
+  EXPECT_NEAR(result.q(dofs.dof(0, 5)) / result.q(dofs.dof(0, 3)), expected, 2e-4 * expected);
+  EXPECT_NEAR(result.q(dofs.dof(last, 5)) / result.q(dofs.dof(last, 3)), -expected, 2e-4 * expected);
 }
 
 TEST(NewtonSolver, ReportsFailureOnAnUnsupportedStructure) {
