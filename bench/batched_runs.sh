@@ -6,7 +6,7 @@
 #   alone: this build, the same;
 #   batch: this build, `ancat run --speeds 160,190,220,250,280` (one batch on one shared factor).
 # The marginal cost per run-step is the difference between two distances (start-up drops out).
-#   bench/batched_runs.sh OLD [quick] [planar|3d]   (OLD: an ancat binary; quick: 2 m and 6 m)
+#   bench/batched_runs.sh OLD [quick] [planar|3d]   (OLD: an ancat binary or a git revision; quick: 2 m and 6 m)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 old=${1:?usage: bench/batched_runs.sh OLD [quick] [planar|3d]}
@@ -18,6 +18,9 @@ near=2; far=12
 [ "$mode" = quick ] && far=6
 speeds=(160 190 220 250 280)
 source bench/seed_case.sh
+old_given=$old
+old=$(ancat_of "$old")
+bench_provenance "$old" "$old_given"
 scratch_folder
 line=$out/gardermoen-s25.toml
 seed_case_line "$line"

@@ -15,22 +15,15 @@ old=${1:?usage: bench/behaviour_unchanged.sh OLD [NEW] [quick]}
 new=${2:-build/release/apps/ancat/ancat}
 mode=${3:-}
 [ "$new" = quick ] && { new=build/release/apps/ancat/ancat; mode=quick; }
-if [ ! -x "$old" ]; then
-  rev=$(git rev-parse --short "$old")
-  tree=build/ref-$rev
-  if [ ! -x "$tree/build/release/apps/ancat/ancat" ]; then
-    rm -rf "$tree"
-    git worktree add --detach "$tree" "$rev" >/dev/null
-    (cd "$tree" && cmake --preset release >/dev/null && cmake --build --preset release --target ancat -j "$(nproc)" >/dev/null)
-  fi
-  old=$tree/build/release/apps/ancat/ancat
-fi
+source bench/seed_case.sh
+old_given=$old
+old=$(ancat_of "$old")  # a binary, or a revision built in build/ref-<rev>
+bench_provenance "$old" "$old_given"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 distance=()
 [ "$mode" = quick ] && distance=(--set run.distance_m=60)
 # The Gardermoen example without run.band (band "20Hz" is the keys' own defaults).
-source bench/seed_case.sh
 seed_case_line "$work/gardermoen-s25.toml"
 line=("$work/gardermoen-s25.toml" --set run.formulation=linearised)
 mc=(--samples 4 --seed 11 --speeds 220,250 --set run.distance_m=20 --threads 2)

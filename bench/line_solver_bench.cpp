@@ -2,9 +2,12 @@
 // A = K + M/(β·Δt²) (β = 1/4, Δt = 1e-4 s) of a 1 km two-wire line with 0.1 m elements
 // (≈ 120k DOF), one core; banded (LAPACK) against general sparse (Eigen) factorisations.
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <thread>
+
+#include <sched.h>
 
 #include <benchmark/benchmark.h>
 
@@ -160,11 +163,17 @@ void BM_LineSolveBlock(benchmark::State& state) {
   std::vector<VectorX> rhs(static_cast<std::size_t>(k), VectorX::Ones(n)), x(static_cast<std::size_t>(k));
   std::vector<double> interleaved(static_cast<std::size_t>(n * k), 1.0);
   for (auto _ : state) {
+    // Both ways start from the same right-hand sides each time (the block solve works in place: its
+    // own output again would decay as A⁻ⁱ·1 towards subnormal numbers); both pay for the refill.
     if (block) {
+      std::fill(interleaved.begin(), interleaved.end(), 1.0);
       solver->solve_block(interleaved.data(), n, k);
       benchmark::DoNotOptimize(interleaved.data());
     } else {
-      for (Index r = 0; r < k; ++r) solver->solve(rhs[static_cast<std::size_t>(r)], x[static_cast<std::size_t>(r)]);
+      for (Index r = 0; r < k; ++r) {
+        rhs[static_cast<std::size_t>(r)].setOnes();
+        solver->solve(rhs[static_cast<std::size_t>(r)], x[static_cast<std::size_t>(r)]);
+      }
       benchmark::DoNotOptimize(x.data());
     }
   }
@@ -245,6 +254,13 @@ struct HalfLine {
 void BM_LineHalvesOnTwoThreads(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const int what = static_cast<int>(state.range(1));
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (threads == 2 && (::sched_getaffinity(0, sizeof allowed, &allowed) != 0 || CPU_COUNT(&allowed) < 2)) {
+    // Two spinning threads on one core measure the scheduler (make bench pins the process to one).
+    state.SkipWithError("needs two CPUs: run ancat_bench --benchmark_filter=HalvesOnTwo under taskset -c 0,1");
+    return;
+  }
   static HalfLine halves[2];
   std::atomic<long> released{0}, finished{0};
   std::atomic<bool> stop{false};

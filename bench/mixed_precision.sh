@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Mixed precision (issue #14 item 2): run.precision = "double" against "mixed" (the factor and the
-# packed M and C in float, K in double, sums in double) with this build, and OLD (any earlier ancat, double) beside
+# packed M and C in float, K in double, sums in double) with this build, and OLD (an earlier ancat binary or git revision, double) beside
 # them, in one call, one core (taskset -c 0), Release build. Cases: the seed case at 0-200 Hz
 # settings (Gardermoen, 2 x DSA380, 220 km/h, contact wire 0.1 m, others 0.25 m, dt 1e-4 s,
 # linearised), planar and 3D. Marginal ms/step = difference of two distances (start-up drops
@@ -32,16 +32,18 @@ import json, sys
 out, reduction, near, far, reps = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], int(sys.argv[5])
 def load(way, d, rep):
     return json.load(open(f"{out}/{reduction}-{way}-{d}-{rep}/summary.json"))
-best = {}
+best, rtf = {}, {}
 for way in ("old", "double", "mixed"):
     per_step = []
     for rep in range(1, reps + 1):
         a, b = load(way, near, rep), load(way, far, rep)
-        per_step.append((b["wall_time_s"] - a["wall_time_s"]) / (b["steps"] - a["steps"]))
-    best[way] = min(per_step)
+        wall = b["wall_time_s"] - a["wall_time_s"]
+        # RTF from the simulated time, not 1e-4 s per step: steps cut for contact events are shorter.
+        per_step.append((wall / (b["steps"] - a["steps"]), (b["simulated_time_s"] - a["simulated_time_s"]) / wall))
+    best[way], rtf[way] = min(per_step)
 steps = 719.0 / (220 / 3.6) / 1e-4
 for way in ("old", "double", "mixed"):
-    print(f"{reduction:6s} {way:7s} {1e3 * best[way]:6.3f} ms/step  RTF {1e-4 / best[way]:6.4f}  "
+    print(f"{reduction:6s} {way:7s} {1e3 * best[way]:6.3f} ms/step  RTF {rtf[way]:6.4f}  "
           f"full run (719 m) {best[way] * steps / 60:5.1f} min  vs old {best['old'] / best[way]:5.2f}x")
 a = load("double", far, 1); b = load("mixed", far, 1)
 largest = 0.0

@@ -2,8 +2,10 @@
 # Whole-run benchmarks (issue #4): wall time and real-time factor of `ancat run` on the named cases,
 # one core (taskset -c 0), Release build. Usage: bench/run_cases.sh [quick] [OLD]
 #   quick: short distances only (a few minutes); without it the EN 50318 case runs in full.
-#   OLD: another ancat binary (e.g. a copy of the previous build); each case then runs with it and
-#        with this build in turn, and both lines are printed with the ratio of their wall times.
+#   OLD: the build to compare with: an ancat binary, or a git revision built in build/ref-<rev>
+#        (default: HEAD when src/ or apps/ have uncommitted changes, else HEAD~1; "none": this
+#        build alone). Each case runs with it and with this build in turn, and both lines are
+#        printed with the ratio of their wall times (and of their marginal per-step costs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 new=build/release/apps/ancat/ancat
@@ -11,6 +13,19 @@ mode=${1:-}
 old=${2:-}
 [ -n "$mode" ] && [ "$mode" != quick ] && [ -z "$old" ] && { old=$mode; mode=; }
 source bench/seed_case.sh
+if [ -z "$old" ]; then  # the previous build: the last commit when the tree has changes, else the one before
+  old=HEAD~1
+  git diff --quiet HEAD -- src apps CMakeLists.txt || old=HEAD
+fi
+old_given=$old
+if [ "$old" = none ]; then
+  old=
+  bench_provenance ""
+  echo "# OLD none: this build's figures alone"
+else
+  old=$(ancat_of "$old")
+  bench_provenance "$old" "$old_given"
+fi
 scratch_folder
 distance_en=480
 [ "$mode" = quick ] && distance_en=60
@@ -66,12 +81,20 @@ for variant in nonlinear linearised linearised-planar; do
     extra=(); [ "$side" = new ] && [ -n "$old" ] && extra=("$out/old-gm-$variant-$distance_gm/summary.json")
     report "$side: Gardermoen, 2 x DSA380, 220 km/h, 0.1 m, dt 1e-4 s, $variant, $distance_gm m" \
       "$out/$side-gm-$variant-$distance_gm/summary.json" "${extra[@]}"
-    python3 - "$out/$side-gm-$variant-1/summary.json" "$out/$side-gm-$variant-$distance_gm/summary.json" <<'PY'
+    marginal=("$out/$side-gm-$variant-1/summary.json" "$out/$side-gm-$variant-$distance_gm/summary.json")
+    [ "$side" = new ] && [ -n "$old" ] &&
+      marginal+=("$out/old-gm-$variant-1/summary.json" "$out/old-gm-$variant-$distance_gm/summary.json")
+    python3 - "${marginal[@]}" <<'PY'
 import json, sys
-a, b = (json.load(open(p)) for p in sys.argv[1:3])
-per_step = (b["wall_time_s"] - a["wall_time_s"]) / (b["steps"] - a["steps"])
+def marginal(near, far):
+    a, b = json.load(open(near)), json.load(open(far))
+    wall = b["wall_time_s"] - a["wall_time_s"]
+    return wall / (b["steps"] - a["steps"]), (b["simulated_time_s"] - a["simulated_time_s"]) / wall
+per_step, rtf = marginal(*sys.argv[1:3])
 steps = 719.0 / (220 / 3.6) / 1e-4
-print(f'{"":62s} marginal {1e3 * per_step:6.2f} ms/step -> full run (719 m, {steps:.0f} steps) {per_step * steps / 60:5.1f} min')
+ratio = f"  new/old marginal {per_step / marginal(*sys.argv[3:5])[0]:5.3f}" if len(sys.argv) > 3 else ""
+print(f'{"":62s} marginal {1e3 * per_step:6.2f} ms/step, RTF {rtf:6.4f} -> full run (719 m, {steps:.0f} steps) '
+      f'{per_step * steps / 60:5.1f} min{ratio}')
 PY
   done
 done

@@ -9,6 +9,14 @@
 #                         the old-against-new scripts' arguments: sets old, new (this build), mode,
 #                         reps (default 2), out (scratch_folder) and line (seed_case_line there)
 #   cpu_seconds CMD...    runs CMD (its output discarded) and prints its user + system CPU seconds
+#                         and its wall seconds
+#   ancat_of OLD          the ancat binary OLD names: OLD itself when it is an executable, else a
+#                         git revision (HEAD~1, a tag, a hash) built Release, target ancat, in a
+#                         worktree build/ref-<hash> (kept: a second call reuses it; minutes the first time)
+#   bench_provenance OLD_BINARY [OLD_GIVEN]
+#                         prints what is compared and where: this build's commit (and whether the
+#                         tree has changes), its build type, OLD's path, revision or SHA-256, the
+#                         CPUs the benchmark may use and the load average (a busy machine slows both)
 seed_case_line() {
   sed -e '/^band = /d' -e "s|^measurements = \"|measurements = \"$PWD/examples/|" examples/gardermoen-s25.toml >"$1"
 }
@@ -21,8 +29,9 @@ scratch_folder() {
 seed_case_setup() {
   local usage=$1
   shift
-  old=${1:?usage: $usage}
+  old=$(ancat_of "${1:?usage: $usage}")
   new=build/release/apps/ancat/ancat
+  bench_provenance "$old" "$1"
   mode=${2:-}
   reps=${3:-2}
   scratch_folder
@@ -31,8 +40,49 @@ seed_case_setup() {
 }
 cpu_seconds() {
   python3 -c '
-import resource, subprocess, sys
+import resource, subprocess, sys, time
+start = time.monotonic()
 subprocess.run(sys.argv[1:], check=True, stdout=subprocess.DEVNULL)
+wall = time.monotonic() - start
 r = resource.getrusage(resource.RUSAGE_CHILDREN)
-print(r.ru_utime + r.ru_stime)' "$@"
+print(r.ru_utime + r.ru_stime, wall)' "$@"
+}
+ancat_of() {
+  local given=$1
+  if [ -x "$given" ] && [ -f "$given" ]; then
+    echo "$given"
+    return
+  fi
+  local rev
+  rev=$(git rev-parse --short "$given^{commit}" 2>/dev/null) ||
+    { echo "bench: '$given' is neither an ancat binary nor a git revision" >&2; return 2; }
+  local tree=build/ref-$rev
+  if [ ! -x "$tree/build/release/apps/ancat/ancat" ]; then
+    echo "bench: building $given ($rev) in $tree (target ancat, Release)..." >&2
+    git worktree remove --force "$tree" >/dev/null 2>&1 || true
+    rm -rf "$tree"
+    git worktree prune
+    git worktree add --detach "$tree" "$rev" >/dev/null
+    (cd "$tree" && cmake --preset release >/dev/null && cmake --build --preset release --target ancat -j "$(nproc)" >/dev/null)
+  fi
+  echo "$tree/build/release/apps/ancat/ancat"
+}
+bench_provenance() {
+  local old_binary=$1 old_given=${2:-$1}
+  local commit dirty="" type
+  commit=$(git rev-parse --short HEAD)
+  git diff --quiet HEAD -- src apps CMakeLists.txt 2>/dev/null || dirty=" + uncommitted changes in src/apps"
+  type=$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' build/release/CMakeCache.txt 2>/dev/null)
+  echo "# new: build/release/apps/ancat/ancat, commit $commit$dirty, ${type:-unknown} build"
+  if [ -n "$old_binary" ]; then
+    local what
+    if [ "$old_binary" = "$old_given" ]; then
+      what="SHA-256 $(sha256sum "$old_binary" | cut -c1-16)…"
+    else
+      what="revision $old_given = $(git rev-parse --short "$old_given^{commit}")"
+    fi
+    echo "# old: $old_binary ($what)"
+  fi
+  echo "# CPUs: $(taskset -pc $$ 2>/dev/null | sed 's/.*: //') of $(nproc --all) (each run pinned to core 0 with taskset -c 0);" \
+       "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 }

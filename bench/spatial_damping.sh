@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Spatial (element-wise) damping, the Monte Carlo's workload (issue #14): this build against OLD
-# (any earlier ancat) in one call, one core (taskset -c 0), Release build. The seed case at 0-200 Hz
+# (an earlier ancat binary or git revision) in one call, one core (taskset -c 0), Release build. The seed case at 0-200 Hz
 # settings (Gardermoen, 2 x DSA380, contact wire 0.1 m, others 0.25 m, dt 1e-4 s, linearised,
 # damping.model = "spatial" on examples/damping-measurements-example.csv):
 #   single run at 220 km/h, planar and 3D;
@@ -31,14 +31,18 @@ for case in planar 3d batch; do
   python3 - "$out" "$case" "$near" "$far" "$reps" "$runs" <<'PY'
 import sys
 out, case, near, far, reps, runs = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), int(sys.argv[5]), int(sys.argv[6])
-best = {}
+best, wall = {}, {}
 for side in ("old", "new"):
-    cpu = lambda d, rep: float(open(f"{out}/{case}-{side}-{d:g}-{rep}.cpu").read())
-    best[side] = min(cpu(far, rep) - cpu(near, rep) for rep in range(1, reps + 1))
+    figures = lambda d, rep: [float(v) for v in open(f"{out}/{case}-{side}-{d:g}-{rep}.cpu").read().split()]
+    extra = [(figures(far, rep)[0] - figures(near, rep)[0], figures(far, rep)[1] - figures(near, rep)[1])
+             for rep in range(1, reps + 1)]
+    best[side], wall[side] = min(extra)  # the repetition with the least CPU time, and its wall time
 speeds = [220.0] if case != "batch" else [250.0, 280.0]
 run_steps = sum((far - near) / (s / 3.6) / 1e-4 for s in speeds)  # steps of all runs over the extra distance
+simulated = sum((far - near) / (s / 3.6) for s in speeds)  # simulated seconds of all runs over it
 for side in ("old", "new"):
-    print(f"{case:6s} {side}: {best[side]:7.2f} s CPU for the extra {far - near:g} m of {runs} run(s)  "
-          f"{1e3 * best[side] / run_steps:6.3f} ms per run-step" + (f"  new/old {best['new'] / best['old']:5.3f}" if side == "new" else ""))
+    print(f"{case:6s} {side}: {best[side]:7.2f} s CPU, {wall[side]:7.2f} s wall for the extra {far - near:g} m of "
+          f"{runs} run(s)  {1e3 * best[side] / run_steps:6.3f} ms per run-step  RTF {simulated / wall[side]:6.4f}"
+          + (f"  new/old {best['new'] / best['old']:5.3f}" if side == "new" else ""))
 PY
 done
