@@ -83,6 +83,6 @@ bench_provenance() {
     fi
     echo "# old: $old_binary ($what)"
   fi
-  echo "# CPUs: $(taskset -pc $$ 2>/dev/null | sed 's/.*: //') of $(nproc --all) (each run pinned to core 0 with taskset -c 0);" \
+  echo "# CPUs allowed: $(taskset -pc $$ 2>/dev/null | sed 's/.*: //') of $(nproc --all);" \
        "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 }
