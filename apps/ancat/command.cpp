@@ -56,6 +56,10 @@ void add_memory_option(CLI::App& command, std::string& text) {
       ->type_name("SIZE");
 }
 
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& warning : warnings) fmt::print(stderr, "warning: {}\n", warning);
+}
+
 double parse_memory_limit(const std::string& text) {
   if (text.empty()) return simulation::default_memory_limit_bytes();
   std::size_t used = 0;

@@ -39,6 +39,9 @@ void add_memory_option(CLI::App& command, std::string& text);
 /// The limit of `--max-memory` in bytes: "16G", "500M", "2T", "1.5GB" (K, M, G, T: powers of 1000;
 /// KiB, MiB, GiB, TiB: of 1024) or a number of bytes; empty: 80 % of the machine's memory.
 /// Throws core::ConfigError naming --max-memory.
+/// Prints `warnings` (io::run_case_warnings) to stderr, one "warning: …" line each.
+void print_warnings(const std::vector<std::string>& warnings);
+
 double parse_memory_limit(const std::string& text);
 
 /// A registered subcommand: its parsed CLI object and the function that runs it (returns the exit

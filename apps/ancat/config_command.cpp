@@ -42,6 +42,7 @@ int run_config_command(const ConfigCommandOptions& options) {
   // The run half too ([run], [[run.pantograph]], [damping] with its measurements, [analysis]), as
   // `ancat run` and `ancat mc` read it: a file that passes here does not fail there on its input.
   const io::RunCase run = io::read_run_case(document, input.spec);
+  print_warnings(run.warnings);
   fmt::print("{}: valid catenary '{}': {} spans, {:.1f} m, {} droppers; run at {:g} km/h, {} pantograph(s), "
              "{}{}, time step {:g} s{}\n",
              options.check, input.spec.name, input.spec.spans.size(), input.spec.length(), droppers,

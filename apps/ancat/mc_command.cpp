@@ -68,6 +68,10 @@ int run_mc_command(const McOptions& options) {
   campaign::CampaignSpec spec{input.spec, input.shape, io::read_run_case(document, input.spec), {},
                               options.samples, options.seed, document.source_name(), {}};
   spec.speeds_kmh = parse_speed_list(options.speeds, spec.run.run.speed_kmh);
+  for (double speed : spec.speeds_kmh)
+    if (const std::string problem = io::uplift_problem(spec.run.run, speed); !problem.empty())
+      throw core::ConfigError("--speeds", 0, "speeds", problem);
+  print_warnings(spec.run.warnings);
   if (spec.run.vtk_every_s > 0.0 || spec.run.output_csv)  // a campaign keeps each run's statistics only
     fmt::print(stderr,
                "warning: ancat mc writes no time series: {} ignored (replay one sample with ancat run --set "

@@ -83,6 +83,7 @@ int run_speeds(const RunCommandOptions& options, const io::ConfigDocument& docum
     cases.back().run.damping = cases.front().run.damping;  // one model: one iteration matrix
     runs.push_back(cases.back().run);
   }
+  print_warnings(cases.front().warnings);  // the same at every speed
   simulation::check_memory(simulation::estimate_memory(input.spec, runs), parse_memory_limit(options.max_memory),
                            "--max-memory");
   const std::filesystem::path out = results_folder(options.common, "run");
@@ -143,6 +144,7 @@ int run_run_command(const RunCommandOptions& options) {
   const double speed_kmh = options.speed.empty() ? 0.0 : parse_speed_kmh(options.speed, "--speed");
   const io::RunCase run_case = io::read_run_case(document, input.spec, speed_kmh);
   const simulation::RunSpec& run = run_case.run;
+  print_warnings(run_case.warnings);
   simulation::check_memory(simulation::estimate_memory(input.spec, {run}), parse_memory_limit(options.max_memory),
                            "--max-memory");
   const std::filesystem::path out = results_folder(options.common, "run");

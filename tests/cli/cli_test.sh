@@ -44,6 +44,28 @@ cp "$work/out" "$work/template.toml"
 check template-is-valid 0 "$ANCAT" config --check "$work/template.toml"
 expect_text template-is-valid "$work/out" "valid catenary"
 expect_text template-is-valid "$work/out" "; run at 300 km/h, 1 pantograph(s), nonlinear, time step 0.0005 s"
+# Run settings that passed and then misled (a review of the run geometry): refused, or warned about.
+en="$source_dir/examples/en50318-2002.toml"
+check pantograph-no-uplift 2 "$ANCAT" config --check "$en" --set 'run.pantograph[0].static_force_N=0'
+expect_text pantograph-no-uplift "$work/err" "static_force_N: must be > 0 (the pantograph presses the wire up)"
+check pantograph-soft-contact 2 "$ANCAT" config --check "$en" --set 'run.pantograph[0].contact_stiffness_N_per_m=5'
+expect_text pantograph-soft-contact "$work/err" "static penetration static_force_N / k_s = 24 m must be below 0.1 m"
+check pantograph-aero-pulls-down 2 "$ANCAT" mc "$en" --out "$work/mcaero" --samples 1 --speeds 200,250 \
+  --set run.speed_kmh=200 --set 'run.pantograph=[{model = "en50318-2002", start_m = 60.0, aero_a2_N_per_kmh2 = -0.002}]' \
+  --set "damping.measurements=$source_dir/examples/damping-measurements-example.csv"
+expect_text pantograph-aero-pulls-down "$work/err" "--speeds: speeds: pantograph 0: the uplift force at 250 km/h is -5 N"
+check pantographs-coincident 2 "$ANCAT" config --check "$source_dir/examples/gardermoen-s25.toml" \
+  --set 'run.pantograph[1].start_m=250.5'
+expect_text pantographs-coincident "$work/err" "run.pantograph[1].start_m: 250.5 m is within 1 m of pantograph 0's start (250 m)"
+check distance-no-default 2 "$ANCAT" config --check "$en" --set 'run.pantograph[0].start_m=560'
+expect_text distance-no-default "$work/err" "run.distance_m: no default: the leading pantograph starts at 560 m, in the last span"
+check cutoff-tiny 2 "$ANCAT" config --check "$en" --set 'analysis.cutoffs_Hz=[1e-20]'
+expect_text cutoff-tiny "$work/err" "cut-offs must be in [0.1, 1000] Hz"
+check run-warnings 0 "$ANCAT" config --check "$en" --set 'analysis.range_m=[550.0, 590.0]' --set run.time_step_s=5e-3 \
+  --set 'run.pantograph[0].lower_at_m=560.0'
+expect_text run-warnings "$work/err" "warning: pantograph 0 runs 60–540 m and never reaches the analysis section 550–590 m"
+expect_text run-warnings "$work/err" "warning: run.pantograph[0].lower_at_m = 560 m is never reached: the pantograph stops at 540 m"
+expect_text run-warnings "$work/err" "warning: analysis.cutoffs_Hz: 200 Hz needs run.time_step_s below 0.00225 s"
 # The run half is checked too (before: a bad [run], [analysis] or [damping] key passed as "valid").
 check config-check-run 2 "$ANCAT" config --check "$source_dir/examples/gardermoen-s25.toml" --set run.time_step_s=1
 expect_text config-check-run "$work/err" "run.time_step_s: must be in"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <tuple>
 #include <utility>
 
@@ -100,6 +101,49 @@ std::pair<double, double> read_analysis_section(const ConfigDocument& document, 
   return {start, end};
 }
 
+namespace {
+
+/// The first pantograph of `run` whose uplift force (static + aerodynamic) at `speed_kmh` is not
+/// positive.
+std::optional<std::size_t> pantograph_not_pressing(const simulation::RunSpec& run, double speed_kmh) {
+  for (std::size_t k = 0; k < run.pantographs.size(); ++k)
+    if (!(run.pantographs[k].spec.uplift_force(speed_kmh) > 0.0)) return k;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string uplift_problem(const simulation::RunSpec& run, double speed_kmh) {
+  const std::optional<std::size_t> k = pantograph_not_pressing(run, speed_kmh);
+  if (!k) return "";
+  return fmt::format("pantograph {}: the uplift force at {:g} km/h is {:.4g} N (static + aerodynamic): must be > 0 "
+                     "(the pantograph presses the wire up)",
+                     *k, speed_kmh, run.pantographs[*k].spec.uplift_force(speed_kmh));
+}
+
+std::vector<std::string> run_case_warnings(const RunCase& run_case) {
+  std::vector<std::string> out;
+  const simulation::RunSpec& run = run_case.run;
+  const AnalysisSpec& a = run_case.analysis;
+  for (std::size_t k = 0; k < run.pantographs.size(); ++k) {
+    const simulation::PantographPlacement& p = run.pantographs[k];
+    const double end = p.start_x_m + run.distance_m;
+    if (!(std::min(end, a.end_m) > std::max(p.start_x_m, a.start_m)))
+      out.push_back(fmt::format("pantograph {} runs {:g}–{:g} m and never reaches the analysis section {:g}–{:g} m: "
+                                "its statistics are over its whole run, start included",
+                                k, p.start_x_m, end, a.start_m, a.end_m));
+    if (std::isfinite(p.lower_at_m) && p.lower_at_m > end)
+      out.push_back(fmt::format("run.pantograph[{}].lower_at_m = {:g} m is never reached: the pantograph stops at {:g} m",
+                                k, p.lower_at_m, end));
+  }
+  for (double cutoff : a.cutoffs_hz)
+    if (cutoff >= 0.45 / run.time_step_s)
+      out.push_back(fmt::format("analysis.cutoffs_Hz: {:g} Hz needs run.time_step_s below {:.3g} s (0.45 / cut-off): no "
+                                "statistics at that cut-off",
+                                cutoff, 0.45 / cutoff));
+  return out;
+}
+
 RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec& catenary,
                       double speed_override_kmh) {
   RunCase result;
@@ -164,16 +208,25 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
           entry.fail("lower_at_m", "must lie ahead of start_m on the contact wire (" + std::to_string(start) +
                                        ", " + std::to_string(wire_end) + ") m");
       }
+      // Two pantographs of a train are metres apart: at one place their loads would simply add.
+      for (std::size_t j = 0; j < run.pantographs.size(); ++j)
+        if (std::abs(run.pantographs[j].start_x_m - start) < 1.0)
+          entry.fail("start_m", fmt::format("{:g} m is within 1 m of pantograph {}'s start ({:g} m)", start, j,
+                                            run.pantographs[j].start_x_m));
       run.pantographs.push_back(placement);
     }
   }
   double leading = 0.0;
   for (const auto& p : run.pantographs) leading = std::max(leading, p.start_x_m);
   const double room = catenary.support_x(catenary.spans.size() - 1) - leading;
+  if (!section.contains("distance_m") && !(room > 0.0))
+    section.fail("distance_m", fmt::format("no default: the leading pantograph starts at {:g} m, in the last span "
+                                           "(the default runs to its start, {:g} m): give run.distance_m",
+                                           leading, catenary.support_x(catenary.spans.size() - 1)));
   run.distance_m = section.number("distance_m", room);
   if (!(run.distance_m > 0.0 && leading + run.distance_m <= wire_end))
-    section.fail("distance_m", "the leading pantograph must stay on the wire: at most " +
-                                   std::to_string(wire_end - leading) + " m");
+    section.fail("distance_m", fmt::format("the leading pantograph must stay on the wire: at most {:g} m",
+                                           wire_end - leading));
 
   result.damping = read_damping_spec(document);
   run.damping = damping::make_model(result.damping, catenary);
@@ -190,6 +243,11 @@ RunCase read_run_case(const ConfigDocument& document, const model::CatenarySpec&
       if (fmt::format("{:g}", a.cutoffs_hz[i]) == fmt::format("{:g}", a.cutoffs_hz[j]))
         analysis.fail("cutoffs_Hz", fmt::format("{:g} Hz is given twice", a.cutoffs_hz[i]));
   a.filter_order = analysis_parameters().integer(analysis, "filter_order");
+  if (const std::optional<std::size_t> k = pantograph_not_pressing(run, run.speed_kmh)) {
+    if (entries.empty()) section.fail("speed_kmh", uplift_problem(run, run.speed_kmh));
+    entries[*k].fail("static_force_N", uplift_problem(run, run.speed_kmh));
+  }
+  result.warnings = run_case_warnings(result);
   return result;
 }
 

@@ -26,6 +26,7 @@
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "ancat/damping/damping_spec.hpp"
 #include "ancat/io/toml_config.hpp"
@@ -56,7 +57,18 @@ struct RunCase {
   double vtk_every_s = 0.0;  ///< ParaView snapshots every this many seconds (0: none)
   double vtk_scale = 20.0;   ///< displacement exaggeration in the snapshots
   std::string band;          ///< run.band preset ("20Hz", "200Hz"), empty when none was chosen
+  std::vector<std::string> warnings;  ///< what the run will do that its keys did not ask for (run_case_warnings)
 };
+
+/// "" when every pantograph of `run` presses the wire up at `speed_kmh` (static + aerodynamic
+/// uplift > 0), else what is wrong, naming the pantograph ("pantograph 1: the uplift force at …").
+/// read_run_case checks the file's speed; `ancat run --speeds` and `ancat mc` check each of theirs.
+std::string uplift_problem(const simulation::RunSpec& run, double speed_kmh);
+
+/// Valid settings that would not do what they seem to: a pantograph that never reaches the
+/// analysis section (its statistics fall back to its whole run), a lower_at_m it never reaches, a
+/// cut-off at or above 0.45/Δt (no statistics there). One line each, for the commands to print.
+std::vector<std::string> run_case_warnings(const RunCase& run_case);
 
 /// The statistics section [start, end] (m) of `[analysis]` (`spans` or `range_m`; default: the
 /// line without its first and last span) on `catenary`; a ConfigError (file, line, key) when out of

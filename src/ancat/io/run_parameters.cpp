@@ -168,8 +168,8 @@ const ParameterTable& analysis_parameters() {
           key("range_m", T::numbers, "", "m", "or the section as track positions; overrides spans", {}, {}, {}, "",
            "[100.0, 400.0]"),
           key("cutoffs_Hz", T::numbers, "[20.0, 200.0]", "Hz",
-           "zero-phase low-pass cut-offs; a cut-off above 0.45/dt is skipped", open(0.0, "0"),
-           closed(1000.0, "1000"), {}, "cut-offs must be in (0, 1000] Hz"),
+           "zero-phase low-pass cut-offs; a cut-off above 0.45/dt is skipped (with a warning)", closed(0.1, "0.1"),
+           closed(1000.0, "1000"), {}, "cut-offs must be in [0.1, 1000] Hz (the filter's start-up padding is 3/cut-off s)"),
           key("filter_order", T::integer, "4", "", "Butterworth order, applied forward and backward (-6 dB at the "
                                                  "cut-off)",
            closed(1.0, "1"), closed(10.0, "10")),

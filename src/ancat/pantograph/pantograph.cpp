@@ -1,6 +1,7 @@
 #include "ancat/pantograph/pantograph.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace ancat::pantograph {
 
@@ -63,7 +64,20 @@ std::vector<std::string> validate(const PantographSpec& spec) {
   for (double c : spec.damping_Ns_per_m)
     if (!(c >= 0.0 && std::isfinite(c))) problems.push_back("damping_Ns_per_m: must be >= 0");
   if (!(spec.contact_stiffness_N_per_m > 0.0)) problems.push_back("contact_stiffness_N_per_m: must be > 0");
-  if (!std::isfinite(spec.static_force_N)) problems.push_back("static_force_N: must be finite");
+  // A pantograph presses the wire up: a force of 0 or below leaves it out of contact from the start
+  // (no separation is ever recorded, so the run would report no contact loss).
+  if (!(spec.static_force_N > 0.0 && std::isfinite(spec.static_force_N)))
+    problems.push_back("static_force_N: must be > 0 (the pantograph presses the wire up)");
+  // The penalty contact must be stiff against the wire's motion: the static penetration
+  // F/k_s is millimetres for EN 50318's 50 000 N/m; decimetres mean the contact ignores the wire.
+  else if (spec.contact_stiffness_N_per_m > 0.0 && spec.static_force_N / spec.contact_stiffness_N_per_m > 0.1) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "contact_stiffness_N_per_m: the static penetration static_force_N / k_s = %.3g m must be below "
+                  "0.1 m (EN 50318: 50000 N/m)",
+                  spec.static_force_N / spec.contact_stiffness_N_per_m);
+    problems.emplace_back(text);
+  }
   return problems;
 }
 
