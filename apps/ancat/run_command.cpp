@@ -116,6 +116,11 @@ int run_speeds(const RunCommandOptions& options, const io::ConfigDocument& docum
   double simulated = 0.0;
   for (std::size_t i = 0; i < results.size(); ++i) {
     fmt::print("--- {:g} km/h\n", speeds[i]);
+    if (results[i].t_s.empty()) {  // failed before its first step (the static lift): no series to write
+      fmt::print("failed before the first step: {}\n", results[i].message);
+      if (failure.empty()) failure = fmt::format("{:g} km/h: {}", speeds[i], results[i].message);
+      continue;
+    }
     write_run(out / fmt::format("{:g}kmh", speeds[i]), document, input, cases[i], shaped, results[i], 0, true);
     if (!results[i].completed && failure.empty()) failure = fmt::format("{:g} km/h: {}", speeds[i], results[i].message);
     simulated += results[i].t_s.empty() ? 0.0 : results[i].t_s.back();
@@ -163,6 +168,9 @@ int run_run_command(const RunCommandOptions& options) {
   const simulation::RunResult result =
       simulation::run_interaction(shaped, run, [&progress](double f) { progress.update(f); }, observe);
   progress.finish();
+  // A run that failed before its first step (the static lift of the pantographs) has no series:
+  // nothing to write or summarise (before: the summary indexed the empty series, undefined).
+  if (result.t_s.empty()) throw core::NumericalError(result.message);
   write_run(out, document, input, run_case, shaped, result, vtk.count(), false);
   if (result.interrupted)
     throw core::Interrupted(core::interrupt_signal(),

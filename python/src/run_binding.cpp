@@ -85,6 +85,8 @@ py::dict run(const std::string& file, const std::vector<std::string>& overrides,
         *shaped, run_case.run, [&progress](double fraction) { report_progress(progress, fraction); },
         [&vtk](const dynamics::State& state, const simulation::RunResult& so_far) { vtk.observe(state, so_far); });
   }
+  // Failed before its first step (the static lift of the pantographs): no series to summarise.
+  if (result.t_s.empty()) throw core::NumericalError(result.message);
   const nlohmann::json summary = io::run_summary(document, input, run_case, *shaped, result);
   const std::vector<io::SeriesArray> series = io::run_series(result, run_case.run.time_step_s,
                                                              run_case.analysis.cutoffs_hz,

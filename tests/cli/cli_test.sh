@@ -66,6 +66,17 @@ check run-warnings 0 "$ANCAT" config --check "$en" --set 'analysis.range_m=[550.
 expect_text run-warnings "$work/err" "warning: pantograph 0 runs 60–540 m and never reaches the analysis section 550–590 m"
 expect_text run-warnings "$work/err" "warning: run.pantograph[0].lower_at_m = 560 m is never reached: the pantograph stops at 540 m"
 expect_text run-warnings "$work/err" "warning: analysis.cutoffs_Hz: 200 Hz needs run.time_step_s below 0.00225 s"
+# A static lift that fails (1e12 N) ends the run before its first step: exit 1 naming the
+# pantographs, nothing written (before: the summary indexed the empty series).
+lift=(--set layout.span_count=3 --set mesh.element_length_m=1.0 --set mesh.contact_element_length_m=1.0
+      --set run.distance_m=1 --set run.formulation=linearised --set "run.pantograph[0].static_force_N=1e12"
+      --set "run.pantograph[0].contact_stiffness_N_per_m=1e14")
+check static-lift-fails 1 "$ANCAT" run "$en" --out "$work/lift" "${lift[@]}"
+expect_text static-lift-fails "$work/err" "static lift of the pantographs failed"
+expect_text static-lift-fails "$work/err" "(pantographs' uplift forces and start positions: 1e+12 N at 60 m)"
+[ ! -e "$work/lift/summary.json" ] || { echo "FAIL static-lift-fails: a summary.json of nothing"; failures=$((failures + 1)); }
+check static-lift-fails-speeds 1 "$ANCAT" run "$en" --out "$work/lifts" "${lift[@]}" --speeds 200,250
+expect_text static-lift-fails-speeds "$work/out" "failed before the first step: static lift of the pantographs failed"
 # The run half is checked too (before: a bad [run], [analysis] or [damping] key passed as "valid").
 check config-check-run 2 "$ANCAT" config --check "$source_dir/examples/gardermoen-s25.toml" --set run.time_step_s=1
 expect_text config-check-run "$work/err" "run.time_step_s: must be in"

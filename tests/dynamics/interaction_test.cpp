@@ -2,6 +2,7 @@
 // located contact events, and determinism.
 
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 #include <gtest/gtest.h>
@@ -74,6 +75,19 @@ std::pair<double, double> force_mean_deviation(const simulation::RunResult& r) {
   }
   const double n = static_cast<double>(r.force_N[0].size());
   return {sum / n, std::sqrt(squares / n - (sum / n) * (sum / n))};
+}
+
+TEST(Interaction, AFailedStaticLiftEndsTheRunBeforeItsFirstStepNamingThePantographs) {
+  // A force the static solve cannot take (1e12 N): the run ends before its first step with no
+  // series (the CLI and Python write nothing then) and a message with each pantograph's force and
+  // start.
+  const simulation::RunResult r =
+      simulation::run_interaction(short_line(), short_run(1e12));
+  EXPECT_FALSE(r.completed);
+  EXPECT_TRUE(r.t_s.empty());
+  EXPECT_NE(r.message.find("static lift of the pantographs failed"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("(pantographs' uplift forces and start positions: 1e+12 N at 60 m)"), std::string::npos)
+      << r.message;
 }
 
 TEST(Interaction, RunStartsInStaticContactAndIsDeterministic) {

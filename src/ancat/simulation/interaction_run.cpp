@@ -167,8 +167,11 @@ RunResult run_interaction(const ShapedCatenary& found, const RunSpec& spec,
   std::vector<double> rest_force_N;  // each pantograph's contact force at rest (N)
   const VectorX q_static = renumbered(
       preload(found.system, found_wire, list, spec.pantographs, found.shape.q, rest_force_N, failure), new_index);
-  if (!failure.empty()) {
-    result.message = failure;
+  if (!failure.empty()) {  // no step taken: the series stay empty (callers write nothing)
+    std::string where;
+    for (const PantographOnTrack& p : list)
+      where += fmt::format("{}{:g} N at {:g} m", where.empty() ? "" : ", ", p.uplift_force_N, p.start_x_m);
+    result.message = failure + " (pantographs' uplift forces and start positions: " + where + ")";
     return result;
   }
   // Heads in contact with the static force: δ₀ = F/k_s, lower masses from the chain's statics.
