@@ -4,6 +4,7 @@
 // last good state, and no recorded value, nor any statistic computed from them, is NaN or infinite.
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -104,6 +105,37 @@ TEST(NumericalGuards, ANaNInTheMatricesStopsTheRunAtOnceAndIsNeverRecorded) {
     expect_all_finite(result);
     std::printf("%s\n", result.message.c_str());
   }
+}
+
+TEST(NumericalGuards, ALoweredPantographThatFallsIsNamedWithItsSpringNotTheTimeStep) {
+  // DSA380's spring to ground is 0.1 N/m: lowered (its uplift reversed), the frame sinks at about
+  // U/c = 70 N / 70 N·s/m = 1 m/s until the guard's 10 × system height (12 m) trips. The message
+  // names that pantograph, its mass, its own position and the spring — not the time step.
+  const simulation::ShapedCatenary shaped = short_line();
+  simulation::RunSpec run;
+  run.speed_kmh = 36.0;
+  run.pantographs.push_back({pantograph::en50318_2002(), 30.0});
+  simulation::PantographPlacement lowered{pantograph::preset("dsa380"), 40.0};
+  lowered.lower_at_m = 41.0;
+  run.pantographs.push_back(lowered);
+  run.distance_m = 140.0;
+  run.time_step_s = 2e-3;
+  run.formulation = simulation::Formulation::linearised;
+  run.damping = std::make_shared<damping::RayleighDamping>(0.1, 1e-4);
+  const simulation::RunResult result = simulation::run_interaction(shaped, run);
+  ASSERT_FALSE(result.completed) << "the lowered DSA380 must fall through the guard's limit";
+  std::printf("%s\n", result.message.c_str());
+  EXPECT_NE(result.message.find(", pantograph 1): a displacement of"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("of masses_kg[2] of pantograph 1"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("pantograph 1 was lowered at 41 m and its spring to ground (0.1 N/m) does not hold it up"),
+            std::string::npos)
+      << result.message;
+  EXPECT_EQ(result.message.find("reduce run.time_step_s"), std::string::npos) << result.message;
+  // Pantograph 1's own position (it started 10 m behind pantograph 0), between 41 m and the end.
+  const std::size_t at = result.message.find("(x = ");
+  ASSERT_NE(at, std::string::npos);
+  const double x = std::stod(result.message.substr(at + 5));
+  EXPECT_NEAR(x, 40.0 + 10.0 * result.t_s.back(), 0.1) << result.message;
 }
 
 TEST(NumericalGuards, AStableRunIsNotStopped) {

@@ -83,19 +83,32 @@ VectorX preload(const assembly::System& system, const contact::ContactWire& wire
 /// grows over many steps.
 class RunawayGuard {
  public:
-  /// `new_index`: the numbering of q (dynamic_numbering.hpp), whose DOFs it names in the old one.
-  RunawayGuard(const VectorX& q0, Index catenary_dofs, double limit, const std::vector<Index>& new_index)
-      : q0_(q0), catenary_(catenary_dofs), limit_(limit), old_index_(new_index.size()) {
+  /// Why a state was refused, and where.
+  struct Refusal {
+    std::string why;      ///< empty: accepted
+    int pantograph = -1;  ///< the pantograph whose DOF it was (-1: the catenary's)
+  };
+
+  /// `new_index`: the numbering of q (dynamic_numbering.hpp), whose DOFs it names in the old one;
+  /// `pantograph_dofs`: each pantograph's DOF count, in order after the catenary's.
+  RunawayGuard(const VectorX& q0, Index catenary_dofs, double limit, const std::vector<Index>& new_index,
+               std::vector<Index> pantograph_dofs)
+      : q0_(q0), catenary_(catenary_dofs), limit_(limit), old_index_(new_index.size()),
+        pantograph_dofs_(std::move(pantograph_dofs)) {
     for (std::size_t i = 0; i < new_index.size(); ++i) old_index_[static_cast<std::size_t>(new_index[i])] = static_cast<Index>(i);
   }
 
   /// Why `q` after step `step` is refused (empty: accepted); `final` forces the full check.
-  std::string check(const VectorX& q, long step, bool final) const {
-    const Index n = q.size();
-    if (std::string why = check_range(q, catenary_, n); !why.empty()) return why + " of the pantographs";
+  Refusal check(const VectorX& q, long step, bool final) const {
+    Index begin = catenary_;
+    for (std::size_t k = 0; k < pantograph_dofs_.size(); ++k) {
+      const Index end = begin + pantograph_dofs_[k];
+      if (std::string why = check_range(q, begin, end); !why.empty()) return {why + fmt::format(" of pantograph {}", k), static_cast<int>(k)};
+      begin = end;
+    }
     if (final || step % full_every == 0)
-      if (std::string why = check_range(q, 0, catenary_); !why.empty()) return why + " of the catenary";
-    return "";
+      if (std::string why = check_range(q, 0, catenary_); !why.empty()) return {why + " of the catenary", -1};
+    return {};
   }
 
   /// The limit (m).
@@ -110,14 +123,19 @@ class RunawayGuard {
     for (Index i = begin; i < end; ++i) {
       const double d = std::abs(q[i] - q0_[i]);
       if (!(d <= largest)) {  // also true for a NaN
-        if (!std::isfinite(d)) return fmt::format("a non-finite value (NaN or Inf) in DOF {}", old_dof(i));
+        if (!std::isfinite(d))
+          return i >= catenary_ ? fmt::format("a non-finite value (NaN or Inf) at masses_kg[{}]", i - begin)
+                                : fmt::format("a non-finite value (NaN or Inf) in DOF {}", old_dof(i));
         largest = d;
         where = i;
       }
     }
     if (largest > limit_)
-      return fmt::format("a displacement of {:.3g} m (over the limit {:.3g} m: 10 x the system height) in DOF {}",
-                         largest, limit_, old_dof(where));
+      return where >= catenary_
+                 ? fmt::format("a displacement of {:.3g} m (over the limit {:.3g} m: 10 x the system height) of masses_kg[{}]",
+                               largest, limit_, where - begin)
+                 : fmt::format("a displacement of {:.3g} m (over the limit {:.3g} m: 10 x the system height) in DOF {}",
+                               largest, limit_, old_dof(where));
     return "";
   }
 
@@ -127,6 +145,7 @@ class RunawayGuard {
   Index catenary_;
   double limit_;
   std::vector<Index> old_index_;
+  std::vector<Index> pantograph_dofs_;
 };
 
 /// The runaway limit: 10 × the largest system height (m).
@@ -217,7 +236,9 @@ RunResult run_interaction(const ShapedCatenary& found, const RunSpec& spec,
   result.static_contact_force_N = result.force_N.empty() ? 0.0 : result.force_N[0].front();
 
   EventStepper stepper(problem, integrator, spec.step.max_iterations, spec.contact_tolerance_m, state);
-  const RunawayGuard guard(q0, system.dof_count(), runaway_limit(shaped), new_index);
+  std::vector<Index> pantograph_dofs;
+  for (const PantographOnTrack& p : list) pantograph_dofs.push_back(p.spec.size());
+  const RunawayGuard guard(q0, system.dof_count(), runaway_limit(shaped), new_index, pantograph_dofs);
   dynamics::State next;
   double reported = 0.0;
   while (state.t < end_time - 1e-12) {
@@ -229,11 +250,22 @@ RunResult run_interaction(const ShapedCatenary& found, const RunSpec& spec,
     }
     if (!stepper.advance(state, std::min(spec.time_step_s, end_time - state.t), next, result)) break;
     const bool last = next.t >= end_time - 1e-12;
-    if (const std::string why = guard.check(next.q, result.steps + 1, last); !why.empty()) {
+    if (const RunawayGuard::Refusal refusal = guard.check(next.q, result.steps + 1, last); !refusal.why.empty()) {
+      // The position of the pantograph that ran away (of the first one when the catenary did).
+      const std::size_t k = refusal.pantograph >= 0 ? static_cast<std::size_t>(refusal.pantograph) : 0;
+      const double x = list.empty() ? 0.0 : problem.contact_x(k, next.t);
+      // A lowered pantograph is held up by its spring to ground alone: a soft one lets it fall,
+      // which a shorter step does not change.
+      const std::string advice =
+          refusal.pantograph >= 0 && x >= list[k].lower_at_m
+              ? fmt::format("pantograph {} was lowered at {:g} m and its spring to ground ({:g} N/m) does not hold it "
+                            "up: end the run sooner (run.distance_m) or give it a stiffer last stiffness_N_per_m",
+                            k, list[k].lower_at_m, list[k].spec.stiffness_N_per_m.back())
+              : "reduce run.time_step_s, or check the pantograph and damping data";
       result.message = fmt::format(
-          "the solution blew up at t = {:.6f} s (x = {:.3f} m): {}; the run stopped at the last good state, t = "
-          "{:.6f} s (reduce run.time_step_s, or check the pantograph and damping data)",
-          next.t, list.empty() ? 0.0 : problem.contact_x(0, next.t), why, state.t);
+          "the solution blew up at t = {:.6f} s (x = {:.3f} m{}): {}; the run stopped at the last good state, t = "
+          "{:.6f} s ({})",
+          next.t, x, refusal.pantograph >= 0 ? fmt::format(", pantograph {}", k) : "", refusal.why, state.t, advice);
       break;
     }
     std::swap(state, next);  // next is overwritten by the next step
